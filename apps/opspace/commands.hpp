@@ -1,0 +1,15 @@
+// The subcommands of the `opspace` command line. Each file cmd_<name>.cpp registers one.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace opspace::cli {
+
+/// Registers a subcommand; its callback throws on error and sets `exit_code` on success paths
+/// that must not return 0.
+void registerModelCommand(CLI::App& app);
+
+/// "q1 q2 ..." or "q1,q2,..." to a vector of exactly n numbers; throws ConfigError naming opt.
+std::vector<double> parseNumbers(const std::string& text, std::size_t n, const std::string& opt);
+
+}  // namespace opspace::cli

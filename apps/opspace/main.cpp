@@ -1,0 +1,29 @@
+// `opspace`: operational-space control of robot arms through singularities.
+#include <cstdio>
+#include <exception>
+
+#include <CLI/CLI.hpp>
+
+#include "commands.hpp"
+#include "opspace/error.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"opspace: operational-space control of robot arms through kinematic singularities"};
+  app.require_subcommand(1);
+  opspace::cli::registerModelCommand(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const opspace::ConfigError& e) {
+    std::fprintf(stderr, "opspace: error: %s\n", e.what());
+    return 2;
+  } catch (const opspace::PluginError& e) {
+    std::fprintf(stderr, "opspace: plugin error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "opspace: error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

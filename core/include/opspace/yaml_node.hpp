@@ -1,0 +1,69 @@
+// A YAML node that knows its file and key path, so that every error on user input is one line:
+//   "<file>:<line>: key '<path>': expected <what>, got <what was found>".
+#pragma once
+
+#include <initializer_list>
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include "opspace/types.hpp"
+
+namespace opspace {
+
+class YamlNode {
+ public:
+  YamlNode(YAML::Node node, std::string file, std::string path);
+
+  /// Parses a whole file. Throws ConfigError for a missing or unreadable file, a syntax error
+  /// (with its line) or an empty document.
+  static YamlNode loadFile(const std::string& path);
+  /// Parses text (for tests and embedded defaults); `file` names it in messages.
+  static YamlNode loadString(const std::string& text, const std::string& file);
+
+  bool has(const std::string& key) const;
+  /// A required key of a map; throws "missing key".
+  YamlNode at(const std::string& key) const;
+  /// The i-th element of a sequence.
+  YamlNode at(std::size_t i) const;
+  std::size_t size() const;
+  bool isMap() const { return node_.IsMap(); }
+  bool isSequence() const { return node_.IsSequence(); }
+  bool isScalar() const { return node_.IsScalar(); }
+  /// The keys of a map, in file order.
+  std::vector<std::string> keys() const;
+
+  /// Throws for the first key of this map not in `allowed` ("unknown key ..., expected one of").
+  void requireOnlyKeys(std::initializer_list<const char*> allowed) const;
+  void requireOnlyKeys(const std::vector<std::string>& allowed) const;
+
+  double asDouble() const;  ///< A finite number.
+  double asDoubleIn(double lo, double hi) const;  ///< A finite number in [lo, hi].
+  long asInt() const;
+  bool asBool() const;
+  std::string asString() const;
+  std::vector<double> asDoubles() const;           ///< A sequence of finite numbers.
+  std::vector<double> asDoubles(std::size_t n) const;  ///< ... of exactly n.
+  Vec3 asVec3() const;
+  Vec6 asVec6() const;
+
+  /// Throws ConfigError "<file>:<line>: key '<path>': expected <expected>, got <got>".
+  [[noreturn]] void fail(const std::string& expected, const std::string& got) const;
+  /// Throws ConfigError "<file>:<line>: key '<path>': <message>".
+  [[noreturn]] void failMessage(const std::string& message) const;
+  /// What this node holds, for messages: "'abc'", "a map", "a sequence of 3", "nothing".
+  std::string describe() const;
+
+  const std::string& file() const { return file_; }
+  const std::string& path() const { return path_; }
+  int line() const;
+  const YAML::Node& raw() const { return node_; }
+
+ private:
+  YAML::Node node_;
+  std::string file_;
+  std::string path_;
+};
+
+}  // namespace opspace

@@ -1,0 +1,157 @@
+#include "opspace/robot_description.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include <Eigen/Eigenvalues>
+
+#include "opspace/error.hpp"
+#include "opspace/yaml_node.hpp"
+
+namespace opspace {
+
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+std::string where(const RobotDescription& d, const std::string& key) {
+  return (d.file.empty() ? std::string("robot description") : d.file) + ": key '" + key + "'";
+}
+
+std::string num(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
+
+JointDescription readJoint(const YamlNode& n) {
+  n.requireOnlyKeys({"name", "alpha_deg", "a_m", "d_m", "range_deg", "torque_limit_Nm", "motor",
+                     "friction"});
+  JointDescription j;
+  j.name = n.at("name").asString();
+  j.alpha_rad = n.at("alpha_deg").asDouble() * kDeg;
+  j.a_m = n.at("a_m").asDouble();
+  j.d_m = n.at("d_m").asDouble();
+  const YamlNode range = n.at("range_deg");
+  const auto r = range.asDoubles(2);
+  if (!(r[0] < r[1])) range.fail("[min, max] with min < max", range.describe());
+  j.q_min_rad = r[0] * kDeg;
+  j.q_max_rad = r[1] * kDeg;
+  const YamlNode tau = n.at("torque_limit_Nm");
+  j.torque_limit_Nm = tau.asDouble();
+  if (!(j.torque_limit_Nm > 0.0)) tau.fail("a number > 0", tau.describe());
+  const YamlNode motor = n.at("motor");
+  motor.requireOnlyKeys({"inertia_kgm2", "gear_ratio"});
+  j.motor_inertia_kgm2 = motor.at("inertia_kgm2").asDoubleIn(0.0, 1e3);
+  const YamlNode g = motor.at("gear_ratio");
+  j.gear_ratio = g.asDouble();
+  if (j.gear_ratio == 0.0) g.fail("a non-zero gear ratio", g.describe());
+  const YamlNode f = n.at("friction");
+  f.requireOnlyKeys({"viscous_Nms_per_rad", "coulomb_pos_Nm", "coulomb_neg_Nm"});
+  j.viscous_Nms_per_rad = f.at("viscous_Nms_per_rad").asDoubleIn(0.0, 1e6);
+  j.coulomb_pos_Nm = f.at("coulomb_pos_Nm").asDoubleIn(0.0, 1e6);
+  j.coulomb_neg_Nm = f.at("coulomb_neg_Nm").asDoubleIn(0.0, 1e6);
+  return j;
+}
+
+LinkDescription readLink(const YamlNode& n) {
+  n.requireOnlyKeys({"name", "mass_kg", "com_m", "inertia_kgm2"});
+  LinkDescription l;
+  l.name = n.at("name").asString();
+  const YamlNode m = n.at("mass_kg");
+  l.mass_kg = m.asDouble();
+  if (l.mass_kg < 0.0) m.fail("a mass >= 0", m.describe());
+  l.com_m = n.at("com_m").asVec3();
+  const YamlNode in = n.at("inertia_kgm2");
+  const auto v = in.asDoubles(6);  // Ixx Iyy Izz Ixy Iyz Ixz
+  l.inertia_com_kgm2 << v[0], v[3], v[5],  //
+      v[3], v[1], v[4],                   //
+      v[5], v[4], v[2];
+  return l;
+}
+
+}  // namespace
+
+const Vec6& RobotDescription::pose(const std::string& pose_name) const {
+  for (const auto& p : poses)
+    if (p.name == pose_name) return p.q_rad;
+  std::string known;
+  for (const auto& p : poses) known += (known.empty() ? "" : ", ") + p.name;
+  throw ConfigError(where(*this, "poses_deg." + pose_name) + ": unknown pose, expected one of: " +
+                    known);
+}
+
+Vec6 RobotDescription::torqueLimits() const {
+  Vec6 t;
+  for (int i = 0; i < kDof; ++i) t[i] = joints[static_cast<std::size_t>(i)].torque_limit_Nm;
+  return t;
+}
+
+void validateRobotDescription(const RobotDescription& d) {
+  for (std::size_t i = 0; i < d.links.size(); ++i) {
+    const LinkDescription& l = d.links[i];
+    const std::string key = "links[" + std::to_string(i) + "]";
+    if (!(l.mass_kg >= 0.0) || !std::isfinite(l.mass_kg))
+      throw ConfigError(where(d, key + ".mass_kg") + ": expected a mass >= 0, got " +
+                        num(l.mass_kg));
+    const Mat3& I = l.inertia_com_kgm2;
+    if (!I.allFinite() || (I - I.transpose()).norm() > 1e-12 * (1.0 + I.norm()))
+      throw ConfigError(where(d, key + ".inertia_kgm2") + ": expected a finite symmetric inertia");
+    const Eigen::Vector3d ev = Eigen::SelfAdjointEigenSolver<Mat3>(I).eigenvalues();
+    const double tol = 1e-12 * (1.0 + ev.cwiseAbs().maxCoeff());
+    if (ev.minCoeff() < -tol)
+      throw ConfigError(where(d, key + ".inertia_kgm2") +
+                        ": expected a positive semi-definite inertia, got principal moment " +
+                        num(ev.minCoeff()));
+    // Principal moments of a physical body satisfy the triangle inequality I1 + I2 >= I3.
+    if (ev[0] + ev[1] < ev[2] - tol)
+      throw ConfigError(where(d, key + ".inertia_kgm2") +
+                        ": expected principal moments with I1 + I2 >= I3 (triangle inequality), "
+                        "got " + num(ev[0]) + " + " + num(ev[1]) + " < " + num(ev[2]));
+  }
+  for (std::size_t i = 0; i < d.joints.size(); ++i) {
+    const JointDescription& j = d.joints[i];
+    const std::string key = "joints[" + std::to_string(i) + "]";
+    if (!(j.torque_limit_Nm > 0.0))
+      throw ConfigError(where(d, key + ".torque_limit_Nm") + ": expected a number > 0, got " +
+                        num(j.torque_limit_Nm));
+    if (!(j.q_min_rad < j.q_max_rad))
+      throw ConfigError(where(d, key + ".range_deg") + ": expected min < max");
+    if (j.gear_ratio == 0.0 || !(j.motor_inertia_kgm2 >= 0.0))
+      throw ConfigError(where(d, key + ".motor") +
+                        ": expected a non-zero gear ratio and an inertia >= 0");
+  }
+  if (!d.gravity_mps2.allFinite())
+    throw ConfigError(where(d, "gravity_mps2") + ": expected finite numbers");
+}
+
+RobotDescription loadRobotDescription(const std::string& path) {
+  const YamlNode root = YamlNode::loadFile(path);
+  root.requireOnlyKeys({"name", "gravity_mps2", "reflected_motor_inertia", "joints", "links",
+                        "poses_deg"});
+  RobotDescription d;
+  d.file = path;
+  d.name = root.at("name").asString();
+  d.gravity_mps2 = root.at("gravity_mps2").asVec3();
+  d.reflected_motor_inertia = root.at("reflected_motor_inertia").asBool();
+  const YamlNode joints = root.at("joints");
+  if (!joints.isSequence() || joints.size() != kDof)
+    joints.fail("a sequence of " + std::to_string(kDof) + " joints", joints.describe());
+  const YamlNode links = root.at("links");
+  if (!links.isSequence() || links.size() != kDof)
+    links.fail("a sequence of " + std::to_string(kDof) + " links", links.describe());
+  for (std::size_t i = 0; i < static_cast<std::size_t>(kDof); ++i) {
+    d.joints[i] = readJoint(joints.at(i));
+    d.links[i] = readLink(links.at(i));
+  }
+  if (root.has("poses_deg")) {
+    const YamlNode poses = root.at("poses_deg");
+    if (!poses.isMap()) poses.fail("a map of pose name to 6 angles", poses.describe());
+    for (const auto& name : poses.keys())
+      d.poses.push_back({name, poses.at(name).asVec6() * kDeg});
+  }
+  validateRobotDescription(d);
+  return d;
+}
+
+}  // namespace opspace

@@ -1,0 +1,1 @@
+opspace_add_test(test_core SOURCES test_robot_model.cpp test_robot_description.cpp LIBS opspace_core)

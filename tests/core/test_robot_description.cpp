@@ -1,0 +1,98 @@
+// The robot-description loader: the shipped file loads; bad files give one clear error.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "opspace/error.hpp"
+#include "puma_fixture.hpp"
+
+namespace opspace {
+namespace {
+
+std::string shippedText() {
+  std::ifstream in(test::pumaPath());
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Writes `text` to a temporary file and returns the loader's error message ("" if it loaded).
+std::string loadError(const std::string& text) {
+  const std::string path = ::testing::TempDir() + "/robot_" +
+                           ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".yaml";
+  std::ofstream(path) << text;
+  try {
+    loadRobotDescription(path);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+std::string replaced(const std::string& from, const std::string& to) {
+  std::string s = shippedText();
+  const auto pos = s.find(from);
+  EXPECT_NE(pos, std::string::npos) << from;
+  return s.replace(pos, from.size(), to);
+}
+
+TEST(RobotDescription, ShippedPumaLoads) {
+  const RobotDescription& d = test::puma();
+  EXPECT_EQ(d.name, "puma560");
+  EXPECT_NEAR(d.joints[2].a_m, 0.4318, 0);
+  EXPECT_NEAR(d.joints[1].alpha_rad, -M_PI / 2, 1e-15);
+  EXPECT_NEAR(d.links[1].mass_kg, 17.4, 0);
+  EXPECT_NEAR(d.joints[1].reflectedInertia(), 4.7542, 1e-4);
+  EXPECT_NEAR(d.pose("qr")[1], -M_PI / 2, 1e-15);
+  EXPECT_EQ(d.torqueLimits()[0], 97.6);
+}
+
+TEST(RobotDescription, MissingKeyNamesKeyAndFile) {
+  const std::string e = loadError(replaced("    d_m: 0.2435\n", ""));
+  EXPECT_NE(e.find("missing key 'joints[1].d_m'"), std::string::npos) << e;
+  EXPECT_NE(e.find(".yaml:"), std::string::npos) << e;
+}
+
+TEST(RobotDescription, WrongTypeSaysExpectedAndGot) {
+  const std::string e = loadError(replaced("d_m: 0.2435", "d_m: [1, 2]"));
+  EXPECT_NE(e.find("key 'joints[1].d_m': expected a number, got a sequence of 2"), std::string::npos) << e;
+}
+
+TEST(RobotDescription, NegativeMassRejected) {
+  const std::string e = loadError(replaced("mass_kg: 17.4", "mass_kg: -1"));
+  EXPECT_NE(e.find("links[1].mass_kg': expected a mass >= 0, got '-1'"), std::string::npos) << e;
+}
+
+TEST(RobotDescription, NonPhysicalInertiaRejected) {
+  // Izz > Ixx + Iyy violates the triangle inequality.
+  const std::string e = loadError(replaced("[0.13, 0.524, 0.539", "[0.01, 0.02, 0.539"));
+  EXPECT_NE(e.find("links[1].inertia_kgm2': expected principal moments"), std::string::npos) << e;
+  const std::string e2 = loadError(replaced("[0.13, 0.524, 0.539", "[-0.13, 0.524, 0.539"));
+  EXPECT_NE(e2.find("positive semi-definite"), std::string::npos) << e2;
+}
+
+TEST(RobotDescription, OtherBadInputs) {
+  EXPECT_NE(loadError("").find("empty document"), std::string::npos);
+  EXPECT_NE(loadError("a: [1, 2").find("YAML syntax error"), std::string::npos);
+  EXPECT_NE(loadError(replaced("name: puma560", "name: puma560\ncolour: red"))
+                .find("key 'colour': unknown key"), std::string::npos);
+  EXPECT_NE(loadError(replaced("torque_limit_Nm: 97.6", "torque_limit_Nm: 0"))
+                .find("expected a number > 0"), std::string::npos);
+  EXPECT_NE(loadError(replaced("d_m: 0.2435", "d_m: .nan")).find("expected a finite number"),
+            std::string::npos);
+  EXPECT_NE(loadError(replaced("qz: [0, 0, 0, 0, 0, 0]", "qz: [0, 0, 0]"))
+                .find("poses_deg.qz': expected a sequence of 6 numbers"), std::string::npos);
+  try {
+    loadRobotDescription("/nonexistent/robot.yaml");
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_STREQ(e.what(), "/nonexistent/robot.yaml: cannot open file");
+  }
+  EXPECT_THROW(test::puma().pose("nope"), ConfigError);
+}
+
+}  // namespace
+}  // namespace opspace
