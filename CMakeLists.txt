@@ -43,6 +43,7 @@ set(OPSPACE_PLUGIN_DIR "${CMAKE_BINARY_DIR}/plugins" CACHE INTERNAL "")
 set(OPSPACE_SOURCE_DIR "${CMAKE_SOURCE_DIR}")
 
 add_subdirectory(core)
+add_subdirectory(plugins)
 add_subdirectory(sim)
 add_subdirectory(apps)
 

@@ -1,12 +1,21 @@
-# opspace_core: the controller's side. Eigen, yaml-cpp, spdlog; never SimTK.
-add_library(opspace_core SHARED
-  src/robot_description.cpp
-  src/yaml_util.cpp
-  src/robot_model.cpp
-  src/json_writer.cpp
-)
+# opspace_core: the controller's side (model, OSC maths, plugin interfaces and host, scenarios).
+# Eigen, yaml-cpp, Boost.DLL; never SimTK. Sources: every src/*.cpp.
+file(GLOB OPSPACE_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(opspace_core SHARED ${OPSPACE_CORE_SOURCES})
 add_library(opspace::core ALIAS opspace_core)
 target_include_directories(opspace_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(opspace_core PUBLIC Eigen3::Eigen yaml-cpp PRIVATE opspace_warnings)
+target_link_libraries(opspace_core PUBLIC Eigen3::Eigen yaml-cpp Boost::filesystem ${CMAKE_DL_LIBS}
+                                   PRIVATE opspace_warnings)
+target_compile_definitions(opspace_core PRIVATE
+  OPSPACE_BUILD_PLUGIN_DIR="${OPSPACE_PLUGIN_DIR}"
+  OPSPACE_INSTALL_PLUGIN_DIR="${CMAKE_INSTALL_PREFIX}/lib/opspace/plugins")
+
+# Counting operator new for programs that report heap allocations per cycle (not under ASan,
+# which must keep its own allocator).
+add_library(opspace_alloc_counter OBJECT alloc/replace_new.cpp)
+target_link_libraries(opspace_alloc_counter PUBLIC opspace_core PRIVATE opspace_warnings)
+if(OPSPACE_SANITIZE)
+  target_compile_definitions(opspace_alloc_counter PRIVATE OPSPACE_NO_REPLACE_NEW)
+endif()

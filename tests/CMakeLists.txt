@@ -13,5 +13,14 @@ function(opspace_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-add_subdirectory(core)
-add_subdirectory(sim)
+# Every subfolder with a CMakeLists.txt is a test suite.
+file(GLOB OPSPACE_TEST_SUBDIRS LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
+list(SORT OPSPACE_TEST_SUBDIRS)
+# host/ first: other suites use its test plugins.
+list(REMOVE_ITEM OPSPACE_TEST_SUBDIRS ${CMAKE_CURRENT_SOURCE_DIR}/host)
+list(PREPEND OPSPACE_TEST_SUBDIRS ${CMAKE_CURRENT_SOURCE_DIR}/host)
+foreach(dir IN LISTS OPSPACE_TEST_SUBDIRS)
+  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()

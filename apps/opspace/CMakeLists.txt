@@ -2,7 +2,10 @@ find_package(CLI11 REQUIRED)
 add_executable(opspace
   main.cpp
   cmd_model.cpp
+  cmd_plugins.cpp
+  cmd_run.cpp
 )
-target_link_libraries(opspace PRIVATE opspace_core CLI11::CLI11 opspace_warnings)
+target_link_libraries(opspace PRIVATE opspace_core opspace_runner opspace_alloc_counter CLI11::CLI11
+                                      opspace_warnings)
 target_compile_definitions(opspace PRIVATE OPSPACE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 set_target_properties(opspace PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")

@@ -8,6 +8,8 @@ namespace opspace::cli {
 /// Registers a subcommand; its callback throws on error and sets `exit_code` on success paths
 /// that must not return 0.
 void registerModelCommand(CLI::App& app);
+void registerPluginsCommand(CLI::App& app);
+void registerRunCommand(CLI::App& app);
 
 /// "q1 q2 ..." or "q1,q2,..." to a vector of exactly n numbers; throws ConfigError naming opt.
 std::vector<double> parseNumbers(const std::string& text, std::size_t n, const std::string& opt);

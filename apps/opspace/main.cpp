@@ -11,6 +11,8 @@ int main(int argc, char** argv) {
   CLI::App app{"opspace: operational-space control of robot arms through kinematic singularities"};
   app.require_subcommand(1);
   opspace::cli::registerModelCommand(app);
+  opspace::cli::registerPluginsCommand(app);
+  opspace::cli::registerRunCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -11,7 +11,7 @@ namespace opspace::sim {
 
 /// How the reflected motor inertia G^2 Jm is simulated (when the description enables it).
 enum class RotorMount {
-  /// Rotor body on a Pin to Ground, coupled q_rotor = G q_joint: kinetic energy 1/2 G^2 Jm q'^2,
+  /// Rotor body on a Pin to Ground, coupled u_rotor = G u_joint: kinetic energy 1/2 G^2 Jm q'^2,
   /// exactly the diagonal armature of the AKB model and of the controller's model.
   kGround,
   /// Rotor body on a Pin on the parent link at the joint frame, coupled the same way: adds the

@@ -1,0 +1,47 @@
+// `opspace run CONFIG [--out DIR]`: one closed-loop simulation, its trace and summary.
+#include <cstdio>
+
+#include "commands.hpp"
+#include "opspace/runner/closed_loop.hpp"
+
+namespace opspace::cli {
+
+namespace {
+struct RunCmdOptions {
+  std::string config;
+  std::string out;
+  bool no_trace = false;
+  bool quiet = false;
+};
+
+void runRun(const RunCmdOptions& o) {
+  const Scenario s = loadScenario(o.config);
+  RunOptions ro;
+  ro.out_dir = o.out.empty() ? "results/run/" + s.name : o.out;
+  ro.write_trace = !o.no_trace;
+  const RunResult r = runScenario(s, ro);
+  if (o.quiet) return;
+  const RunMetrics& m = r.metrics;
+  std::printf("%s: status %s%s%s | pos err rms %.3f max %.3f final %.3f mm | ori err rms %.3f "
+              "max %.3f final %.3f deg | peak torque %.2f x limit | cycle %.1f us median\n",
+              s.name.c_str(), m.status.c_str(), m.failed_plugin.empty() ? "" : " by ",
+              m.failed_plugin.c_str(), m.rms_pos_err_mm, m.max_pos_err_mm, m.final_pos_err_mm,
+              m.rms_ori_err_deg, m.max_ori_err_deg, m.final_ori_err_deg, m.peak_cmd_torque_ratio,
+              r.timing.cycle_us_median);
+  if (!m.failure.empty()) std::printf("  %s: %s\n", m.failed_plugin.c_str(), m.failure.c_str());
+  std::printf("  wrote %s/{summary.json,timing.json%s}\n", ro.out_dir.c_str(),
+              ro.write_trace ? ",trace.csv" : "");
+}
+}  // namespace
+
+void registerRunCommand(CLI::App& app) {
+  auto o = std::make_shared<RunCmdOptions>();
+  CLI::App* cmd = app.add_subcommand("run", "Simulate one scenario under its controller");
+  cmd->add_option("config", o->config, "Scenario file (YAML)")->required();
+  cmd->add_option("--out", o->out, "Output folder (default results/run/<scenario>)");
+  cmd->add_flag("--no-trace", o->no_trace, "Do not write trace.csv");
+  cmd->add_flag("-q,--quiet", o->quiet, "Print nothing on success");
+  cmd->callback([o] { runRun(*o); });
+}
+
+}  // namespace opspace::cli

@@ -1,0 +1,237 @@
+// The closed loop: each cycle is read -> compute -> saturate -> write -> log.
+#include "opspace/runner/closed_loop.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <random>
+
+#include "checked_potential.hpp"
+#include "opspace/alloc_counter.hpp"
+#include "opspace/error.hpp"
+#include "opspace/osc.hpp"
+#include "opspace/plugin/host.hpp"
+#include "opspace/robot_model.hpp"
+#include "opspace/runner/trace.hpp"
+#include "opspace/sim/plant.hpp"
+#include "run_files.hpp"
+
+namespace opspace {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+/// Sensor model: Gaussian noise (seeded) and encoder quantization on q, noise on q'.
+class Sensors {
+ public:
+  Sensors(const Imperfections& im, unsigned long seed)
+      : im_(im), rng_(seed * 0xD1B54A32D192ED03ull + 0x73656e73ull) {}
+  void read(const Vec6& q, const Vec6& qd, Vec6& q_meas, Vec6& qd_meas) {
+    for (int i = 0; i < 6; ++i) {
+      double qi = q[i];
+      if (im_.q_noise_std_rad > 0) qi += im_.q_noise_std_rad * normal_(rng_);
+      if (im_.q_quantum_rad > 0) qi = im_.q_quantum_rad * std::round(qi / im_.q_quantum_rad);
+      q_meas[i] = qi;
+      qd_meas[i] = qd[i] + (im_.qd_noise_std_rad_s > 0 ? im_.qd_noise_std_rad_s * normal_(rng_) : 0.0);
+    }
+  }
+
+ private:
+  Imperfections im_;
+  std::mt19937_64 rng_;
+  std::normal_distribution<double> normal_{0.0, 1.0};
+};
+
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0.0;
+  const auto k = static_cast<std::size_t>(std::min<double>(static_cast<double>(v.size() - 1),
+                                                           std::floor(p * static_cast<double>(v.size()))));
+  std::nth_element(v.begin(), v.begin() + static_cast<long>(k), v.end());
+  return v[k];
+}
+
+void fail(RunMetrics& m, const char* status, const std::string& who, const std::string& what) {
+  if (m.status == "diverged" || m.status == "failed") return;  // first cause wins
+  m.status = status;
+  m.failed_plugin = who;
+  m.failure = what;
+}
+
+}  // namespace
+
+RunResult runScenario(const Scenario& s, const RunOptions& o) {
+  const auto wall0 = Clock::now();
+  RunResult result;
+  RunMetrics& m = result.metrics;
+
+  // Set-up (may allocate): plugins, models, plant, trajectories.
+  std::vector<std::string> dirs = o.extra_plugin_dirs;
+  dirs.insert(dirs.end(), s.plugin_dirs.begin(), s.plugin_dirs.end());
+  const PluginHost host(dirs);
+  const Model model(perturbedModel(s, s.seed));  // the controller's own model
+  Data data(model);
+  const Model truth(s.robot);  // the host's measurement model (exact kinematics)
+  Data truth_data(truth);
+  PluginHandle<Strategy> strategy =
+      host.createStrategy(s.strategy.name, s.strategy.params ? &*s.strategy.params : nullptr, model);
+  std::vector<PluginHandle<NullSpacePotential>> potentials;
+  for (const PluginConfig& p : s.potentials)
+    potentials.push_back(host.createPotential(p.name, p.params ? &*p.params : nullptr, model));
+  std::vector<CheckedPotential> checked;
+  checked.reserve(potentials.size());
+  for (auto& p : potentials) checked.emplace_back(p.object.get(), p.record.name);
+  std::vector<NullSpacePotential*> potential_ptrs;
+  for (auto& c : checked) potential_ptrs.push_back(&c);
+  result.plugins.push_back({"strategy", strategy.record.name, strategy.record.version, strategy.record.file});
+  for (auto& p : potentials)
+    result.plugins.push_back({"potential", p.record.name, p.record.version, p.record.file});
+  result.config_hash = hashText(canonicalText(s));
+
+  sim::PlantOptions po;
+  po.friction = s.imperfections.plant_friction;
+  po.rotor_mount = s.plant.rotor_mount == "parent" ? sim::RotorMount::kParent : sim::RotorMount::kGround;
+  po.control_period_s = s.dt();
+  po.integrator_accuracy = s.plant.integrator_accuracy;
+  sim::Plant plant(s.robot, po);
+  plant.setState(s.q0, s.qd0);
+
+  const Trajectory original = buildTrajectory(s);
+  Trajectory current = original;
+  strategy->reset();
+  for (auto& p : potentials) p->reset();
+  Sensors sensors(s.imperfections, s.seed);
+
+  const long n = s.cycles();
+  const double dt = s.dt();
+  const Vec6 limits = s.robot.torqueLimits();
+  std::vector<double> cycle_us;
+  cycle_us.reserve(static_cast<std::size_t>(n));
+  std::vector<Vec6> delay_line(static_cast<std::size_t>(s.imperfections.control_delay_cycles) + 1,
+                               Vec6::Zero());
+  TraceWriter trace(o.write_trace ? n : 0);
+  MetricsAccumulator acc;
+  const bool counting = allocationCountingEnabled();
+  std::uint64_t allocs = 0;
+  bool safe_mode = false, any_singular_solve = false, any_saturated = false;
+  Vec6 q_meas, qd_meas;
+  SingularitySet host_dirs;
+
+  for (long k = 0; k < n; ++k) {
+    const double t = static_cast<double>(k) * dt;
+    // read
+    const Vec6 q_true = plant.q(), qd_true = plant.qd();
+    sensors.read(q_true, qd_true, q_meas, qd_meas);
+    const TaskTarget desired = current.evaluate(t);
+
+    // compute (timed, allocation-counted: the model update and the strategy)
+    StrategyOutput out;
+    const std::uint64_t a0 = counting ? allocationCount() : 0;
+    const auto c0 = Clock::now();
+    computeAll(model, data, q_meas, qd_meas);
+    if (!safe_mode) {
+      const StrategyInput in{model, data, desired, s.gains, s.compensation,
+                             potential_ptrs.data(), potential_ptrs.size(), t, dt};
+      try {
+        strategy->compute(in, out);
+      } catch (const std::exception& e) {
+        fail(m, "failed", strategy.record.name, std::string("compute threw: ") + e.what());
+      } catch (...) {
+        fail(m, "failed", strategy.record.name, "compute threw a non-standard exception");
+      }
+    }
+    const auto c1 = Clock::now();
+    if (counting) allocs += allocationCount() - a0;
+    const double us = std::chrono::duration<double, std::micro>(c1 - c0).count();
+    cycle_us.push_back(us);
+    for (const auto& c : checked)
+      if (c.failed()) fail(m, c.status(), c.name(), c.what());
+    if (!safe_mode && m.status != "failed" && !out.tau.allFinite())
+      fail(m, "diverged", strategy.record.name, "compute returned a non-finite torque");
+    if (!safe_mode && s.safety.compute_budget_us > 0 && us > s.safety.compute_budget_us)
+      fail(m, "failed", strategy.record.name,
+           "compute took " + std::to_string(us) + " us, budget " +
+               std::to_string(s.safety.compute_budget_us) + " us");
+    safe_mode = safe_mode || m.status == "failed" || m.status == "diverged";
+    if (safe_mode) {
+      out = StrategyOutput{};
+      out.mode = "safe_hold";
+      out.tau = computeSafeHoldTorque(data, s.safety.fallback_kd_per_s);
+    }
+    any_singular_solve = any_singular_solve || out.status == SolveStatus::kSingular;
+    if (out.restart_trajectory && !safe_mode) {
+      current = current.restartedFrom(t, data.T_0c, data.twist_0, s.restart_min_duration_s);
+      ++m.restarts;
+    }
+
+    // saturate
+    const Vec6 tau_sat = out.tau.cwiseMax(-limits).cwiseMin(limits);
+    const bool saturated = (out.tau.cwiseAbs().array() > limits.array()).any();
+    any_saturated = any_saturated || saturated;
+    std::rotate(delay_line.begin(), delay_line.begin() + 1, delay_line.end());
+    delay_line.back() = tau_sat;
+    if (k == 0) std::fill(delay_line.begin(), delay_line.end(), tau_sat);
+    const Vec6 tau_apply = delay_line.front();
+
+    // log (true state at t, against the original trajectory)
+    computeForwardKinematics(truth, truth_data, q_true);
+    computeJacobian(truth, truth_data);
+    const TaskTarget reference = original.evaluate(t);
+    const Vec6 e = computeTaskError(truth_data.T_0c, reference.pose);
+    const SingularityMeasures& sm = truth_data.measures;
+    const bool host_singular = std::abs(sm.head_m) < HostDetector::kHeadM ||
+                               std::abs(sm.elbow_m) < HostDetector::kElbowM ||
+                               std::abs(sm.wrist) < HostDetector::kWrist;
+    acc.addCycle(e.head<3>().norm(), e.tail<3>().norm(), out.tau, limits, saturated, qd_true,
+                 host_singular, dt);
+    if (o.write_trace) {
+      TraceRow r;
+      r.t = t;
+      r.q = q_true;
+      r.qd = qd_true;
+      r.tau_cmd = out.tau;
+      r.tau_applied = tau_apply;
+      r.pos = truth_data.T_0c.translation();
+      r.pos_des = reference.pose.translation();
+      r.rot = rotationLog(truth_data.T_0c.linear());
+      r.rot_des = rotationLog(reference.pose.linear());
+      r.pos_err_mm = 1e3 * e.head<3>().norm();
+      r.ori_err_deg = e.tail<3>().norm() * 180.0 / M_PI;
+      r.head_m = sm.head_m;
+      r.elbow_m = sm.elbow_m;
+      r.wrist = sm.wrist;
+      r.sigma_min = computeJacobianSigmaMin(truth_data, 1.0);
+      r.host_singular = host_singular;
+      r.mode = out.mode;
+      r.active = out.singular.active;
+      r.rows_removed = out.rows_removed;
+      r.restart = out.restart_trajectory;
+      trace.add(r);
+    }
+
+    // write
+    try {
+      plant.step(tau_apply);
+    } catch (const std::exception& e2) {
+      fail(m, "diverged", "plant", std::string("simulation failed: ") + e2.what());
+      break;
+    }
+    if (!plant.q().allFinite() || plant.qd().cwiseAbs().maxCoeff() > 1e3) {
+      fail(m, "diverged", "plant", "joint speed above 1000 rad/s or non-finite state");
+      break;
+    }
+  }
+
+  acc.finish(m);
+  if (m.status == "ok" && any_singular_solve) m.status = "singular";
+  if (m.status == "ok" && any_saturated) m.status = "saturated";
+  result.timing.cycle_us_median = percentile(cycle_us, 0.5);
+  result.timing.cycle_us_p99 = percentile(cycle_us, 0.99);
+  result.timing.heap_allocs_per_cycle =
+      counting ? static_cast<double>(allocs) / static_cast<double>(std::max<long>(m.cycles, 1)) : -1.0;
+  result.timing.wall_s = std::chrono::duration<double>(Clock::now() - wall0).count();
+  if (!o.out_dir.empty()) writeRunFiles(s, result, o.write_trace ? &trace.text() : nullptr, o.out_dir);
+  return result;
+}
+
+}  // namespace opspace

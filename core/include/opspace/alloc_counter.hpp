@@ -1,0 +1,21 @@
+// Heap-allocation counting, for the "no allocation per cycle" checks (Pinocchio's habit).
+// Counting is active only in programs that link the opspace_alloc_counter library, which
+// replaces the global operator new; elsewhere allocationCount() stays 0 and
+// allocationCountingEnabled() is false.
+#pragma once
+
+#include <cstdint>
+
+namespace opspace {
+
+/// Calls of operator new (any form) so far in this process, all threads.
+std::uint64_t allocationCount();
+/// True when the replacement operator new is linked in.
+bool allocationCountingEnabled();
+
+namespace detail {
+void noteAllocation();
+void enableAllocationCounting();
+}  // namespace detail
+
+}  // namespace opspace

@@ -1,0 +1,81 @@
+// Typed plugin parameters: a schema declared by each plugin (name, type, default, unit, range,
+// description) and the values resolved from a config against it, validated at load.
+#pragma once
+
+#include <limits>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "opspace/types.hpp"
+
+namespace opspace {
+
+class YamlNode;
+
+enum class ParamType { kDouble, kInt, kBool, kString, kVector };
+
+/// A value of any ParamType; kVector holds a list of numbers.
+using ParamValue = std::variant<double, long, bool, std::string, std::vector<double>>;
+
+struct ParamSpec {
+  std::string name;
+  ParamType type = ParamType::kDouble;
+  ParamValue default_value = 0.0;
+  std::string unit;  ///< "" for unitless; SI otherwise ("m", "rad", "1/s^2", "N m").
+  double min = -std::numeric_limits<double>::infinity();  ///< For numbers and vector elements.
+  double max = std::numeric_limits<double>::infinity();
+  std::size_t size = 0;               ///< Required length of a kVector (0: any).
+  std::vector<std::string> choices;   ///< Allowed values of a kString (empty: any).
+  std::string description;
+};
+
+/// The parameters a plugin accepts. Built once by the plugin's static schema().
+class ParamSchema {
+ public:
+  ParamSchema& addDouble(std::string name, double def, std::string unit, double min, double max,
+                         std::string description);
+  ParamSchema& addInt(std::string name, long def, long min, long max, std::string description);
+  ParamSchema& addBool(std::string name, bool def, std::string description);
+  ParamSchema& addChoice(std::string name, std::string def, std::vector<std::string> choices,
+                         std::string description);
+  ParamSchema& addVector(std::string name, std::vector<double> def, std::size_t size,
+                         std::string unit, double min, double max, std::string description);
+
+  const std::vector<ParamSpec>& specs() const { return specs_; }
+  const ParamSpec* find(const std::string& name) const;
+
+ private:
+  std::vector<ParamSpec> specs_;
+};
+
+/// Resolved parameter values: every parameter of the schema, from the config or its default.
+class Params {
+ public:
+  Params() = default;
+  double getDouble(const std::string& name) const;
+  long getInt(const std::string& name) const;
+  bool getBool(const std::string& name) const;
+  const std::string& getString(const std::string& name) const;
+  const std::vector<double>& getVector(const std::string& name) const;
+  Vec6 getVec6(const std::string& name) const;
+
+  void set(const std::string& name, ParamValue value);
+  const std::vector<std::pair<std::string, ParamValue>>& values() const { return values_; }
+
+ private:
+  const ParamValue& get(const std::string& name) const;
+  std::vector<std::pair<std::string, ParamValue>> values_;
+};
+
+/// Validates `node` (a map, or a null node for all defaults) against `schema`: unknown keys,
+/// wrong types and out-of-range values throw ConfigError naming the file, line, key and plugin.
+Params resolveParams(const ParamSchema& schema, const YamlNode* node, const std::string& plugin);
+/// Defaults only.
+Params defaultParams(const ParamSchema& schema);
+
+/// "double", "int", ... and a value as text, for `opspace plugins --describe`.
+const char* paramTypeName(ParamType type);
+std::string paramValueText(const ParamValue& value);
+
+}  // namespace opspace

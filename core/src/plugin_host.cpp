@@ -1,0 +1,304 @@
+// PluginHost: search path, loading through Boost.DLL, info-record checks, instance creation.
+#include "opspace/plugin/host.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <optional>
+
+#include <boost/dll/shared_library.hpp>
+
+#include "opspace/error.hpp"
+#include "opspace/yaml_node.hpp"
+
+namespace opspace {
+
+namespace fs = std::filesystem;
+using Library = boost::dll::shared_library;
+
+namespace {
+
+/// A loaded and checked library. The record's strings are copies: nothing points into the
+/// library once it is unloaded.
+struct Loaded {
+  std::shared_ptr<Library> lib;
+  PluginRecord record;
+};
+
+std::string str(const char* s) {
+  return s ? s : "";
+}
+
+std::string normalDir(const std::string& d) {
+  fs::path p = fs::absolute(fs::path(d)).lexically_normal();
+  if (p.filename().empty() && p.has_parent_path() && p != p.root_path()) p = p.parent_path();
+  return p.string();
+}
+
+/// "opspace_x.so" -> "x"; "" for other names.
+std::string nameFromFile(const fs::path& file) {
+  const std::string f = file.filename().string();
+  const std::string pre = "opspace_", suf = ".so";
+  if (f.size() <= pre.size() + suf.size() || f.compare(0, pre.size(), pre) != 0 ||
+      f.compare(f.size() - suf.size(), suf.size(), suf) != 0)
+    return "";
+  return f.substr(pre.size(), f.size() - pre.size() - suf.size());
+}
+
+/// Boost.DLL wraps dlerror() in a long message: keep dlerror's text, without the file name.
+std::string loadReason(const std::exception& e, const std::string& file) {
+  std::string w = e.what();
+  const std::string tag = "(dlerror system message: ";
+  const auto p = w.find(tag);
+  if (p == std::string::npos) return w;
+  w = w.substr(p + tag.size());
+  const auto close = w.rfind(')');
+  if (close != std::string::npos) w.erase(close);
+  if (w.compare(0, file.size() + 2, file + ": ") == 0) w.erase(0, file.size() + 2);
+  return w;
+}
+
+std::optional<PluginKind> kindFromText(const std::string& k) {
+  if (k == "strategy") return PluginKind::kStrategy;
+  if (k == "potential") return PluginKind::kPotential;
+  return std::nullopt;
+}
+
+/// Loads `file` (absolute) and checks its info record, in the order the checks become
+/// meaningful; the kind too when `kind` is given.
+Loaded loadChecked(const std::string& file, const PluginKind* kind) {
+  std::error_code ec;
+  if (fs::is_directory(file, ec))
+    throw PluginError(file + ": is a directory, expected a plugin library");
+  if (!fs::exists(file, ec)) throw PluginError(file + ": no such plugin library");
+  Loaded out;
+  try {
+    // rtld_now: an unresolved symbol fails here rather than in the middle of a run.
+    out.lib = std::make_shared<Library>(
+        file, boost::dll::load_mode::rtld_now | boost::dll::load_mode::rtld_local);
+  } catch (const std::exception& e) {
+    throw PluginError(file + ": not a loadable shared library: " + loadReason(e, file));
+  }
+  if (!out.lib->has("opspace_plugin_info"))
+    throw PluginError(file + ": not an opspace plugin (no opspace_plugin_info)");
+  const PluginInfo* info = out.lib->get_alias<const PluginInfo*()>("opspace_plugin_info")();
+  if (!info) throw PluginError(file + ": not an opspace plugin (null opspace_plugin_info)");
+
+  PluginRecord& r = out.record;
+  r.kind = PluginKind::kStrategy;
+  r.file = file;
+  r.name = str(info->name);
+  const std::string who =
+      "plugin '" + (r.name.empty() ? nameFromFile(file) : r.name) + "' (" + file + ")";
+  if (info->interface_version != hostInterfaceVersion())
+    throw PluginError(who + ": interface version " + std::to_string(info->interface_version) +
+                      ", host expects " + std::to_string(hostInterfaceVersion()));
+  if (str(info->abi_tag) != hostAbiTag())
+    throw PluginError(who + ": ABI tag '" + str(info->abi_tag) + "', host '" + hostAbiTag() + "'");
+  const std::optional<PluginKind> k = kindFromText(str(info->kind));
+  if (!k)
+    throw PluginError(who + ": unknown kind '" + str(info->kind) +
+                      "', expected strategy or potential");
+  if (kind && *k != *kind)
+    throw PluginError(who + ": expected a " + pluginKindName(*kind) + ", got a " +
+                      pluginKindName(*k));
+  if (r.name.empty()) throw PluginError(file + ": plugin with an empty name");
+  r.kind = *k;
+  r.version = str(info->version);
+  r.description = str(info->description);
+  return out;
+}
+
+/// The first regular file of each name opspace_*.so across `dirs`, in search order (like PATH).
+std::vector<std::string> candidates(const std::vector<std::string>& dirs) {
+  std::vector<std::string> out, seen;
+  for (const auto& d : dirs) {
+    std::error_code ec;
+    if (!fs::is_directory(d, ec)) continue;
+    std::vector<std::string> here;
+    for (const auto& e : fs::directory_iterator(d, ec))
+      if (!nameFromFile(e.path()).empty() && e.is_regular_file(ec))
+        here.push_back(e.path().string());
+    std::sort(here.begin(), here.end());
+    for (const auto& f : here) {
+      const std::string base = fs::path(f).filename().string();
+      if (std::find(seen.begin(), seen.end(), base) != seen.end()) continue;
+      seen.push_back(base);
+      out.push_back(f);
+    }
+  }
+  return out;
+}
+
+std::string nameMismatch(const PluginRecord& r, const std::string& expected) {
+  return r.file + ": declares plugin name '" + r.name + "', expected '" + expected +
+         "' (from its file name)";
+}
+
+std::string duplicate(const std::string& name, const std::string& a, const std::string& b) {
+  return "duplicate plugin name '" + name + "': " + a + " and " + b;
+}
+
+bool isPath(const std::string& s) {
+  return s.find('/') != std::string::npos ||
+         (s.size() >= 3 && s.compare(s.size() - 3, 3, ".so") == 0);
+}
+
+Loaded findLoaded(const std::vector<std::string>& dirs, const std::string& name_or_path,
+                  PluginKind kind) {
+  if (isPath(name_or_path))
+    return loadChecked(fs::absolute(name_or_path).lexically_normal().string(), &kind);
+
+  std::string file;
+  for (const auto& d : dirs) {
+    std::error_code ec;
+    const fs::path f = fs::path(d) / ("opspace_" + name_or_path + ".so");
+    if (fs::is_regular_file(f, ec)) {
+      file = f.string();
+      break;
+    }
+  }
+  if (file.empty()) {
+    std::string where;
+    for (const auto& d : dirs) where += (where.empty() ? "" : ", ") + d;
+    throw PluginError("plugin '" + name_or_path + "' not found in: " + where);
+  }
+  Loaded l = loadChecked(file, &kind);
+  if (l.record.name != name_or_path) throw PluginError(nameMismatch(l.record, name_or_path));
+  // Another library in the search path claiming the same name makes the choice ambiguous.
+  for (const auto& other : candidates(dirs)) {
+    if (other == file) continue;
+    std::string other_name;
+    try {
+      other_name = loadChecked(other, nullptr).record.name;
+    } catch (const PluginError&) {
+      continue;  // a bad library elsewhere is list()'s to report, not this plugin's
+    }
+    if (other_name == name_or_path) throw PluginError(duplicate(name_or_path, file, other));
+  }
+  return l;
+}
+
+ParamSchema loadSchema(const Loaded& l) {
+  const std::string who = "plugin '" + l.record.name + "' (" + l.record.file + ")";
+  if (!l.lib->has("opspace_plugin_schema")) throw PluginError(who + ": no opspace_plugin_schema");
+  // A schema is plain data (strings, numbers); the copy returned does not depend on the library.
+  try {
+    return l.lib->get_alias<ParamSchema()>("opspace_plugin_schema")();
+  } catch (const std::exception& e) {
+    throw PluginError(who + ": schema failed: " + e.what());
+  } catch (...) {
+    throw PluginError(who + ": schema failed: unknown exception");
+  }
+}
+
+template <class T>
+PluginHandle<T> create(const std::vector<std::string>& dirs, const std::string& name_or_path,
+                       PluginKind kind, const char* factory, const YamlNode* params,
+                       const Model& model) {
+  Loaded l = findLoaded(dirs, name_or_path, kind);
+  const std::string& name = l.record.name;
+  PluginHandle<T> h;
+  h.library = l.lib;  // shared_ptr<void> keeps the typed deleter: dlclose when the last goes
+  h.record = l.record;
+  h.schema = loadSchema(l);
+  h.params = resolveParams(h.schema, params, name);
+  if (!l.lib->has(factory))
+    throw PluginError("plugin '" + name + "' (" + l.record.file + "): no " + factory);
+  // Exceptions thrown by plugin code are rethrown as copies made here: the originals (their
+  // vtables) live in the library, which may be unloaded while the exception propagates.
+  try {
+    h.object = l.lib->get_alias<std::unique_ptr<T>()>(factory)();
+  } catch (const std::exception& e) {
+    throw PluginError("plugin '" + name + "': create failed: " + e.what());
+  }
+  if (!h.object) throw PluginError("plugin '" + name + "': create returned nothing");
+  try {
+    h.object->configure(h.params, model);
+  } catch (const ConfigError& e) {
+    throw ConfigError(e.what());
+  } catch (const std::exception& e) {
+    throw PluginError("plugin '" + name + "': configure failed: " + e.what());
+  } catch (...) {
+    throw PluginError("plugin '" + name + "': configure failed: unknown exception");
+  }
+  return h;
+}
+
+}  // namespace
+
+const char* pluginKindName(PluginKind kind) {
+  return kind == PluginKind::kStrategy ? "strategy" : "potential";
+}
+
+PluginHost::PluginHost(std::vector<std::string> extra_dirs) {
+  std::vector<std::string> all = std::move(extra_dirs);
+  if (const char* env = std::getenv("OPSPACE_PLUGIN_PATH")) {
+    const std::string s = env;
+    std::size_t start = 0;
+    while (start <= s.size()) {
+      const std::size_t end = std::min(s.find(':', start), s.size());
+      if (end > start) all.push_back(s.substr(start, end - start));
+      start = end + 1;
+    }
+  }
+  all.push_back(OPSPACE_BUILD_PLUGIN_DIR);
+  all.push_back(OPSPACE_INSTALL_PLUGIN_DIR);
+  for (const auto& d : all) {
+    if (d.empty()) continue;
+    const std::string n = normalDir(d);
+    if (std::find(dirs_.begin(), dirs_.end(), n) == dirs_.end()) dirs_.push_back(n);
+  }
+}
+
+std::vector<PluginRecord> PluginHost::list(bool skip_bad) const {
+  std::vector<PluginRecord> all;
+  for (const auto& f : candidates(dirs_)) {
+    try {
+      all.push_back(loadChecked(f, nullptr).record);
+    } catch (const PluginError&) {
+      if (!skip_bad) throw;
+    }
+  }
+  // Only what find() accepts by name: a unique name that matches its file name.
+  std::vector<PluginRecord> out;
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    bool ok = true;
+    for (std::size_t j = 0; j < all.size(); ++j) {
+      if (j == i || all[j].name != all[i].name) continue;
+      if (!skip_bad) throw PluginError(duplicate(all[i].name, all[i].file, all[j].file));
+      ok = false;
+    }
+    const std::string expected = nameFromFile(all[i].file);
+    if (ok && all[i].name != expected) {
+      if (!skip_bad) throw PluginError(nameMismatch(all[i], expected));
+      ok = false;
+    }
+    if (ok) out.push_back(all[i]);
+  }
+  return out;
+}
+
+PluginRecord PluginHost::find(const std::string& name_or_path, PluginKind kind) const {
+  return findLoaded(dirs_, name_or_path, kind).record;
+}
+
+ParamSchema PluginHost::schema(const PluginRecord& record) const {
+  return loadSchema(loadChecked(record.file, &record.kind));
+}
+
+PluginHandle<Strategy> PluginHost::createStrategy(const std::string& name_or_path,
+                                                  const YamlNode* params,
+                                                  const Model& model) const {
+  return create<Strategy>(dirs_, name_or_path, PluginKind::kStrategy, "opspace_create_strategy",
+                          params, model);
+}
+
+PluginHandle<NullSpacePotential> PluginHost::createPotential(const std::string& name_or_path,
+                                                             const YamlNode* params,
+                                                             const Model& model) const {
+  return create<NullSpacePotential>(dirs_, name_or_path, PluginKind::kPotential,
+                                    "opspace_create_potential", params, model);
+}
+
+}  // namespace opspace

@@ -1,0 +1,13 @@
+// The interface version and ABI tag as compiled into the host (core), for checking plugins.
+#include "opspace/plugin/plugin_info.hpp"
+
+namespace opspace {
+
+int hostInterfaceVersion() {
+  return OPSPACE_INTERFACE_VERSION;
+}
+const char* hostAbiTag() {
+  return OPSPACE_ABI_TAG;
+}
+
+}  // namespace opspace

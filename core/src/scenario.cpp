@@ -1,0 +1,371 @@
+#include "opspace/scenario.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <sstream>
+
+#include <boost/filesystem.hpp>
+
+#include "opspace/error.hpp"
+#include "opspace/robot_model.hpp"
+
+namespace opspace {
+
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+std::string resolvePath(const std::string& dir, const std::string& p) {
+  if (p.empty() || p[0] == '/') return p;
+  return (boost::filesystem::path(dir) / p).lexically_normal().string();
+}
+
+double positive(const YamlNode& n, double max) {
+  const double v = n.asDouble();
+  if (!(v > 0.0) || v > max) {
+    std::ostringstream os;
+    os << "a number in (0, " << max << "]";
+    n.fail(os.str(), n.describe());
+  }
+  return v;
+}
+
+PluginConfig readPlugin(const YamlNode& n) {
+  n.requireOnlyKeys({"name", "params"});
+  PluginConfig p;
+  p.name = n.at("name").asString();
+  if (p.name.empty()) n.at("name").fail("a plugin name or path", "an empty string");
+  if (n.has("params")) {
+    const YamlNode params = n.at("params");
+    if (!params.isMap() && !params.raw().IsNull()) params.fail("a map of parameters", params.describe());
+    p.params = params;
+  }
+  return p;
+}
+
+Vec6 readJoints(const YamlNode& parent, const char* deg_key, const char* rad_key) {
+  if (parent.has(deg_key) && parent.has(rad_key))
+    parent.at(rad_key).failMessage(std::string("give either '") + deg_key + "' or '" + rad_key +
+                                   "', not both");
+  if (parent.has(deg_key)) return parent.at(deg_key).asVec6() * kDeg;
+  return parent.at(rad_key).asVec6();
+}
+
+WaypointSpec readWaypoint(const YamlNode& n) {
+  n.requireOnlyKeys({"duration_s", "q_deg", "q_rad", "position_m", "delta_position_m",
+                     "delta_rotation_deg", "frame"});
+  WaypointSpec w;
+  w.duration_s = positive(n.at("duration_s"), 1e4);
+  if (n.has("q_deg") || n.has("q_rad")) {
+    if (n.has("position_m") || n.has("delta_position_m") || n.has("delta_rotation_deg"))
+      n.failMessage("a waypoint is either a joint configuration (q_deg) or a pose change, not both");
+    w.q_rad = readJoints(n, "q_deg", "q_rad");
+    return w;
+  }
+  if (n.has("position_m")) w.position_m = n.at("position_m").asVec3();
+  if (n.has("delta_position_m")) w.delta_position_m = n.at("delta_position_m").asVec3();
+  if (n.has("delta_rotation_deg")) w.delta_rotation_rad = n.at("delta_rotation_deg").asVec3() * kDeg;
+  if (n.has("frame")) {
+    const YamlNode f = n.at("frame");
+    w.frame = f.asString();
+    if (w.frame != "0" && w.frame != "1" && w.frame != "B" && w.frame != "4" && w.frame != "6")
+      f.fail("one of \"0\", \"1\", \"B\", \"4\", \"6\"", f.describe());
+  }
+  return w;
+}
+
+void readImperfections(const YamlNode& n, Imperfections& im) {
+  n.requireOnlyKeys({"plant_friction", "model_mass_error_pct", "model_inertia_error_pct",
+                     "q_noise_std_rad", "q_quantum_rad", "qd_noise_std_rad_s",
+                     "control_delay_cycles"});
+  if (n.has("plant_friction")) im.plant_friction = n.at("plant_friction").asBool();
+  if (n.has("model_mass_error_pct"))
+    im.model_mass_error_pct = n.at("model_mass_error_pct").asDoubleIn(0.0, 90.0);
+  if (n.has("model_inertia_error_pct"))
+    im.model_inertia_error_pct = n.at("model_inertia_error_pct").asDoubleIn(0.0, 90.0);
+  if (n.has("q_noise_std_rad")) im.q_noise_std_rad = n.at("q_noise_std_rad").asDoubleIn(0.0, 0.1);
+  if (n.has("q_quantum_rad")) im.q_quantum_rad = n.at("q_quantum_rad").asDoubleIn(0.0, 0.1);
+  if (n.has("qd_noise_std_rad_s"))
+    im.qd_noise_std_rad_s = n.at("qd_noise_std_rad_s").asDoubleIn(0.0, 10.0);
+  if (n.has("control_delay_cycles")) {
+    const YamlNode d = n.at("control_delay_cycles");
+    const long v = d.asInt();
+    if (v < 0 || v > 100) d.fail("an integer in [0, 100]", d.describe());
+    im.control_delay_cycles = static_cast<int>(v);
+  }
+}
+
+void readControl(const YamlNode& n, Scenario& s) {
+  n.requireOnlyKeys({"rate_hz", "gains", "null_space_compensation"});
+  if (n.has("rate_hz")) s.rate_hz = n.at("rate_hz").asDoubleIn(10.0, 100000.0);
+  if (n.has("gains")) {
+    const YamlNode g = n.at("gains");
+    g.requireOnlyKeys({"kp_pos", "kv_pos", "kp_ori", "kv_ori"});
+    if (g.has("kp_pos")) s.gains.kp_pos = g.at("kp_pos").asDoubleIn(0.0, 1e6);
+    if (g.has("kv_pos")) s.gains.kv_pos = g.at("kv_pos").asDoubleIn(0.0, 1e4);
+    if (g.has("kp_ori")) s.gains.kp_ori = g.at("kp_ori").asDoubleIn(0.0, 1e6);
+    if (g.has("kv_ori")) s.gains.kv_ori = g.at("kv_ori").asDoubleIn(0.0, 1e4);
+  }
+  if (n.has("null_space_compensation")) {
+    const YamlNode c = n.at("null_space_compensation");
+    const std::string v = c.asString();
+    if (v == "full") {
+      s.compensation = NullSpaceCompensation::kFull;
+    } else if (v == "task_only") {
+      s.compensation = NullSpaceCompensation::kTaskOnly;
+    } else {
+      c.fail("'full' or 'task_only'", c.describe());
+    }
+  }
+}
+
+}  // namespace
+
+long Scenario::cycles() const { return std::lround(duration_s * rate_hz); }
+
+namespace {
+
+// Applies the keys of `root` over `s` (a base scenario, or defaults). Keys required of a
+// complete scenario are checked by the caller when there is no base.
+void applyScenarioKeys(const YamlNode& root, const std::string& dir, Scenario& s) {
+  root.requireOnlyKeys({"base", "scenario", "description", "robot", "initial", "trajectory",
+                        "control", "strategy", "potentials", "plugin_dirs", "duration_s", "seed",
+                        "imperfections", "plant", "safety"});
+  s.file = root.file();
+  if (root.has("scenario")) s.name = root.at("scenario").asString();
+  if (root.has("description")) s.description = root.at("description").asString();
+  if (root.has("robot")) {
+    const YamlNode robot = root.at("robot");
+    s.robot_file = resolvePath(dir, robot.asString());
+    try {
+      s.robot = loadRobotDescription(s.robot_file);
+    } catch (const ConfigError& e) {
+      robot.failMessage(std::string("bad robot description: ") + e.what());
+    }
+  }
+  if (root.has("initial")) {
+    const YamlNode initial = root.at("initial");
+    initial.requireOnlyKeys({"q_deg", "q_rad", "pose", "qd_deg_s", "qd_rad_s"});
+    if (initial.has("pose")) {
+      if (initial.has("q_deg") || initial.has("q_rad"))
+        initial.failMessage("give either 'pose' or 'q_deg'/'q_rad', not both");
+      const YamlNode pose = initial.at("pose");
+      try {
+        s.q0 = s.robot.pose(pose.asString());
+      } catch (const ConfigError&) {
+        pose.fail("a pose named in " + s.robot_file, pose.describe());
+      }
+    } else {
+      s.q0 = readJoints(initial, "q_deg", "q_rad");
+    }
+    s.qd0 = Vec6::Zero();
+    if (initial.has("qd_deg_s") || initial.has("qd_rad_s"))
+      s.qd0 = readJoints(initial, "qd_deg_s", "qd_rad_s");
+  }
+  if (root.has("trajectory")) {
+    const YamlNode traj = root.at("trajectory");
+    traj.requireOnlyKeys({"waypoints", "restart_min_duration_s"});
+    if (traj.has("restart_min_duration_s"))
+      s.restart_min_duration_s = positive(traj.at("restart_min_duration_s"), 100.0);
+    const YamlNode wps = traj.at("waypoints");
+    if (!wps.isSequence() || wps.size() == 0)
+      wps.fail("a non-empty sequence of waypoints", wps.describe());
+    s.waypoints.clear();
+    for (std::size_t i = 0; i < wps.size(); ++i) s.waypoints.push_back(readWaypoint(wps.at(i)));
+  }
+  if (root.has("control")) readControl(root.at("control"), s);
+  if (root.has("strategy")) s.strategy = readPlugin(root.at("strategy"));
+  if (root.has("potentials")) {
+    const YamlNode pots = root.at("potentials");
+    if (!pots.isSequence()) pots.fail("a sequence of plugins", pots.describe());
+    s.potentials.clear();
+    for (std::size_t i = 0; i < pots.size(); ++i) s.potentials.push_back(readPlugin(pots.at(i)));
+  }
+  if (root.has("plugin_dirs")) {
+    const YamlNode dirs = root.at("plugin_dirs");
+    if (!dirs.isSequence()) dirs.fail("a sequence of folders", dirs.describe());
+    s.plugin_dirs.clear();
+    for (std::size_t i = 0; i < dirs.size(); ++i)
+      s.plugin_dirs.push_back(resolvePath(dir, dirs.at(i).asString()));
+  }
+  if (root.has("duration_s")) s.duration_s = positive(root.at("duration_s"), 1e4);
+  if (root.has("seed")) {
+    const YamlNode seed = root.at("seed");
+    const long v = seed.asInt();
+    if (v < 0) seed.fail("an integer >= 0", seed.describe());
+    s.seed = static_cast<unsigned long>(v);
+  }
+  if (root.has("imperfections")) {
+    s.imperfections = Imperfections{};  // a block replaces the base's block whole
+    readImperfections(root.at("imperfections"), s.imperfections);
+  }
+  if (root.has("plant")) {
+    const YamlNode p = root.at("plant");
+    p.requireOnlyKeys({"rotor_mount", "integrator_accuracy"});
+    if (p.has("rotor_mount")) {
+      const YamlNode m = p.at("rotor_mount");
+      s.plant.rotor_mount = m.asString();
+      if (s.plant.rotor_mount != "ground" && s.plant.rotor_mount != "parent")
+        m.fail("'ground' or 'parent'", m.describe());
+    }
+    if (p.has("integrator_accuracy"))
+      s.plant.integrator_accuracy = p.at("integrator_accuracy").asDoubleIn(1e-10, 1e-2);
+  }
+  if (root.has("safety")) {
+    const YamlNode p = root.at("safety");
+    p.requireOnlyKeys({"fallback_kd_per_s", "compute_budget_us"});
+    if (p.has("fallback_kd_per_s"))
+      s.safety.fallback_kd_per_s = p.at("fallback_kd_per_s").asDoubleIn(0.0, 1e3);
+    if (p.has("compute_budget_us"))
+      s.safety.compute_budget_us = p.at("compute_budget_us").asDoubleIn(0.0, 1e6);
+  }
+}
+
+Scenario parseWithBase(const YamlNode& root, const std::string& dir, int depth) {
+  Scenario s;
+  if (root.has("base")) {
+    const YamlNode base = root.at("base");
+    if (depth > 8) base.failMessage("too many nested 'base' files (a cycle?)");
+    const std::string path = resolvePath(dir, base.asString());
+    const YamlNode base_root = YamlNode::loadFile(path);
+    s = parseWithBase(base_root, boost::filesystem::path(path).parent_path().string(), depth + 1);
+  } else {
+    for (const char* key : {"scenario", "robot", "initial", "trajectory", "strategy", "duration_s"})
+      (void)root.at(key);  // throws "missing key" for a complete scenario
+  }
+  applyScenarioKeys(root, dir, s);
+  return s;
+}
+
+}  // namespace
+
+Scenario parseScenario(const YamlNode& root, const std::string& dir) {
+  Scenario s = parseWithBase(root, dir, 0);
+  if (s.cycles() < 1) root.failMessage("duration_s: expected at least one control period");
+  return s;
+}
+
+Scenario loadScenario(const std::string& path) {
+  const YamlNode root = YamlNode::loadFile(path);
+  return parseScenario(root, boost::filesystem::path(path).parent_path().string());
+}
+
+RobotDescription perturbedModel(const Scenario& s, unsigned long seed) {
+  RobotDescription d = s.robot;
+  const double em = s.imperfections.model_mass_error_pct / 100.0;
+  const double ei = s.imperfections.model_inertia_error_pct / 100.0;
+  if (em == 0.0 && ei == 0.0) return d;
+  // A stream of its own (seed, "model"), so that the noise stream does not shift it.
+  std::mt19937_64 rng(seed * 0x9E3779B97F4A7C15ull + 0x6d6f64656cull);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (auto& l : d.links) {
+    const double sm = 1.0 + em * u(rng);
+    const double si = 1.0 + ei * u(rng);
+    l.mass_kg *= sm;
+    l.inertia_com_kgm2 *= si;
+  }
+  return d;
+}
+
+namespace {
+Iso3 frameAt(const Model& model, const Data& data, const std::string& f) {
+  Iso3 t = Iso3::Identity();
+  if (f == "1") t = data.T_0[1];
+  if (f == "4") t = data.T_0[4];
+  if (f == "6") t = data.T_0[6];
+  if (f == "B") {
+    SingularitySet set;
+    computeDegenerateDirections(model, data, set);
+    const Vec3 y = data.T_0[2].linear().col(1);
+    t.linear().col(0) = set.elbow_dir;
+    t.linear().col(1) = y;
+    t.linear().col(2) = set.elbow_dir.cross(y);
+  }
+  return t;
+}
+}  // namespace
+
+Trajectory buildTrajectory(const Scenario& s) {
+  const Model model(s.robot);
+  Data data(model);
+  computeForwardKinematics(model, data, s.q0);
+  const Iso3 start = data.T_0c;
+  Data init = data;
+  Iso3 prev = start;
+  std::vector<Waypoint> wps;
+  for (const WaypointSpec& w : s.waypoints) {
+    Iso3 pose = prev;
+    if (w.q_rad) {
+      computeForwardKinematics(model, data, *w.q_rad);
+      pose = data.T_0c;
+    } else {
+      const Mat3 R_f = frameAt(model, init, w.frame).linear();
+      if (w.position_m) pose.translation() = *w.position_m;
+      pose.translation() += R_f * w.delta_position_m;
+      pose.linear() = rotationExp(R_f * w.delta_rotation_rad) * pose.linear();
+    }
+    wps.push_back({pose, w.duration_s});
+    prev = pose;
+  }
+  return Trajectory(start, wps, 0.0);
+}
+
+std::string canonicalText(const Scenario& s) {
+  std::ostringstream os;
+  os.precision(17);
+  auto vec = [&](const auto& v) {
+    for (int i = 0; i < v.size(); ++i) os << (i ? "," : "") << v[i];
+    os << "\n";
+  };
+  os << "scenario=" << s.name << "\nrobot=" << s.robot.name << "\nq0=";
+  vec(s.q0);
+  os << "qd0=";
+  vec(s.qd0);
+  for (const auto& w : s.waypoints) {
+    os << "waypoint duration=" << w.duration_s << " frame=" << w.frame << " q=";
+    if (w.q_rad) vec(*w.q_rad); else os << "-\n";
+    os << " position=";
+    if (w.position_m) vec(*w.position_m); else os << "-\n";
+    os << " dp=";
+    vec(w.delta_position_m);
+    os << " dr=";
+    vec(w.delta_rotation_rad);
+  }
+  os << "rate=" << s.rate_hz << " duration=" << s.duration_s << " seed=" << s.seed << "\n";
+  os << "gains=" << s.gains.kp_pos << "," << s.gains.kv_pos << "," << s.gains.kp_ori << ","
+     << s.gains.kv_ori << " compensation=" << static_cast<int>(s.compensation)
+     << " restart_min=" << s.restart_min_duration_s << "\n";
+  auto plugin = [&](const PluginConfig& p) {
+    os << "plugin=" << p.name << " params=";
+    if (p.params) {
+      YAML::Emitter e;
+      e << YAML::Flow << p.params->raw();
+      os << e.c_str();
+    }
+    os << "\n";
+  };
+  plugin(s.strategy);
+  for (const auto& p : s.potentials) plugin(p);
+  const Imperfections& im = s.imperfections;
+  os << "friction=" << im.plant_friction << " mass_err=" << im.model_mass_error_pct
+     << " inertia_err=" << im.model_inertia_error_pct << " q_noise=" << im.q_noise_std_rad
+     << " q_quantum=" << im.q_quantum_rad << " qd_noise=" << im.qd_noise_std_rad_s
+     << " delay=" << im.control_delay_cycles << "\n";
+  os << "rotor=" << s.plant.rotor_mount << " accuracy=" << s.plant.integrator_accuracy
+     << " kd=" << s.safety.fallback_kd_per_s << " budget=" << s.safety.compute_budget_us << "\n";
+  return os.str();
+}
+
+std::string hashText(const std::string& text) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (const unsigned char c : text) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+}  // namespace opspace

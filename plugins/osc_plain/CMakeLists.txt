@@ -1,0 +1,1 @@
+opspace_add_plugin(osc_plain SOURCES osc_plain.cpp)

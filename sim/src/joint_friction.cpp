@@ -1,0 +1,29 @@
+#include "joint_friction.hpp"
+
+#include <cmath>
+
+namespace opspace::sim {
+
+Vec6 jointFrictionTorque(const std::array<JointDescription, kDof>& joints, double v,
+                         const Vec6& qd) {
+  Vec6 tau;
+  for (int i = 0; i < kDof; ++i) {
+    const JointDescription& j = joints[static_cast<std::size_t>(i)];
+    const double coulomb = qd[i] >= 0.0 ? j.coulomb_pos_Nm : j.coulomb_neg_Nm;
+    tau[i] = -(j.viscous_Nms_per_rad * qd[i] + coulomb * std::tanh(qd[i] / v));
+  }
+  return tau;
+}
+
+void JointFrictionForce::calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>&,
+                                   SimTK::Vector_<SimTK::Vec3>&,
+                                   SimTK::Vector& mobility_forces) const {
+  Vec6 qd;
+  for (int i = 0; i < kDof; ++i) qd[i] = links_[static_cast<std::size_t>(i)].getOneU(state, 0);
+  const Vec6 tau = jointFrictionTorque(joints_, v_, qd);
+  for (int i = 0; i < kDof; ++i)
+    links_[static_cast<std::size_t>(i)].applyOneMobilityForce(state, SimTK::MobilizerUIndex(0),
+                                                              tau[i], mobility_forces);
+}
+
+}  // namespace opspace::sim

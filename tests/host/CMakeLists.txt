@@ -1,0 +1,47 @@
+# Plugin host and parameter tests. The test plugins go to test_plugins/<case>/, away from the
+# real plugin folder, one folder per situation the host must handle:
+#   good/    valid: test_good, test_potential, test_nan, test_throw
+#   shadow/  a second opspace_test_good.so (version 2.0.0): first in the search path wins
+#   bad/     refused: other interface version, other ABI tag, no info record, a text file, a
+#            directory named like a plugin, a name that does not match the file name
+#   dup/     two files declaring the same plugin name
+include(${PROJECT_SOURCE_DIR}/cmake/OpspacePlugin.cmake)
+set(TEST_PLUGIN_DIR ${CMAKE_BINARY_DIR}/test_plugins)
+set(TEST_PLUGIN_SRC ${CMAKE_CURRENT_SOURCE_DIR}/plugins)
+set(TEST_PLUGIN_TARGETS "")
+
+# host_test_plugin(<case> <name> <source> [definitions...])
+function(host_test_plugin case name source)
+  set(target hosttest_${case}_${name})
+  opspace_add_plugin(${name} SOURCES ${TEST_PLUGIN_SRC}/${source}
+                     OUTPUT_DIR ${TEST_PLUGIN_DIR}/${case} TARGET ${target})
+  if(ARGN)
+    target_compile_definitions(${target} PRIVATE ${ARGN})
+  endif()
+  set(TEST_PLUGIN_TARGETS ${TEST_PLUGIN_TARGETS} ${target} PARENT_SCOPE)
+endfunction()
+
+host_test_plugin(good test_good test_good.cpp)
+host_test_plugin(good test_potential test_potential.cpp)
+host_test_plugin(good test_nan test_nan.cpp)
+host_test_plugin(good test_throw test_throw.cpp)
+host_test_plugin(shadow test_good test_good.cpp TEST_PLUGIN_VERSION="2.0.0")
+host_test_plugin(bad test_iface test_good.cpp TEST_PLUGIN_NAME="test_iface"
+                 OPSPACE_INTERFACE_VERSION=999)
+host_test_plugin(bad test_abi test_good.cpp TEST_PLUGIN_NAME="test_abi"
+                 OPSPACE_ABI_TAG="other-abi")
+host_test_plugin(bad test_misnamed test_good.cpp TEST_PLUGIN_NAME="test_other_name")
+host_test_plugin(dup dup test_good.cpp TEST_PLUGIN_NAME="dup")
+host_test_plugin(dup dup_copy test_good.cpp TEST_PLUGIN_NAME="dup")
+
+# A real shared library without the info record (not a MODULE of opspace: no opspace_core).
+add_library(hosttest_bad_noinfo MODULE ${TEST_PLUGIN_SRC}/no_info.cpp)
+set_target_properties(hosttest_bad_noinfo PROPERTIES PREFIX "" OUTPUT_NAME opspace_test_noinfo
+                      LIBRARY_OUTPUT_DIRECTORY ${TEST_PLUGIN_DIR}/bad)
+list(APPEND TEST_PLUGIN_TARGETS hosttest_bad_noinfo)
+file(WRITE ${TEST_PLUGIN_DIR}/bad/opspace_garbage.so "not a shared library\n")
+file(MAKE_DIRECTORY ${TEST_PLUGIN_DIR}/bad/opspace_test_dir.so)
+
+opspace_add_test(test_host SOURCES test_parameters.cpp test_plugin_host.cpp LIBS opspace_core)
+target_compile_definitions(test_host PRIVATE OPSPACE_TEST_PLUGIN_DIR="${TEST_PLUGIN_DIR}")
+add_dependencies(test_host ${TEST_PLUGIN_TARGETS})

@@ -1,0 +1,290 @@
+// The plugin host against the test plugins of tests/host/plugins: lookup, every refusal with
+// its message, parameter resolution at creation, and library lifetime.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <stdexcept>
+
+#include "opspace/error.hpp"
+#include "opspace/plugin/host.hpp"
+#include "opspace/robot_model.hpp"
+#include "opspace/yaml_node.hpp"
+#include "puma_fixture.hpp"
+
+namespace opspace {
+namespace {
+
+std::string dir(const std::string& c) {
+  return OPSPACE_TEST_PLUGIN_DIR "/" + c;
+}
+std::string lib(const std::string& c, const std::string& name) {
+  return dir(c) + "/opspace_" + name + ".so";
+}
+
+#define EXPECT_HAS(text, fragment) EXPECT_NE((text).find(fragment), std::string::npos) << (text)
+
+template <class E, class F>
+std::string errorOf(F&& f) {
+  try {
+    f();
+  } catch (const E& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+std::string findError(const std::vector<std::string>& dirs, const std::string& name,
+                      PluginKind kind = PluginKind::kStrategy) {
+  return errorOf<PluginError>([&] { PluginHost(dirs).find(name, kind); });
+}
+
+class Host : public ::testing::Test {
+ protected:
+  void SetUp() override { unsetenv("OPSPACE_PLUGIN_PATH"); }
+  void TearDown() override { unsetenv("OPSPACE_PLUGIN_PATH"); }
+
+  // Runs one cycle of `s` at the shipped PUMA's qr pose.
+  StrategyOutput run(Strategy& s) {
+    computeAll(model, data, test::puma().pose("qr"), Vec6::Zero());
+    const TaskTarget target;
+    const TaskGains gains;
+    const StrategyInput in{model,   data, target, gains, NullSpaceCompensation::kFull,
+                           nullptr, 0,    0.0,    1e-3};
+    StrategyOutput out;
+    s.compute(in, out);
+    return out;
+  }
+
+  Model model{test::puma()};
+  Data data{model};
+};
+
+TEST_F(Host, FindsByNameWithRecord) {
+  const PluginRecord r = PluginHost({dir("good")}).find("test_good", PluginKind::kStrategy);
+  EXPECT_EQ(r.name, "test_good");
+  EXPECT_EQ(r.version, "1.0.0");
+  EXPECT_EQ(r.kind, PluginKind::kStrategy);
+  EXPECT_EQ(r.file, lib("good", "test_good"));
+  EXPECT_HAS(r.description, "tau = gain g");
+}
+
+TEST_F(Host, FirstFolderWinsForTheSameFileName) {
+  EXPECT_EQ(
+      PluginHost({dir("shadow"), dir("good")}).find("test_good", PluginKind::kStrategy).version,
+      "2.0.0");
+  EXPECT_EQ(
+      PluginHost({dir("good"), dir("shadow")}).find("test_good", PluginKind::kStrategy).version,
+      "1.0.0");
+}
+
+TEST_F(Host, FindsByPath) {
+  const PluginRecord r = PluginHost().find(lib("good", "test_potential"), PluginKind::kPotential);
+  EXPECT_EQ(r.name, "test_potential");
+  EXPECT_EQ(r.kind, PluginKind::kPotential);
+}
+
+TEST_F(Host, SearchPathOrderAndPluginPathVariable) {
+  setenv("OPSPACE_PLUGIN_PATH", (":" + dir("shadow") + "::" + dir("good") + ":").c_str(), 1);
+  const PluginHost host({dir("bad")});
+  const auto& path = host.searchPath();
+  ASSERT_GE(path.size(), 4u);
+  EXPECT_EQ(path[0], dir("bad"));
+  EXPECT_EQ(path[1], dir("shadow"));
+  EXPECT_EQ(path[2], dir("good"));
+  EXPECT_EQ(path[3], OPSPACE_BINARY_DIR "/plugins");
+  EXPECT_EQ(host.find("test_good", PluginKind::kStrategy).version, "2.0.0");
+  EXPECT_EQ(host.find("test_nan", PluginKind::kStrategy).file, lib("good", "test_nan"));
+}
+
+TEST_F(Host, ListsEveryKind) {
+  const auto records = PluginHost({dir("good")}).list();
+  auto has = [&](const std::string& name, PluginKind kind) {
+    for (const auto& r : records)
+      if (r.name == name) return r.kind == kind;
+    return false;
+  };
+  EXPECT_TRUE(has("test_good", PluginKind::kStrategy));
+  EXPECT_TRUE(has("test_potential", PluginKind::kPotential));
+  EXPECT_TRUE(has("test_nan", PluginKind::kStrategy));
+  EXPECT_TRUE(has("test_throw", PluginKind::kStrategy));
+}
+
+TEST_F(Host, ListRefusesBadLibrariesUnlessSkipped) {
+  EXPECT_THROW(PluginHost({dir("bad")}).list(), PluginError);
+  for (const auto& r : PluginHost({dir("bad")}).list(true))
+    EXPECT_EQ(r.file.find(dir("bad")), std::string::npos) << r.file;
+}
+
+TEST_F(Host, MissingName) {
+  EXPECT_HAS(findError({dir("good")}, "nope"), "plugin 'nope' not found in: " + dir("good") + ", ");
+}
+
+TEST_F(Host, MissingFile) {
+  EXPECT_HAS(findError({}, lib("good", "nope")), lib("good", "nope") + ": no such plugin library");
+}
+
+TEST_F(Host, NotAPlugin) {
+  EXPECT_HAS(findError({}, lib("bad", "test_noinfo")),
+             lib("bad", "test_noinfo") + ": not an opspace plugin (no opspace_plugin_info)");
+}
+
+TEST_F(Host, NotASharedLibrary) {
+  EXPECT_HAS(findError({}, lib("bad", "garbage")),
+             lib("bad", "garbage") + ": not a loadable shared library: ");
+}
+
+TEST_F(Host, Directory) {
+  EXPECT_HAS(findError({}, lib("bad", "test_dir")),
+             lib("bad", "test_dir") + ": is a directory, expected a plugin library");
+}
+
+TEST_F(Host, OtherInterfaceVersionNamesBoth) {
+  const std::string e = findError({dir("bad")}, "test_iface");
+  EXPECT_HAS(e, "plugin 'test_iface' (" + lib("bad", "test_iface") + ")");
+  EXPECT_HAS(e, "interface version 999, host expects 1");
+}
+
+TEST_F(Host, OtherAbiTagNamesBoth) {
+  EXPECT_HAS(findError({}, lib("bad", "test_abi")), "plugin 'test_abi' (" + lib("bad", "test_abi") +
+                                                        "): ABI tag 'other-abi', host '" +
+                                                        hostAbiTag() + "'");
+}
+
+TEST_F(Host, DuplicateNameNamesBothFiles) {
+  const std::string dup =
+      "duplicate plugin name 'dup': " + lib("dup", "dup") + " and " + lib("dup", "dup_copy");
+  EXPECT_HAS(findError({dir("dup")}, "dup"), dup);
+  EXPECT_HAS(errorOf<PluginError>([&] { PluginHost({dir("dup")}).list(); }), dup);
+  for (const auto& r : PluginHost({dir("dup")}).list(true)) EXPECT_NE(r.name, "dup");
+}
+
+TEST_F(Host, NameMustMatchFileName) {
+  EXPECT_HAS(findError({dir("bad")}, "test_misnamed"),
+             "declares plugin name 'test_other_name', expected 'test_misnamed'");
+}
+
+TEST_F(Host, WrongKind) {
+  EXPECT_HAS(findError({dir("good")}, "test_potential", PluginKind::kStrategy),
+             "plugin 'test_potential' (" + lib("good", "test_potential") +
+                 "): expected a strategy, got a potential");
+  EXPECT_HAS(findError({dir("good")}, "test_good", PluginKind::kPotential),
+             "expected a potential, got a strategy");
+}
+
+TEST_F(Host, SchemaAsDeclared) {
+  const PluginHost host({dir("good")});
+  const ParamSchema s = host.schema(host.find("test_good", PluginKind::kStrategy));
+  ASSERT_EQ(s.specs().size(), 6u);
+  const ParamSpec* gain = s.find("gain");
+  ASSERT_NE(gain, nullptr);
+  EXPECT_EQ(gain->unit, "1/s");
+  EXPECT_EQ(gain->max, 10.0);
+  EXPECT_EQ(s.find("mode")->choices, (std::vector<std::string>{"a", "b"}));
+  EXPECT_EQ(s.find("offset")->size, 3u);
+}
+
+TEST_F(Host, CreatesWithDefaultParams) {
+  const auto h = PluginHost({dir("good")}).createStrategy("test_good", nullptr, model);
+  EXPECT_EQ(h.params.getDouble("gain"), 1.0);
+  EXPECT_EQ(h.params.getString("mode"), "a");
+  const StrategyOutput out = run(*h);
+  EXPECT_LT((out.tau - data.g).norm(), 1e-12);
+  EXPECT_STREQ(out.mode, "mode_a");
+}
+
+TEST_F(Host, CreatesWithParamsFromYaml) {
+  const YamlNode cfg = YamlNode::loadString(
+      "strategy:\n  params: {gain: 2, mode: b, offset: [1, 2, 3]}\n", "run.yaml");
+  const YamlNode p = cfg.at("strategy").at("params");
+  const auto h = PluginHost({dir("good")}).createStrategy("test_good", &p, model);
+  const StrategyOutput out = run(*h);
+  Vec6 expected = 2.0 * data.g;
+  expected.head<3>() += Vec3(1, 2, 3);
+  EXPECT_LT((out.tau - expected).norm(), 1e-12);
+  EXPECT_STREQ(out.mode, "mode_b");
+}
+
+std::string createError(const Model& model, const std::string& params) {
+  const YamlNode cfg = YamlNode::loadString("params: " + params + "\n", "run.yaml");
+  const YamlNode p = cfg.at("params");
+  return errorOf<ConfigError>(
+      [&] { PluginHost({dir("good")}).createStrategy("test_good", &p, model); });
+}
+
+TEST_F(Host, CreateRejectsBadParams) {
+  EXPECT_HAS(createError(model, "{gian: 1}"),
+             "run.yaml:1: key 'params.gian': unknown parameter of plugin 'test_good', expected "
+             "one of: gain, mode, offset, count, verbose, fail");
+  EXPECT_HAS(createError(model, "{gain: 12}"),
+             "key 'params.gain': expected a number in [0, 10] (1/s), got '12'");
+  EXPECT_HAS(createError(model, "{gain: high}"),
+             "expected a number for parameter 'gain' of plugin 'test_good', got 'high'");
+}
+
+TEST_F(Host, ConfigureErrors) {
+  EXPECT_HAS(createError(model, "{fail: config}"), "test.yaml:3: key 'fail': asked to fail");
+  const YamlNode cfg = YamlNode::loadString("params: {fail: runtime}\n", "run.yaml");
+  const YamlNode p = cfg.at("params");
+  EXPECT_HAS(errorOf<PluginError>(
+                 [&] { PluginHost({dir("good")}).createStrategy("test_good", &p, model); }),
+             "plugin 'test_good': configure failed: asked to fail");
+}
+
+TEST_F(Host, CreateChecksKind) {
+  EXPECT_HAS(errorOf<PluginError>(
+                 [&] { PluginHost({dir("good")}).createPotential("test_good", nullptr, model); }),
+             "expected a potential, got a strategy");
+}
+
+bool mapped(const std::string& file) {
+  std::ifstream maps("/proc/self/maps");
+  std::string line;
+  while (std::getline(maps, line))
+    if (line.find(file) != std::string::npos) return true;
+  return false;
+}
+
+// The handle alone keeps its library loaded, and the library goes with the last handle (the
+// plugins are built with -fno-gnu-unique, so that dlclose does unload them).
+TEST_F(Host, HandleKeepsLibraryAfterHostIsGone) {
+  const std::string file = lib("shadow", "test_good");
+  PluginHandle<Strategy> h;
+  {
+    const PluginHost host({dir("shadow")});
+    h = host.createStrategy("test_good", nullptr, model);
+  }
+  EXPECT_TRUE(mapped(file));
+  EXPECT_LT((run(*h).tau - data.g).norm(), 1e-12);
+  PluginHandle<Strategy> moved = std::move(h);
+  h = PluginHost({dir("good")}).createStrategy("test_good", nullptr, model);  // replace
+  EXPECT_EQ(h.record.version, "1.0.0");
+  EXPECT_LT((run(*moved).tau - data.g).norm(), 1e-12);
+  EXPECT_TRUE(mapped(file));
+  moved = PluginHandle<Strategy>();
+  EXPECT_FALSE(mapped(file));
+}
+
+TEST_F(Host, CreatesPotential) {
+  const auto h = PluginHost({dir("good")}).createPotential("test_potential", nullptr, model);
+  computeAll(model, data, test::puma().pose("qr"), Vec6::Zero());
+  const TaskTarget target;
+  const Vec6 accel = Vec6::Zero();
+  const SingularitySet singular;
+  const PotentialInput in{model, data, target, accel, singular, 0.0};
+  Vec6 gamma0;
+  h->compute(in, gamma0);
+  EXPECT_LT((gamma0 + 2.0 * data.q).norm(), 1e-12);
+}
+
+TEST_F(Host, SafetyTestPluginsLoad) {
+  const PluginHost host({dir("good")});
+  const auto nan = host.createStrategy("test_nan", nullptr, model);
+  EXPECT_TRUE(std::isnan(run(*nan).tau[0]));
+  const auto thrower = host.createStrategy("test_throw", nullptr, model);
+  EXPECT_THROW(run(*thrower), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace opspace

@@ -1,0 +1,9 @@
+opspace_add_test(test_osc SOURCES test_osc.cpp LIBS opspace_sim opspace_alloc_counter)
+opspace_add_test(test_closed_loop SOURCES test_closed_loop.cpp
+                 LIBS opspace_runner opspace_alloc_counter Boost::filesystem)
+add_dependencies(test_closed_loop opspace_osc_plain)
+if(TARGET hosttest_good_test_nan)
+  add_dependencies(test_closed_loop hosttest_good_test_nan hosttest_good_test_throw)
+  target_compile_definitions(test_closed_loop PRIVATE
+                             OPSPACE_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/test_plugins/good")
+endif()

@@ -1,0 +1,41 @@
+// The Simbody plant (ground rotors) against the controller's own model (core, recursive
+// Newton-Euler): two independent implementations of the same AKB dynamics must agree.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "opspace/robot_model.hpp"
+#include "opspace/sim/plant.hpp"
+
+namespace opspace::sim {
+namespace {
+
+TEST(PlantVsModel, DynamicsAgreeWithGroundRotors) {
+  const RobotDescription r =
+      loadRobotDescription(OPSPACE_SOURCE_DIR "/robots/puma560/puma560.yaml");
+  Plant plant(r, PlantOptions{});
+  const Model model(r);
+  Data data(model);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  auto random6 = [&](double s) {
+    Vec6 v;
+    for (int i = 0; i < 6; ++i) v[i] = s * u(rng);
+    return v;
+  };
+  for (int trial = 0; trial < 20; ++trial) {
+    const Vec6 q = random6(M_PI), qd = random6(2.0), qdd = random6(5.0);
+    plant.setState(q, qd);
+    computeAll(model, data, q, qd);
+    EXPECT_LT((plant.massMatrix() - data.A).cwiseAbs().maxCoeff(), 1e-9);
+    for (int i = 1; i <= 6; ++i)
+      EXPECT_TRUE(plant.linkFrame(i).matrix().isApprox(
+          data.T_0[static_cast<std::size_t>(i)].matrix(), 1e-12));
+    const Vec6 tau_model = computeInverseDynamics(model, data, qd, qdd);
+    EXPECT_LT((plant.inverseDynamics(qdd) - tau_model).cwiseAbs().maxCoeff(), 1e-8)
+        << (plant.inverseDynamics(qdd) - tau_model).transpose();
+  }
+}
+
+}  // namespace
+}  // namespace opspace::sim
