@@ -1,0 +1,66 @@
+// PUMA singularity detector (paper eq. 6 with the erratum, docs/notation.md): hysteresis on the
+// measures head_m, elbow_m (m) and wrist = S5, a smooth blend weight per singularity, and the
+// degenerate directions of computeDegenerateDirections. Shared by the strategies; no allocation.
+#pragma once
+
+#include "opspace/plugin/parameters.hpp"
+#include "opspace/plugin/task.hpp"
+
+namespace opspace {
+
+/// Thresholds on |measure|: a singularity becomes active when |m| < enter and stops being active
+/// when |m| > exit (0 < enter < exit); in between it keeps its previous state (hysteresis).
+struct SingularityThresholds {
+  double enter = 0.0;
+  double exit = 0.0;
+};
+
+struct SingularityDetectorConfig {
+  unsigned enabled = kHeadLock | kElbowLock | kWristLock;  ///< SingularityFlag bits to watch.
+  SingularityThresholds head{0.04, 0.07};   ///< |head_m| (m): wrist centre to the z1-y1 plane.
+  SingularityThresholds elbow{0.03, 0.05};  ///< |elbow_m| (m): 4.0 and 6.6 deg from the stretch.
+  SingularityThresholds wrist{0.10, 0.17};  ///< |S5|: 5.7 and 9.8 deg of q5.
+};
+
+/// Blend weight, C1 in |m|: 1 for |m| <= enter, 0 for |m| >= exit, smoothstep in between:
+/// s = (exit - |m|) / (exit - enter), w = s^2 (3 - 2 s). Independent of the hysteresis state.
+double singularityWeight(double measure, const SingularityThresholds& th);
+
+/// Khatib's type of an active set: 0 none, 1 elbow lock only, 2 if head or wrist lock is active
+/// (a type-2 singularity needs the null-space motion that shifts the degenerate direction, so the
+/// set is reported as type 2 whenever one is present).
+int singularityType(unsigned active);
+
+/// Number of set bits of a SingularityFlag set.
+int singularityCount(unsigned active);
+
+class SingularityDetector {
+ public:
+  SingularityDetector() = default;
+  /// Throws ConfigError unless 0 < enter < exit for every enabled singularity.
+  explicit SingularityDetector(const SingularityDetectorConfig& config);
+
+  const SingularityDetectorConfig& config() const { return config_; }
+  /// Forgets the hysteresis state (nothing active).
+  void reset();
+  /// From data.measures (computeForwardKinematics done): updates the hysteresis state and fills
+  /// `set`: active bits, the three directions (always), and the weights (0 for disabled ones).
+  void update(const Model& model, const Data& data, SingularitySet& set);
+  unsigned active() const { return active_; }
+  /// True on the one update at which the active set went from non-empty to empty (Section 8).
+  bool exited() const { return exited_; }
+
+ private:
+  SingularityDetectorConfig config_;
+  unsigned active_ = kNoSingularity;
+  bool exited_ = false;
+};
+
+/// Adds the detector's parameters to a plugin schema: detect_head, detect_elbow, detect_wrist
+/// (bool), head_enter_m, head_exit_m, elbow_enter_m, elbow_exit_m (m), wrist_enter, wrist_exit
+/// (|S5|), with the defaults of SingularityDetectorConfig.
+void addSingularityDetectorParams(ParamSchema& schema);
+/// Reads them back (throws ConfigError when enter >= exit).
+SingularityDetectorConfig singularityDetectorConfig(const Params& params);
+
+}  // namespace opspace

@@ -1,0 +1,102 @@
+#include "opspace/singularity_detector.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "opspace/error.hpp"
+
+namespace opspace {
+
+namespace {
+
+void check(const SingularityThresholds& th, const char* name) {
+  if (!(th.enter > 0.0) || !(th.exit > th.enter))
+    throw ConfigError(std::string("singularity detector: ") + name +
+                      ": need 0 < enter < exit, got " + "enter " + std::to_string(th.enter) +
+                      ", exit " + std::to_string(th.exit));
+}
+
+// Hysteresis of one singularity: enter below `enter`, leave above `exit`.
+bool latch(bool was_active, double measure, const SingularityThresholds& th) {
+  const double m = std::abs(measure);
+  return was_active ? !(m > th.exit) : m < th.enter;
+}
+
+}  // namespace
+
+double singularityWeight(double measure, const SingularityThresholds& th) {
+  const double m = std::abs(measure);
+  if (m <= th.enter) return 1.0;
+  if (m >= th.exit) return 0.0;
+  const double s = (th.exit - m) / (th.exit - th.enter);
+  return s * s * (3.0 - 2.0 * s);  // smoothstep: C1, w' = 0 at both ends
+}
+
+int singularityType(unsigned active) {
+  if (active & (kHeadLock | kWristLock)) return 2;
+  return (active & kElbowLock) ? 1 : 0;
+}
+
+int singularityCount(unsigned active) {
+  return ((active & kHeadLock) ? 1 : 0) + ((active & kElbowLock) ? 1 : 0) +
+         ((active & kWristLock) ? 1 : 0);
+}
+
+SingularityDetector::SingularityDetector(const SingularityDetectorConfig& config)
+    : config_(config) {
+  if (config.enabled & kHeadLock) check(config.head, "head");
+  if (config.enabled & kElbowLock) check(config.elbow, "elbow");
+  if (config.enabled & kWristLock) check(config.wrist, "wrist");
+}
+
+void SingularityDetector::reset() {
+  active_ = kNoSingularity;
+  exited_ = false;
+}
+
+void SingularityDetector::update(const Model& model, const Data& data, SingularitySet& set) {
+  const SingularityMeasures& m = data.measures;
+  const unsigned on = config_.enabled;
+  unsigned next = kNoSingularity;
+  if ((on & kHeadLock) && latch(active_ & kHeadLock, m.head_m, config_.head)) next |= kHeadLock;
+  if ((on & kElbowLock) && latch(active_ & kElbowLock, m.elbow_m, config_.elbow))
+    next |= kElbowLock;
+  if ((on & kWristLock) && latch(active_ & kWristLock, m.wrist, config_.wrist)) next |= kWristLock;
+  exited_ = active_ != kNoSingularity && next == kNoSingularity;
+  active_ = next;
+
+  computeDegenerateDirections(model, data, set);
+  set.active = next;
+  set.head_weight = (on & kHeadLock) ? singularityWeight(m.head_m, config_.head) : 0.0;
+  set.elbow_weight = (on & kElbowLock) ? singularityWeight(m.elbow_m, config_.elbow) : 0.0;
+  set.wrist_weight = (on & kWristLock) ? singularityWeight(m.wrist, config_.wrist) : 0.0;
+}
+
+void addSingularityDetectorParams(ParamSchema& s) {
+  const SingularityDetectorConfig d;
+  s.addBool("detect_head", true, "Watch the head lock (a2 C2 + a3 C23 + d4 S23 = 0, eq. 6)");
+  s.addBool("detect_elbow", true, "Watch the elbow lock (d4 C3 - a3 S3 = 0, eq. 6)");
+  s.addBool("detect_wrist", true, "Watch the wrist lock (S5 = 0, eq. 6)");
+  s.addDouble("head_enter_m", d.head.enter, "m", 0.0, 1.0, "Head lock active below this |head_m|");
+  s.addDouble("head_exit_m", d.head.exit, "m", 0.0, 1.0, "Head lock released above this |head_m|");
+  s.addDouble("elbow_enter_m", d.elbow.enter, "m", 0.0, 1.0,
+              "Elbow lock active below this |d4 C3 - a3 S3|");
+  s.addDouble("elbow_exit_m", d.elbow.exit, "m", 0.0, 1.0,
+              "Elbow lock released above this |d4 C3 - a3 S3|");
+  s.addDouble("wrist_enter", d.wrist.enter, "", 0.0, 1.0, "Wrist lock active below this |S5|");
+  s.addDouble("wrist_exit", d.wrist.exit, "", 0.0, 1.0, "Wrist lock released above this |S5|");
+}
+
+SingularityDetectorConfig singularityDetectorConfig(const Params& p) {
+  SingularityDetectorConfig c;
+  c.enabled = (p.getBool("detect_head") ? kHeadLock : 0u) |
+              (p.getBool("detect_elbow") ? kElbowLock : 0u) |
+              (p.getBool("detect_wrist") ? kWristLock : 0u);
+  c.head = {p.getDouble("head_enter_m"), p.getDouble("head_exit_m")};
+  c.elbow = {p.getDouble("elbow_enter_m"), p.getDouble("elbow_exit_m")};
+  c.wrist = {p.getDouble("wrist_enter"), p.getDouble("wrist_exit")};
+  const SingularityDetector check_only(c);  // throws ConfigError on enter >= exit
+  return c;
+}
+
+}  // namespace opspace

@@ -1,0 +1,1 @@
+opspace_add_plugin(dls SOURCES dls.cpp)

@@ -1,0 +1,1 @@
+opspace_add_plugin(elbow_escape SOURCES elbow_escape.cpp)

@@ -1,0 +1,1 @@
+opspace_add_plugin(joint_fallback SOURCES joint_fallback.cpp)

@@ -1,0 +1,137 @@
+// joint_fallback: the paper's "simple approach of switching into joint space control" (Section 1),
+// as a baseline. Outside the singular region: osc_plain. Inside (SingularityDetector on the eq. 6
+// measures with hysteresis, or sigma_min(diag(I/L, I) J_0) below a threshold with hysteresis):
+// computed-torque control toward the IK solution of the desired pose,
+//   tau = A (qdd_d - kv (q' - qd_d) - kp (q - q_t)) + b + g,
+// q_t = IK(desired pose at t) nearest (weighted, 2 pi wrapped) to the previous target (the
+// measured q on entry), qd_d = (q_t - q_t,prev) / dt (0 on entry and while the pose is
+// unreachable, when the last target is held), qdd_d = 0. On the switch back to OSC the host is
+// asked to restart the trajectory from the current pose (paper Section 8).
+#include <cmath>
+
+#include "opspace/error.hpp"
+#include "opspace/osc.hpp"
+#include "opspace/plugin/register.hpp"
+#include "opspace/puma_ik.hpp"
+#include "opspace/singularity_detector.hpp"
+
+namespace {
+
+class JointFallback final : public opspace::Strategy {
+ public:
+  static opspace::ParamSchema schema() {
+    opspace::ParamSchema s;
+    s.addChoice("detector", "measures", {"measures", "sigma_min"},
+                "Singular region: measures = eq. 6 detector (head/elbow/wrist thresholds); "
+                "sigma_min = sigma_min of diag(I/L, I) J_0 below sigma_enter");
+    opspace::addSingularityDetectorParams(s);
+    s.addDouble("sigma_enter", 0.04, "", 0.0, 10.0,
+                "detector = sigma_min: joint mode below this sigma_min (unitless)");
+    s.addDouble("sigma_exit", 0.06, "", 0.0, 10.0,
+                "detector = sigma_min: back to OSC above this sigma_min");
+    s.addDouble("length_m", 0.5, "m", 1e-3, 10.0,
+                "Characteristic length L of sigma_min: linear rows of J_0 divided by L");
+    s.addDouble("kp", 400.0, "1/s^2", 0.0, 1e6, "Joint-space stiffness gain (joint mode)");
+    s.addDouble("kv", 40.0, "1/s", 0.0, 1e4, "Joint-space damping gain (joint mode)");
+    s.addVector("ik_weights", {1.0, 1.0, 1.0, 1.0, 1.0, 1.0}, 6, "", 0.0, 1e6,
+                "Weights of the joint distance sum w_i dq_i^2 choosing the IK solution");
+    s.addDouble("rcond_min", 1e-12, "", 0.0, 1e-2,
+                "OSC mode: reciprocal condition of J A^-1 J^T below which the torque falls "
+                "back to b + g - A kd q'");
+    s.addDouble("fallback_kd", 20.0, "1/s", 0.0, 1e3,
+                "Joint damping of the fallback torque when the OSC solve is singular");
+    return s;
+  }
+
+  void configure(const opspace::Params& p, const opspace::Model& model) override {
+    if (!opspace::pumaIkApplies(model))
+      throw opspace::PluginError("joint_fallback: the robot '" + model.description().name +
+                                 "' does not have the AKB PUMA 560 geometry its IK assumes");
+    use_sigma_ = p.getString("detector") == "sigma_min";
+    detector_ = opspace::SingularityDetector(opspace::singularityDetectorConfig(p));
+    sigma_enter_ = p.getDouble("sigma_enter");
+    sigma_exit_ = p.getDouble("sigma_exit");
+    if (use_sigma_ && !(sigma_exit_ > sigma_enter_))
+      throw opspace::ConfigError("joint_fallback: need sigma_enter < sigma_exit");
+    length_m_ = p.getDouble("length_m");
+    kp_ = p.getDouble("kp");
+    kv_ = p.getDouble("kv");
+    weights_ = p.getVec6("ik_weights");
+    rcond_min_ = p.getDouble("rcond_min");
+    fallback_kd_ = p.getDouble("fallback_kd");
+    ws_.resize(6);
+    reset();
+  }
+
+  void reset() override {
+    detector_.reset();
+    joint_ = false;
+    q_target_.setZero();
+  }
+
+  void compute(const opspace::StrategyInput& in, opspace::StrategyOutput& out) override {
+    const opspace::Data& data = in.data;
+    detector_.update(in.model, data, out.singular);
+    const double sigma = opspace::computeJacobianSigmaMin(data, length_m_);
+    const bool was_joint = joint_;
+    joint_ = use_sigma_ ? sigma < (was_joint ? sigma_exit_ : sigma_enter_)
+                        : detector_.active() != opspace::kNoSingularity;
+    out.sigma_min = sigma;
+    out.damping = 0.0;
+    out.rows_removed = 0;
+    out.singularity_type = opspace::singularityType(out.singular.active);
+    out.restart_trajectory = was_joint && !joint_;
+    out.status = opspace::SolveStatus::kOk;
+    if (joint_) {
+      jointSpace(in, out, !was_joint);
+    } else {
+      operationalSpace(in, out);
+    }
+  }
+
+ private:
+  void jointSpace(const opspace::StrategyInput& in, opspace::StrategyOutput& out, bool entry) {
+    const opspace::Data& data = in.data;
+    if (entry) q_target_ = data.q;
+    opspace::Vec6 qd_d = opspace::Vec6::Zero(), q_new;
+    if (opspace::solvePumaIkNearest(in.model, in.desired.pose, q_target_, weights_, q_new)) {
+      if (!entry && in.dt > 0.0) qd_d = (q_new - q_target_) / in.dt;
+      q_target_ = q_new;
+    }
+    opspace::Vec6 e;  // q - q_t, each to (-pi, pi]
+    for (int i = 0; i < opspace::kDof; ++i)
+      e[i] = std::remainder(data.q[i] - q_target_[i], 2 * M_PI);
+    const opspace::Vec6 qdd = -kv_ * (data.qd - qd_d) - kp_ * e;  // qdd_d = 0
+    out.tau = data.A * qdd + data.b + data.g;
+    out.mode = "joint";
+  }
+
+  void operationalSpace(const opspace::StrategyInput& in, opspace::StrategyOutput& out) {
+    const opspace::Vec6 f_star = opspace::computeTaskAccel(in.gains, in.data, in.desired);
+    ws_.J = in.data.J_0;
+    ws_.F_star = f_star;
+    ws_.Jdot_qdot = in.data.Jdot_qdot_0;
+    out.mode = "osc";
+    out.status = opspace::computeTaskInertia(in.data, ws_, 0.0, rcond_min_);
+    if (out.status != opspace::SolveStatus::kOk) {
+      out.mode = "singular_hold";
+      out.tau = opspace::computeSafeHoldTorque(in.data, fallback_kd_);
+      return;
+    }
+    const opspace::Vec6 gamma0 = opspace::computePotentialsTorque(in, f_star, out.singular);
+    out.tau = opspace::computeOscTorque(in.data, ws_, gamma0, in.compensation);
+  }
+
+  opspace::OscWorkspace ws_;
+  opspace::SingularityDetector detector_;
+  bool use_sigma_ = false, joint_ = false;
+  double sigma_enter_ = 0.04, sigma_exit_ = 0.06, length_m_ = 0.5;
+  double kp_ = 400.0, kv_ = 40.0, rcond_min_ = 1e-12, fallback_kd_ = 20.0;
+  opspace::Vec6 weights_ = opspace::Vec6::Ones(), q_target_ = opspace::Vec6::Zero();
+};
+
+}  // namespace
+
+OPSPACE_REGISTER_STRATEGY(JointFallback, "joint_fallback", "1.0.0",
+                          "OSC away from singularities, joint-space computed torque toward the "
+                          "closed-form IK of the desired pose inside the singular region")

@@ -1,0 +1,1 @@
+opspace_add_plugin(posture SOURCES posture.cpp)

@@ -1,0 +1,65 @@
+#include "row_collapse.hpp"
+
+#include <limits>
+
+namespace opspace::strategies {
+
+ParamSchema RowCollapse::schema() {
+  ParamSchema s;
+  addSingularityDetectorParams(s);
+  s.addBool("blend", false,
+            "Ramp each degenerate row out with the detector's C1 weight (soft constraint of "
+            "weight 1/rho, rho = mu w/(1-w); core/collapse.hpp) instead of switching");
+  s.addDouble("blend_damping", 1.0, "", 1e-6, 1e6,
+              "mu of the blend over the mean diagonal of the linear/angular block of J A^-1 J^T");
+  s.addBool("restart_on_exit", true,
+            "Ask the host to restart the trajectory when the active set becomes empty (Sec. 8)");
+  s.addDouble("rcond_min", 1e-12, "", 0.0, 1e-2,
+              "Reciprocal condition of the collapsed J A^-1 J^T below which the torque falls "
+              "back to b + g - A kd q'");
+  s.addDouble("fallback_kd", 20.0, "1/s", 0.0, 1e3,
+              "Joint damping of the fallback torque when the solve is singular");
+  s.addBool("report_sigma_min", false,
+            "Report sigma_min of the homogeneous collapsed J (k x k eigenvalues; else NaN)");
+  s.addDouble("sigma_length_m", 0.5, "m", 1e-3, 10.0,
+              "Characteristic length L of sigma_min: linear rows divided by L");
+  return s;
+}
+
+void RowCollapse::configure(const Params& p, const Model& /*model*/) {
+  detector_ = SingularityDetector(singularityDetectorConfig(p));
+  blend_ = p.getBool("blend");
+  blend_damping_ = p.getDouble("blend_damping");
+  restart_on_exit_ = p.getBool("restart_on_exit");
+  rcond_min_ = p.getDouble("rcond_min");
+  fallback_kd_ = p.getDouble("fallback_kd");
+  report_sigma_ = p.getBool("report_sigma_min");
+  length_m_ = p.getDouble("sigma_length_m");
+  reset();
+}
+
+void RowCollapse::reset() {
+  detector_.reset();
+}
+
+void RowCollapse::compute(const StrategyInput& in, StrategyOutput& out) {
+  detector_.update(in.model, in.data, out.singular);
+  const SingularitySet& s = out.singular;
+  unsigned treated = s.active;  // switched: remove the active rows at once (the paper)
+  double mu_t = 0.0, mu_r = 0.0;
+  if (blend_) {  // blended: every row with a positive weight, whatever the hysteresis state
+    treated = (s.head_weight > 0.0 ? kHeadLock : 0u) | (s.elbow_weight > 0.0 ? kElbowLock : 0u) |
+              (s.wrist_weight > 0.0 ? kWristLock : 0u);
+    blendDampingScale(in.data, blend_damping_, mu_t, mu_r);
+    pumaCollapseSpec(s, treated, s.head_weight, s.elbow_weight, s.wrist_weight, mu_t, mu_r, spec_);
+  } else {
+    pumaCollapseSpec(s, treated, 1.0, 1.0, 1.0, 0.0, 0.0, spec_);
+  }
+  computeCollapsedControl(in, spec_, ws_, rcond_min_, fallback_kd_, out);
+  out.singularity_type = singularityType(treated);
+  out.restart_trajectory = restart_on_exit_ && detector_.exited();
+  out.sigma_min = report_sigma_ ? collapsedSigmaMin(ws_, 0x7u, length_m_)
+                                : std::numeric_limits<double>::quiet_NaN();
+}
+
+}  // namespace opspace::strategies

@@ -1,0 +1,28 @@
+// row_collapse: the paper's strategy (Sections 5-8). The PUMA detector of eq. 6 picks the active
+// singularities; their analytic degenerate directions (y of {1}, x_B, rotation about x of {4})
+// are removed from J_0, F* and J'q' in the rotated frame of eq. 12-13 (core/collapse.hpp); OSC
+// on the remaining rows, potentials through the null space of the collapsed J, and a trajectory
+// restart when the arm leaves the singular region (Section 8).
+#pragma once
+
+#include "opspace/collapse.hpp"
+#include "opspace/singularity_detector.hpp"
+
+namespace opspace::strategies {
+
+class RowCollapse final : public Strategy {
+ public:
+  static ParamSchema schema();
+  void configure(const Params& params, const Model& model) override;
+  void reset() override;
+  void compute(const StrategyInput& in, StrategyOutput& out) override;
+
+ private:
+  SingularityDetector detector_;
+  CollapseSpec spec_;
+  CollapseWorkspace ws_;
+  bool blend_ = false, restart_on_exit_ = true, report_sigma_ = false;
+  double blend_damping_ = 1.0, rcond_min_ = 1e-12, fallback_kd_ = 20.0, length_m_ = 0.5;
+};
+
+}  // namespace opspace::strategies

@@ -1,0 +1,103 @@
+#include "svd_collapse.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "opspace/error.hpp"
+
+namespace opspace::strategies {
+
+ParamSchema SvdCollapse::schema() {
+  ParamSchema s;
+  s.addDouble("length_m", 0.5, "m", 1e-3, 10.0,
+              "Characteristic length L: linear rows of J_0 divided by L before the SVD");
+  s.addChoice("decomposition", "svd", {"svd", "inertia"},
+              "svd: left singular vectors of diag(I/L, I) J_0; inertia: eigenvectors of "
+              "J_h A^-1 J_h^T, values sqrt(lambda trace(A)/6)");
+  s.addDouble("sigma_enter", 0.04, "", 0.0, 10.0, "A direction is removed below this value");
+  s.addDouble("sigma_exit", 0.06, "", 0.0, 10.0, "A removed direction returns above this value");
+  s.addBool("blend", false,
+            "Ramp each direction out between sigma_exit and sigma_enter (C1 weight; soft "
+            "constraint of core/collapse.hpp) instead of switching");
+  s.addDouble("blend_damping", 1.0, "", 1e-6, 1e6,
+              "mu of the blend over the mean diagonal of J_h A^-1 J_h^T");
+  s.addBool("restart_on_exit", true,
+            "Ask the host to restart the trajectory when no direction is removed any more");
+  s.addDouble("rcond_min", 1e-12, "", 0.0, 1e-2,
+              "Reciprocal condition of the collapsed J A^-1 J^T below which the torque falls "
+              "back to b + g - A kd q'");
+  s.addDouble("fallback_kd", 20.0, "1/s", 0.0, 1e3,
+              "Joint damping of the fallback torque when the solve is singular");
+  addSingularityDetectorParams(s);  // out.singular (reported, read by the potentials)
+  return s;
+}
+
+void SvdCollapse::configure(const Params& p, const Model& /*model*/) {
+  detector_ = SingularityDetector(singularityDetectorConfig(p));
+  const double L = p.getDouble("length_m");
+  H_.setIdentity();
+  H_.topLeftCorner<3, 3>() /= L;
+  inertia_ = p.getString("decomposition") == "inertia";
+  th_ = {p.getDouble("sigma_enter"), p.getDouble("sigma_exit")};
+  if (!(th_.enter > 0.0) || !(th_.exit > th_.enter))
+    throw ConfigError("svd_collapse: need 0 < sigma_enter < sigma_exit");
+  blend_ = p.getBool("blend");
+  blend_damping_ = p.getDouble("blend_damping");
+  restart_on_exit_ = p.getBool("restart_on_exit");
+  rcond_min_ = p.getDouble("rcond_min");
+  fallback_kd_ = p.getDouble("fallback_kd");
+  reset();
+}
+
+void SvdCollapse::reset() {
+  detector_.reset();
+  removed_ = 0;
+}
+
+void SvdCollapse::decompose(const Data& data) {
+  const Mat6 Jh = H_ * data.J_0;
+  if (!inertia_) {
+    svd_.compute(Jh, Eigen::ComputeFullU);  // fixed size: no allocation
+    sigma_ = svd_.singularValues();         // descending
+    U_ = svd_.matrixU();
+    return;
+  }
+  const Mat6 M = Jh * data.A_llt.solve(Jh.transpose());
+  eig_.compute(M);  // ascending eigenvalues: reverse to match the SVD's order
+  const double a = data.A.trace() / 6.0;
+  for (int i = 0; i < 6; ++i) {
+    sigma_[i] = std::sqrt(std::max(0.0, eig_.eigenvalues()[5 - i]) * a);
+    U_.col(i) = eig_.eigenvectors().col(5 - i);
+  }
+}
+
+void SvdCollapse::compute(const StrategyInput& in, StrategyOutput& out) {
+  detector_.update(in.model, in.data, out.singular);
+  decompose(in.data);
+  // Hysteresis on the count of removed (smallest) directions: at least those below enter, at
+  // most those not above exit.
+  int n_enter = 0, n_exit = 0;
+  for (int i = 0; i < 6; ++i) {
+    n_enter += sigma_[i] < th_.enter ? 1 : 0;
+    n_exit += sigma_[i] <= th_.exit ? 1 : 0;
+  }
+  const int before = removed_;
+  removed_ = std::clamp(removed_, n_enter, n_exit);
+
+  spec_.T.noalias() = U_.transpose() * H_;  // rows u_i^T H: the rotated homogeneous task
+  spec_.mu.setZero();
+  for (int i = 0; i < 6; ++i)
+    spec_.weight[i] = blend_ ? singularityWeight(sigma_[i], th_) : (i >= 6 - removed_ ? 1.0 : 0.0);
+  if (blend_) {
+    const Mat6 Jh = H_ * in.data.J_0;
+    const Mat6 M = Jh * in.data.A_llt.solve(Jh.transpose());
+    spec_.mu.setConstant(blend_damping_ * M.trace() / 6.0);
+  }
+  computeCollapsedControl(in, spec_, ws_, rcond_min_, fallback_kd_, out);
+  out.singularity_type = singularityType(out.singular.active);  // PUMA names, reporting only
+  out.restart_trajectory = restart_on_exit_ && before > 0 && removed_ == 0;
+  const int last_kept = 5 - out.rows_removed;
+  out.sigma_min = last_kept >= 0 ? sigma_[last_kept] : 0.0;
+}
+
+}  // namespace opspace::strategies

@@ -1,0 +1,49 @@
+// svd_collapse: the paper's row removal without the PUMA analytic directions. The task is
+// expressed in homogeneous coordinates x_h = H x, H = diag(I/L, I) (all rows in rad/s), and
+// rotated by the left singular vectors of J_h = H J_0 = U S V^T: the task rows become
+// U^T H J_0 = S V^T, with F* and J'q' transformed by the same T = U^T H. Rows whose singular
+// value is below sigma_enter (hysteresis sigma_exit) are removed and OSC runs on the rest.
+// U mixes translation and rotation; that is fine for OSC because Lambda = (T J A^-1 J^T T^T)^-1
+// is then expressed in the same mixed coordinates as the rows of T F*, and with nothing removed
+// Gamma = (TJ)^T (T M T^T)^-1 T f = J^T M^-1 f for any invertible T: exactly osc_plain.
+// decomposition = inertia uses the eigenvectors of J_h A^-1 J_h^T instead (the directions of
+// small task-space mobility), with "singular values" sqrt(lambda_i trace(A) / 6).
+#pragma once
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/SVD>
+
+#include "opspace/collapse.hpp"
+#include "opspace/singularity_detector.hpp"
+
+namespace opspace::strategies {
+
+class SvdCollapse final : public Strategy {
+ public:
+  static ParamSchema schema();
+  void configure(const Params& params, const Model& model) override;
+  void reset() override;
+  void compute(const StrategyInput& in, StrategyOutput& out) override;
+
+  /// Singular values (descending) and left singular vectors of the last compute().
+  const Vec6& sigma() const { return sigma_; }
+  const Mat6& U() const { return U_; }
+  int removed() const { return removed_; }
+
+ private:
+  void decompose(const Data& data);
+
+  SingularityDetector detector_;  // reporting only: out.singular for the potentials
+  Eigen::JacobiSVD<Mat6> svd_;
+  Eigen::SelfAdjointEigenSolver<Mat6> eig_;
+  CollapseSpec spec_;
+  CollapseWorkspace ws_;
+  Mat6 H_ = Mat6::Identity(), U_ = Mat6::Identity();
+  Vec6 sigma_ = Vec6::Zero();
+  SingularityThresholds th_{0.04, 0.06};
+  int removed_ = 0;
+  bool inertia_ = false, blend_ = false, restart_on_exit_ = true;
+  double blend_damping_ = 1.0, rcond_min_ = 1e-12, fallback_kd_ = 20.0;
+};
+
+}  // namespace opspace::strategies

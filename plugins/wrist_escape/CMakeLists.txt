@@ -1,0 +1,1 @@
+opspace_add_plugin(wrist_escape SOURCES wrist_escape.cpp)

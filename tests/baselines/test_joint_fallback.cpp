@@ -1,0 +1,144 @@
+// joint_fallback plugin: osc_plain away from singularities; computed torque toward the IK of the
+// desired pose inside the singular region (hysteresis, held target, restart on exit).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+
+#include "baseline_fixture.hpp"
+#include "opspace/alloc_counter.hpp"
+#include "opspace/puma_ik.hpp"
+
+namespace opspace {
+namespace {
+
+using test::puma;
+using test::Scene;
+
+const Model& model() {
+  static const Model m(puma());
+  return m;
+}
+
+constexpr double kKp = 400.0, kKv = 40.0;  // joint_fallback defaults
+
+Vec6 wristQ(double q5) {
+  Vec6 q;
+  q << 0.3, -0.5, 1.2, 0.4, q5, -0.6;
+  return q;
+}
+
+Iso3 poseOf(const Vec6& q) {
+  return pumaControlPointPose(model(), q);
+}
+
+// tau = A (-kv (q' - qd_d) - kp (q - q_t)) + b + g.
+Vec6 computedTorque(const Data& d, const Vec6& q_t, const Vec6& qd_d) {
+  return d.A * (-kKv * (d.qd - qd_d) - kKp * (d.q - q_t)) + d.b + d.g;
+}
+
+TEST(JointFallback, EqualsOscPlainAwayFromSingularities) {
+  auto jf = test::loadStrategy(model(), "joint_fallback");
+  auto plain = test::loadStrategy(model(), "osc_plain");
+  Scene s(model());
+  std::mt19937 rng(31);
+  double worst = 0.0;
+  for (int n = 0; n < 200; ++n) {  // beyond the exit thresholds 0.07 m, 0.05 m, |S5| 0.17
+    s.setState(test::randomRegularQ(rng, model(), 0.08, 0.06, 0.2), test::randomVec6(rng, 1.0));
+    test::randomTask(rng, s);
+    s.compensation = n % 2 ? NullSpaceCompensation::kFull : NullSpaceCompensation::kTaskOnly;
+    const StrategyOutput a = s.run(*jf), b = s.run(*plain);
+    ASSERT_STREQ(a.mode, "osc");
+    EXPECT_FALSE(a.restart_trajectory);
+    EXPECT_EQ(a.singular.active, kNoSingularity);
+    worst = std::max(worst, test::relDiff(a.tau, b.tau));
+  }
+  EXPECT_LT(worst, 1e-9);
+  std::printf("  joint_fallback vs osc_plain, 200 regular states: max rel diff %.1e\n", worst);
+}
+
+TEST(JointFallback, JointModeInsideWristLockAndRestartOnExit) {
+  auto jf = test::loadStrategy(model(), "joint_fallback");
+  auto plain = test::loadStrategy(model(), "osc_plain");
+  Scene s(model());
+  Vec6 qd;
+  qd << 0.1, -0.2, 0.05, 0.3, -0.1, 0.2;
+  const Vec6 q = wristQ(0.01);
+  s.setState(q, qd);
+  // Entry: target = IK nearest to the measured q, qd_d = 0.
+  Vec6 q_star = q + Vec6::Constant(0.02);
+  s.desired.pose = poseOf(q_star);
+  StrategyOutput out = s.run(*jf);
+  ASSERT_STREQ(out.mode, "joint");
+  EXPECT_TRUE(out.singular.active & kWristLock);
+  EXPECT_EQ(out.singularity_type, 2);
+  EXPECT_FALSE(out.restart_trajectory);
+  EXPECT_LT(test::relDiff(out.tau, computedTorque(s.data, q_star, Vec6::Zero())), 1e-9);
+  // Next cycle: the target moves by delta, qd_d = delta / dt.
+  const Vec6 delta = Vec6::Constant(1e-4);
+  s.desired.pose = poseOf(q_star + delta);
+  out = s.run(*jf);
+  ASSERT_STREQ(out.mode, "joint");
+  EXPECT_LT(test::relDiff(out.tau, computedTorque(s.data, q_star + delta, delta / s.dt)), 1e-7);
+  q_star += delta;
+  // Unreachable pose: the last target is held, qd_d = 0.
+  s.desired.pose.translation() = Vec3(2.0, 0.0, 0.0);
+  out = s.run(*jf);
+  ASSERT_STREQ(out.mode, "joint");
+  EXPECT_LT(test::relDiff(out.tau, computedTorque(s.data, q_star, Vec6::Zero())), 1e-9);
+  // Hysteresis: |S5| = 0.13 (between wrist_enter 0.10 and wrist_exit 0.17) stays in joint mode.
+  s.setState(wristQ(std::asin(0.13)), qd);
+  s.desired.pose = s.data.T_0c;
+  EXPECT_STREQ(s.run(*jf).mode, "joint");
+  // Exit: back to osc_plain's torque, restart requested once.
+  s.setState(wristQ(0.5), qd);
+  out = s.run(*jf);
+  ASSERT_STREQ(out.mode, "osc");
+  EXPECT_TRUE(out.restart_trajectory);
+  EXPECT_LT(test::relDiff(out.tau, s.run(*plain).tau), 1e-9);
+  EXPECT_FALSE(s.run(*jf).restart_trajectory);
+  // From OSC, |S5| = 0.13 does not enter.
+  s.setState(wristQ(std::asin(0.13)), qd);
+  EXPECT_STREQ(s.run(*jf).mode, "osc");
+}
+
+TEST(JointFallback, SigmaMinDetector) {
+  auto jf = test::loadStrategy(model(), "joint_fallback",
+                               "{detector: sigma_min, sigma_enter: 0.04, sigma_exit: 0.06}");
+  Scene s(model());
+  s.setState(wristQ(1e-3), Vec6::Zero());
+  s.desired.pose = s.data.T_0c;
+  const StrategyOutput in_joint = s.run(*jf);
+  EXPECT_STREQ(in_joint.mode, "joint");
+  EXPECT_LT(in_joint.sigma_min, 0.04);
+  // At rest on the target: only gravity is commanded.
+  EXPECT_LT(test::relDiff(in_joint.tau, s.data.g), 1e-9);
+  s.setState(wristQ(0.8), Vec6::Zero());
+  const StrategyOutput out = s.run(*jf);
+  EXPECT_STREQ(out.mode, "osc");
+  EXPECT_TRUE(out.restart_trajectory);
+}
+
+TEST(JointFallback, ComputeDoesNotAllocate) {
+  auto jf = test::loadStrategy(model(), "joint_fallback");
+  ASSERT_TRUE(allocationCountingEnabled());
+  Scene regular(model()), singular(model());
+  regular.setState(wristQ(0.8), Vec6::Constant(0.3));
+  regular.desired.pose = poseOf(wristQ(0.75));
+  singular.setState(wristQ(1e-4), Vec6::Constant(0.3));
+  singular.desired.pose = poseOf(wristQ(2e-4));
+  const StrategyInput a = regular.input(), b = singular.input();
+  StrategyOutput out;
+  jf->compute(a, out);  // warm up both paths
+  jf->compute(b, out);
+  const auto before = allocationCount();
+  for (int k = 0; k < 100; ++k) jf->compute(a, out);
+  for (int k = 0; k < 100; ++k) jf->compute(b, out);
+  for (int k = 0; k < 100; ++k) jf->compute(k % 2 ? a : b, out);  // switching both ways
+  EXPECT_EQ(allocationCount(), before);
+  EXPECT_STREQ(out.mode, "osc");
+}
+
+}  // namespace
+}  // namespace opspace

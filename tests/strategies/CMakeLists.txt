@@ -1,0 +1,19 @@
+# Strategy maths (detector, collapse, row_collapse, svd_collapse) tested directly: the plugins'
+# classes and osc_plain (the reference, through its register.hpp factory) are compiled in.
+# Loading the plugins by name through the host is tested elsewhere.
+set(STRATEGY_TEST_SOURCES
+  ${PROJECT_SOURCE_DIR}/plugins/row_collapse/row_collapse.cpp
+  ${PROJECT_SOURCE_DIR}/plugins/svd_collapse/svd_collapse.cpp
+  ${PROJECT_SOURCE_DIR}/plugins/osc_plain/osc_plain.cpp)
+set(STRATEGY_TEST_INCLUDES
+  ${PROJECT_SOURCE_DIR}/plugins/row_collapse ${PROJECT_SOURCE_DIR}/plugins/svd_collapse)
+
+opspace_add_test(test_strategies
+  SOURCES test_detector.cpp test_singular_rows.cpp test_equivalence.cpp ${STRATEGY_TEST_SOURCES}
+  LIBS opspace_core)
+target_include_directories(test_strategies PRIVATE ${STRATEGY_TEST_INCLUDES})
+
+# Its own program: the counting operator new applies to the whole process.
+opspace_add_test(test_strategies_alloc SOURCES test_alloc.cpp ${STRATEGY_TEST_SOURCES}
+  LIBS opspace_core opspace_alloc_counter)
+target_include_directories(test_strategies_alloc PRIVATE ${STRATEGY_TEST_INCLUDES})
