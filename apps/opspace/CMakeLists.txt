@@ -4,6 +4,7 @@ add_executable(opspace
   cmd_model.cpp
   cmd_plugins.cpp
   cmd_run.cpp
+  cmd_bench.cpp
 )
 target_link_libraries(opspace PRIVATE opspace_core opspace_runner opspace_alloc_counter CLI11::CLI11
                                       opspace_warnings)

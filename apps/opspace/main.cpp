@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   opspace::cli::registerModelCommand(app);
   opspace::cli::registerPluginsCommand(app);
   opspace::cli::registerRunCommand(app);
+  opspace::cli::registerBenchCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -18,3 +18,11 @@ strategy:
   name: osc_plain
 duration_s: 4.0
 seed: 1
+imperfections:                 # realistic default conditions (the paper ran a real PUMA)
+  plant_friction: true         # viscous + Coulomb joint friction, not modelled by the controller
+  model_mass_error_pct: 5      # controller model: link masses x U[0.95, 1.05], drawn per seed
+  model_inertia_error_pct: 5   # ... and link inertias
+  q_quantum_rad: 1.0e-4        # encoder resolution at the joint (about 1000 counts/rev x gear)
+  q_noise_std_rad: 2.0e-5      # electrical noise on q
+  qd_noise_std_rad_s: 2.0e-3   # noise of the speed estimate
+  control_delay_cycles: 0

@@ -1,0 +1,63 @@
+// `opspace bench [BENCH.yaml] [--out DIR] [--jobs N]`: the comparative benchmark.
+#include <climits>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include <unistd.h>
+
+#include "commands.hpp"
+#include "opspace/error.hpp"
+#include "opspace/runner/bench.hpp"
+
+namespace opspace::cli {
+
+namespace {
+struct BenchCmdOptions {
+  std::string config = OPSPACE_SOURCE_DIR "/configs/bench/paper.yaml";
+  std::string out = "results/latest";
+  int jobs = 0;
+  bool no_report = false;
+};
+
+std::string selfExe() {
+  char buf[PATH_MAX];
+  const ssize_t n = ::readlink("/proc/self/exe", buf, sizeof buf - 1);
+  if (n <= 0) throw ConfigError("cannot find the opspace program (/proc/self/exe)");
+  buf[n] = '\0';
+  return buf;
+}
+
+void runBenchCmd(const BenchCmdOptions& o) {
+  const BenchConfig bench = loadBench(o.config);  // validates every run first
+  BenchOptions bo;
+  bo.out_dir = o.out;
+  bo.jobs = o.jobs;
+  bo.self_exe = selfExe();
+  const std::size_t n = bench.scenarios.size() * bench.controllers.size() *
+                        static_cast<std::size_t>(bench.repeats);
+  std::printf("bench %s: %zu scenarios x %zu controllers x %d repeats = %zu runs\n",
+              bench.name.c_str(), bench.scenarios.size(), bench.controllers.size(),
+              bench.repeats, n);
+  const int crashed = runBench(bench, bo);
+  if (crashed > 0) std::printf("%d run(s) crashed; see their log.txt under %s/runs\n", crashed, o.out.c_str());
+  std::printf("wrote %s/summary.csv, timing.csv, bench.json, runs/\n", o.out.c_str());
+  if (o.no_report) return;
+  const std::string cmd = "/usr/bin/python3 '" OPSPACE_SOURCE_DIR "/scripts/report.py' '" + o.out + "'";
+  const int rc = std::system(cmd.c_str());
+  if (rc != 0) throw ConfigError("the report script failed (" + cmd + ")");
+  std::printf("report: %s/report.md\n", o.out.c_str());
+}
+}  // namespace
+
+void registerBenchCommand(CLI::App& app) {
+  auto o = std::make_shared<BenchCmdOptions>();
+  CLI::App* cmd = app.add_subcommand("bench", "Run every scenario x controller and report");
+  cmd->add_option("bench", o->config, "Bench file (YAML)")->capture_default_str();
+  cmd->add_option("--out", o->out, "Output folder")->capture_default_str();
+  cmd->add_option("-j,--jobs", o->jobs, "Runs at a time (default: all cores)")->check(CLI::Range(0, 256));
+  cmd->add_flag("--no-report", o->no_report, "Write the tables only, not report.md and figures");
+  cmd->callback([o] { runBenchCmd(*o); });
+}
+
+}  // namespace opspace::cli

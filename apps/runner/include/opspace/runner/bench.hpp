@@ -1,0 +1,63 @@
+// `opspace bench`: every scenario x every controller x every repeat, each run its own child
+// process (a crashing plugin loses one row, never the benchmark), then the tables and the report.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "opspace/yaml_node.hpp"
+
+namespace opspace {
+
+/// A controller entry: a label and what to put in a scenario's strategy/potentials keys, so
+/// that variants of one plugin compare as easily as different plugins.
+struct BenchController {
+  std::string label;
+  std::string description;
+  YamlNode strategy;    ///< The `strategy` block (name + params).
+  std::optional<YamlNode> potentials;  ///< The `potentials` block, or none.
+  std::optional<YamlNode> control;     ///< Optional `control` block (gains, compensation).
+};
+
+struct BenchScenario {
+  std::string name;
+  std::string file;        ///< Absolute path.
+  std::string description;
+  std::string reproduces;  ///< Paper figures, e.g. "A3/A4".
+};
+
+struct BenchConfig {
+  std::string file;
+  std::string name;
+  std::string conditions;  ///< Text: the default conditions of the scenarios.
+  int repeats = 1;
+  unsigned long seed = 1;
+  std::vector<BenchScenario> scenarios;
+  std::vector<BenchController> controllers;
+  std::optional<YamlNode> overrides;  ///< Scenario keys applied to every run (e.g. duration_s).
+};
+
+struct BenchOptions {
+  std::string out_dir;
+  int jobs = 0;          ///< 0: all cores.
+  bool report = true;    ///< Run scripts/report.py at the end.
+  bool progress = true;
+  std::string self_exe;  ///< The opspace program to run each child with.
+};
+
+/// Loads and validates a bench file, and every run it defines (scenario keys and plugin
+/// parameters, through the plugin host), before anything runs. Throws ConfigError/PluginError.
+BenchConfig loadBench(const std::string& path);
+
+/// The YAML text of one run's scenario: base scenario + controller + seed + overrides.
+std::string runConfigText(const BenchConfig& bench, const BenchScenario& s,
+                          const BenchController& c, int repeat);
+/// The seed of (scenario, repeat): the same for every controller (common random numbers).
+unsigned long runSeed(const BenchConfig& bench, const BenchScenario& s, int repeat);
+
+/// Runs everything into options.out_dir (built in a staging folder, swapped in at the end).
+/// Returns the number of runs that did not produce a summary (crashed).
+int runBench(const BenchConfig& bench, const BenchOptions& options);
+
+}  // namespace opspace

@@ -1,0 +1,238 @@
+// The benchmark's process pool and tables.
+#include <algorithm>
+#include <chrono>
+#include <cstring>
+#include <thread>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <boost/filesystem.hpp>
+
+#include "opspace/error.hpp"
+#include "opspace/json_writer.hpp"
+#include "opspace/robot_description.hpp"
+#include "opspace/runner/bench.hpp"
+#include "opspace/scenario.hpp"
+#include "run_files.hpp"
+
+extern char** environ;
+
+namespace opspace {
+
+namespace fs = boost::filesystem;
+
+namespace {
+
+struct RunSlot {
+  const BenchScenario* scenario;
+  const BenchController* controller;
+  int repeat;
+  std::string dir;
+  pid_t pid = -1;
+  std::string outcome;  ///< "" until done; "ok" or what went wrong with the process.
+};
+
+const char* const kMetrics[] = {
+    "status",          "failed_plugin",        "rms_pos_err_mm",        "max_pos_err_mm",
+    "final_pos_err_mm", "rms_ori_err_deg",     "max_ori_err_deg",       "final_ori_err_deg",
+    "peak_cmd_torque_ratio", "saturated_fraction", "peak_torque_rate_Nm_s",
+    "peak_joint_speed_rad_s", "time_singular_s", "restarts",            "cycles"};
+const char* const kTiming[] = {"cycle_us_median", "cycle_us_p99", "heap_allocs_per_cycle", "wall_s"};
+
+pid_t spawnRun(const std::string& exe, const RunSlot& r) {
+  const std::string config = r.dir + "/config.yaml", log = r.dir + "/log.txt";
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&fa, 1, 2);
+  std::vector<std::string> args = {exe, "run", config, "--out", r.dir, "--quiet"};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = -1;
+  const int rc = posix_spawn(&pid, exe.c_str(), &fa, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&fa);
+  if (rc != 0) throw ConfigError(exe + ": cannot start a benchmark run: " + std::strerror(rc));
+  return pid;
+}
+
+std::string exitText(int status) {
+  if (WIFSIGNALED(status)) return "crashed (signal " + std::to_string(WTERMSIG(status)) + ")";
+  if (WIFEXITED(status) && WEXITSTATUS(status) != 0)
+    return "crashed (exit code " + std::to_string(WEXITSTATUS(status)) + ")";
+  return "ok";
+}
+
+std::string csvField(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string o = "\"";
+  for (char c : s) o += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return o + "\"";
+}
+
+std::string potentialsText(const BenchController& c) {
+  std::string out;
+  if (!c.potentials) return out;
+  for (std::size_t i = 0; i < c.potentials->size(); ++i)
+    out += (out.empty() ? "" : "+") + c.potentials->at(i).at("name").asString();
+  return out;
+}
+
+// Scalar values of a JSON file written by `opspace run`, as the text written there.
+YAML::Node readJson(const std::string& path) {
+  try {
+    return YAML::LoadFile(path);
+  } catch (const std::exception&) {
+    return YAML::Node();
+  }
+}
+
+std::string scalar(const YAML::Node& n, const char* key) {
+  const YAML::Node v = n[key];
+  return v && v.IsScalar() ? v.Scalar() : "";
+}
+
+std::string benchJson(const BenchConfig& b, double wall_s) {
+  JsonWriter w(10);
+  w.beginObject();
+  w.key("bench").value(b.name);
+  w.key("file").value(b.file);
+  w.key("repeats").value(b.repeats);
+  w.key("conditions").value(b.conditions);
+  const RobotDescription robot = loadScenario(b.scenarios.front().file).robot;
+  w.key("torque_limits_Nm").value(Eigen::VectorXd(robot.torqueLimits()));
+  w.key("scenarios").beginArray();
+  for (const auto& s : b.scenarios) {
+    const Scenario sc = loadScenario(s.file);
+    const Imperfections& im = sc.imperfections;
+    w.beginObject();
+    w.key("name").value(s.name);
+    w.key("file").value(s.file);
+    w.key("description").value(s.description);
+    w.key("reproduces").value(s.reproduces);
+    w.key("duration_s").value(sc.duration_s);
+    w.key("imperfections").beginObject();
+    w.key("plant_friction").value(im.plant_friction);
+    w.key("model_mass_error_pct").value(im.model_mass_error_pct);
+    w.key("model_inertia_error_pct").value(im.model_inertia_error_pct);
+    w.key("q_noise_std_rad").value(im.q_noise_std_rad);
+    w.key("q_quantum_rad").value(im.q_quantum_rad);
+    w.key("qd_noise_std_rad_s").value(im.qd_noise_std_rad_s);
+    w.key("control_delay_cycles").value(im.control_delay_cycles);
+    w.endObject();
+    w.endObject();
+  }
+  w.endArray();
+  w.key("controllers").beginArray();
+  for (const auto& c : b.controllers) {
+    w.beginObject();
+    w.key("label").value(c.label);
+    w.key("strategy").value(c.strategy.at("name").asString());
+    w.key("potentials").beginArray();
+    if (c.potentials)
+      for (std::size_t i = 0; i < c.potentials->size(); ++i)
+        w.value(c.potentials->at(i).at("name").asString());
+    w.endArray();
+    w.key("description").value(c.description);
+    w.endObject();
+  }
+  w.endArray();
+  w.key("wall_s").value(wall_s);
+  w.endObject();
+  return w.str();
+}
+
+}  // namespace
+
+int runBench(const BenchConfig& b, const BenchOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::string out = fs::absolute(o.out_dir).lexically_normal().string();
+  const std::string staging = out + ".partial-" + std::to_string(::getpid());
+  fs::remove_all(staging);
+  fs::create_directories(staging + "/runs");
+
+  std::vector<RunSlot> runs;
+  for (const auto& s : b.scenarios)
+    for (const auto& c : b.controllers)
+      for (int r = 0; r < b.repeats; ++r) {
+        RunSlot slot{&s, &c, r, staging + "/runs/" + s.name + "/" + c.label + "/" + std::to_string(r), -1, ""};
+        fs::create_directories(slot.dir);
+        std::ofstream(slot.dir + "/config.yaml") << runConfigText(b, s, c, r);
+        runs.push_back(slot);
+      }
+
+  const int jobs = o.jobs > 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
+  std::size_t next = 0, done = 0, running = 0;
+  while (done < runs.size()) {
+    while (running < static_cast<std::size_t>(jobs) && next < runs.size()) {
+      runs[next].pid = spawnRun(o.self_exe, runs[next]);
+      ++next;
+      ++running;
+    }
+    int status = 0;
+    const pid_t pid = ::waitpid(-1, &status, 0);
+    if (pid < 0) break;
+    for (auto& r : runs)
+      if (r.pid == pid && r.outcome.empty()) {
+        r.outcome = exitText(status);
+        if (r.outcome == "ok" && !fs::exists(r.dir + "/summary.json")) r.outcome = "crashed (no summary)";
+        ++done;
+        --running;
+      }
+    if (o.progress) {
+      const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const double eta = el / static_cast<double>(done) * static_cast<double>(runs.size() - done);
+      std::fprintf(stderr, "\rbench %s: %zu/%zu runs done, %.0f s elapsed, ETA %.0f s   ",
+                   b.name.c_str(), done, runs.size(), el, eta);
+    }
+  }
+  if (o.progress) std::fprintf(stderr, "\n");
+
+  int crashed = 0;
+  std::string summary = "scenario,controller,strategy,potentials,repeat,seed";
+  for (const char* m : kMetrics) summary += std::string(",") + m;
+  summary += "\n";
+  std::string timing = "scenario,controller,repeat";
+  for (const char* m : kTiming) timing += std::string(",") + m;
+  timing += "\n";
+  for (const auto& r : runs) {
+    summary += csvField(r.scenario->name) + "," + csvField(r.controller->label) + "," +
+               csvField(r.controller->strategy.at("name").asString()) + "," +
+               csvField(potentialsText(*r.controller)) + "," + std::to_string(r.repeat) + "," +
+               std::to_string(runSeed(b, *r.scenario, r.repeat));
+    const YAML::Node js = r.outcome == "ok" ? readJson(r.dir + "/summary.json") : YAML::Node();
+    if (!js) {
+      ++crashed;
+      summary += ",crashed," + csvField(r.outcome);
+      for (std::size_t i = 2; i < std::size(kMetrics); ++i) summary += ",";
+    } else {
+      for (const char* m : kMetrics) summary += "," + csvField(scalar(js, m));
+    }
+    summary += "\n";
+    timing += csvField(r.scenario->name) + "," + csvField(r.controller->label) + "," +
+              std::to_string(r.repeat);
+    const YAML::Node tj = readJson(r.dir + "/timing.json");
+    for (const char* m : kTiming) timing += "," + (tj ? scalar(tj, m) : std::string());
+    timing += "\n";
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  writeFileAtomically(staging + "/summary.csv", summary);
+  writeFileAtomically(staging + "/timing.csv", timing);
+  writeFileAtomically(staging + "/bench.json", benchJson(b, wall));
+
+  // Swap the finished folder in: the previous results survive until this one is complete.
+  const std::string old = out + ".old-" + std::to_string(::getpid());
+  if (fs::exists(out)) fs::rename(out, old);
+  fs::create_directories(fs::path(out).parent_path());
+  fs::rename(staging, out);
+  fs::remove_all(old);
+  return crashed;
+}
+
+}  // namespace opspace
