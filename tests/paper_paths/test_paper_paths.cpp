@@ -1,0 +1,49 @@
+// The paper's claims in closed loop (ideal conditions), asserted on the host's metrics.
+#include <gtest/gtest.h>
+
+#include "opspace/runner/closed_loop.hpp"
+
+namespace opspace {
+namespace {
+
+RunMetrics run(const std::string& scenario, const std::string& strategy, const std::string& potentials) {
+  const std::string yaml = "base: " OPSPACE_SOURCE_DIR "/configs/scenarios/ideal/" + scenario +
+                           ".yaml\nstrategy: " + strategy + "\n" +
+                           (potentials.empty() ? "" : "potentials: " + potentials + "\n");
+  const Scenario s = parseScenario(YamlNode::loadString(yaml, scenario + " (test)"), ".");
+  RunOptions o;
+  o.write_trace = false;
+  const RunResult r = runScenario(s, o);
+  ::testing::Test::RecordProperty(scenario + "/" + strategy + "/peak_cmd_torque_ratio",
+                                  std::to_string(r.metrics.peak_cmd_torque_ratio));
+  return r.metrics;
+}
+
+// Section 7, A3/A4: through q5 = 0 on a feasible path. The blended row collapse with the
+// scenario's escape potentials keeps the commanded torque within the limits and the errors
+// small; plain OSC exceeds the limits. (Measured, not asserted: the switched collapse commands
+// 3.3x the limits at the switch, and the blended one without potentials 2.0x.)
+TEST(PaperPaths, FeasibleWristCrossingRowCollapseWithinLimitsPlainOscNot) {
+  const RunMetrics rc = run("wrist_feasible", "{name: row_collapse, params: {blend: true}}", "");
+  EXPECT_EQ(rc.status, "ok");
+  EXPECT_LT(rc.peak_cmd_torque_ratio, 1.0);
+  EXPECT_LT(rc.max_pos_err_mm, 2.0);  // measured 0.66 mm
+  EXPECT_LT(rc.max_ori_err_deg, 5.0); // measured 2.6 deg
+  EXPECT_LT(rc.final_pos_err_mm, 0.1);
+  const RunMetrics plain = run("wrist_feasible", "{name: osc_plain}", "[]");
+  EXPECT_GT(plain.peak_cmd_torque_ratio, 1.0);  // measured 6.4
+}
+
+// Section 7.2, A5/A6 (type 2): from wrist lock along the degenerate rotation, the collapse with
+// the wrist_escape potential reaches the goal; without the potential it does not.
+TEST(PaperPaths, WristEscapeNeedsTheNullSpacePotential) {
+  const RunMetrics with = run("wrist_escape", "{name: row_collapse}", "[{name: wrist_escape}]");
+  EXPECT_LT(with.final_ori_err_deg, 0.1);
+  EXPECT_LT(with.final_pos_err_mm, 1.0);
+  EXPECT_GT(with.max_ori_err_deg, 10.0);  // the large initial orientation error of A6
+  const RunMetrics without = run("wrist_escape", "{name: row_collapse}", "[]");
+  EXPECT_GT(without.final_ori_err_deg, 20.0);  // measured 30 deg: never turns
+}
+
+}  // namespace
+}  // namespace opspace
