@@ -51,3 +51,7 @@ if(OPSPACE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+if(OPSPACE_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()
