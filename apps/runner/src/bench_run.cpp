@@ -87,10 +87,11 @@ std::string potentialsText(const BenchController& c) {
 // Scalar values of a JSON file written by `opspace run`, as the text written there.
 YAML::Node readJson(const std::string& path) {
   try {
-    return YAML::LoadFile(path);
+    const YAML::Node n = YAML::LoadFile(path);
+    if (n.IsMap()) return n;
   } catch (const std::exception&) {
-    return YAML::Node();
   }
+  return YAML::Node(YAML::NodeType::Undefined);
 }
 
 std::string scalar(const YAML::Node& n, const char* key) {
@@ -206,8 +207,9 @@ int runBench(const BenchConfig& b, const BenchOptions& o) {
                csvField(r.controller->strategy.at("name").asString()) + "," +
                csvField(potentialsText(*r.controller)) + "," + std::to_string(r.repeat) + "," +
                std::to_string(runSeed(b, *r.scenario, r.repeat));
-    const YAML::Node js = r.outcome == "ok" ? readJson(r.dir + "/summary.json") : YAML::Node();
-    if (!js) {
+    const YAML::Node js = r.outcome == "ok" ? readJson(r.dir + "/summary.json")
+                                               : YAML::Node(YAML::NodeType::Undefined);
+    if (!js.IsDefined()) {
       ++crashed;
       summary += ",crashed," + csvField(r.outcome);
       for (std::size_t i = 2; i < std::size(kMetrics); ++i) summary += ",";
@@ -218,7 +220,7 @@ int runBench(const BenchConfig& b, const BenchOptions& o) {
     timing += csvField(r.scenario->name) + "," + csvField(r.controller->label) + "," +
               std::to_string(r.repeat);
     const YAML::Node tj = readJson(r.dir + "/timing.json");
-    for (const char* m : kTiming) timing += "," + (tj ? scalar(tj, m) : std::string());
+    for (const char* m : kTiming) timing += "," + (tj.IsDefined() ? scalar(tj, m) : std::string());
     timing += "\n";
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

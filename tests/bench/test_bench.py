@@ -1,0 +1,161 @@
+#!/usr/bin/python3
+"""End-to-end tests of `opspace bench`, run by CTest (tests/bench/CMakeLists.txt).
+
+Environment: OPSPACE_EXE (the opspace program), BENCHTEST_DIR (this folder),
+BENCHTEST_CRASH_BENCH (the configured crash bench file), BENCHTEST_CRASH_PLUGIN (its .so).
+"""
+import csv
+import io
+import os
+import shutil
+import subprocess
+import tempfile
+import unittest
+
+EXE = os.environ.get("OPSPACE_EXE", "")
+HERE = os.environ.get("BENCHTEST_DIR", os.path.dirname(os.path.abspath(__file__)))
+
+SUMMARY_HEADER = [
+    "scenario", "controller", "strategy", "potentials", "repeat", "seed", "status",
+    "failed_plugin", "rms_pos_err_mm", "max_pos_err_mm", "final_pos_err_mm", "rms_ori_err_deg",
+    "max_ori_err_deg", "final_ori_err_deg", "peak_cmd_torque_ratio", "saturated_fraction",
+    "peak_torque_rate_Nm_s", "peak_joint_speed_rad_s", "time_singular_s", "restarts", "cycles"]
+TIMING_HEADER = ["scenario", "controller", "repeat", "cycle_us_median", "cycle_us_p99",
+                 "heap_allocs_per_cycle", "wall_s"]
+RUN_STATUSES = {"ok", "saturated", "singular", "diverged", "failed"}
+
+
+def bench(bench_file, out, jobs):
+    """Runs `opspace bench` (no report); returns the CompletedProcess."""
+    return subprocess.run([EXE, "bench", bench_file, "--out", out, "--jobs", str(jobs),
+                           "--no-report"], capture_output=True, text=True, timeout=110)
+
+
+def read_csv(path):
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    return rows[0], rows[1:]
+
+
+class BenchTest(unittest.TestCase):
+    def setUp(self):
+        self.assertTrue(EXE and os.access(EXE, os.X_OK), f"OPSPACE_EXE not executable: {EXE!r}")
+        self.tmp = tempfile.mkdtemp(prefix="opspace_benchtest_")
+
+    def tearDown(self):
+        shutil.rmtree(self.tmp, ignore_errors=True)
+
+    def run_ok(self, bench_file, out, jobs):
+        p = bench(bench_file, out, jobs)
+        self.assertEqual(p.returncode, 0, f"bench failed:\n{p.stdout}\n{p.stderr}")
+        return p
+
+
+class JobsDeterminism(BenchTest):
+    """The short bench gives the same summary.csv with 1 and 2 jobs, of the right shape."""
+
+    def test_jobs_1_and_2(self):
+        short = os.path.join(HERE, "short.yaml")
+        d1, d2 = os.path.join(self.tmp, "j1"), os.path.join(self.tmp, "j2")
+        self.run_ok(short, d1, 1)
+        self.run_ok(short, d2, 2)
+        with open(os.path.join(d1, "summary.csv"), "rb") as f1, \
+                open(os.path.join(d2, "summary.csv"), "rb") as f2:
+            self.assertEqual(f1.read(), f2.read(), "summary.csv differs between --jobs 1 and 2")
+
+        for d in (d1, d2):
+            header, rows = read_csv(os.path.join(d, "summary.csv"))
+            self.assertEqual(header, SUMMARY_HEADER)
+            self.assertEqual(len(rows), 2 * 2 * 2)
+            cells = set()
+            for row in rows:
+                self.assertEqual(len(row), len(SUMMARY_HEADER), row)
+                r = dict(zip(header, row))
+                self.assertIn(r["status"], RUN_STATUSES, row)
+                self.assertEqual(r["cycles"], "300", row)  # 0.3 s at 1 kHz
+                cells.add((r["scenario"], r["controller"], r["repeat"]))
+            self.assertEqual(cells, {(s, c, r) for s in ("nonsingular", "wrist_feasible")
+                                     for c in ("osc_plain", "row_collapse") for r in ("0", "1")})
+
+            header, rows = read_csv(os.path.join(d, "timing.csv"))
+            self.assertEqual(header, TIMING_HEADER)
+            self.assertEqual(len(rows), 8)
+            for row in rows:
+                self.assertEqual(len(row), len(TIMING_HEADER), row)
+                r = dict(zip(header, row))
+                self.assertNotEqual(r["heap_allocs_per_cycle"], "", row)
+                self.assertEqual(float(r["heap_allocs_per_cycle"]), 0.0, row)
+
+            self.assertTrue(os.path.isfile(os.path.join(d, "bench.json")))
+            for s in ("nonsingular", "wrist_feasible"):
+                for c in ("osc_plain", "row_collapse"):
+                    for rep in ("0", "1"):
+                        run = os.path.join(d, "runs", s, c, rep)
+                        for f in ("config.yaml", "log.txt", "summary.json", "timing.json",
+                                  "trace.csv"):
+                            self.assertTrue(os.path.isfile(os.path.join(run, f)),
+                                            os.path.join(run, f))
+            # No staging or backup folders left next to the output.
+            left = [n for n in os.listdir(self.tmp) if ".partial-" in n or ".old-" in n]
+            self.assertEqual(left, [])
+
+
+class CrashingPlugin(BenchTest):
+    """A strategy that aborts loses its own rows only; the bench completes and exits 0."""
+
+    def test_crash(self):
+        crash_bench = os.environ.get("BENCHTEST_CRASH_BENCH", "")
+        plugin = os.environ.get("BENCHTEST_CRASH_PLUGIN", "")
+        self.assertTrue(os.path.isfile(crash_bench), f"no crash bench file: {crash_bench!r}")
+        self.assertTrue(os.path.isfile(plugin), f"crash plugin not built: {plugin!r}")
+        out = os.path.join(self.tmp, "out")
+        p = self.run_ok(crash_bench, out, 2)
+
+        header, rows = read_csv(os.path.join(out, "summary.csv"))
+        self.assertEqual(header, SUMMARY_HEADER)
+        self.assertEqual(len(rows), 2 * 2)
+        by_controller = {}
+        for row in rows:
+            self.assertEqual(len(row), len(SUMMARY_HEADER), row)
+            r = dict(zip(header, row))
+            by_controller.setdefault(r["controller"], []).append(r)
+        self.assertEqual(sorted(by_controller), ["crash", "osc_plain"])
+        for r in by_controller["osc_plain"]:
+            self.assertIn(r["status"], RUN_STATUSES, r)
+            self.assertEqual(r["cycles"], "300", r)
+        for r in by_controller["crash"]:
+            self.assertEqual(r["status"], "crashed",
+                             f"a crashed run must have status 'crashed': {r}")
+            self.assertEqual(r["strategy"], plugin, r)
+            self.assertTrue(r["failed_plugin"].startswith("crashed ("), r)  # how it died
+            self.assertEqual(r["cycles"], "", r)
+            self.assertTrue(os.path.isfile(os.path.join(
+                out, "runs", r["scenario"], "crash", "0", "log.txt")))
+
+        header, rows = read_csv(os.path.join(out, "timing.csv"))
+        self.assertEqual(header, TIMING_HEADER)
+        self.assertEqual(len(rows), 4)
+        # cmd_bench reports the crashed runs and carries on.
+        self.assertIn("2 run(s) crashed", p.stdout)
+
+
+class BadEntry(BenchTest):
+    """An unknown strategy parameter fails at load, before any run and any output."""
+
+    def test_unknown_param(self):
+        bad = os.path.join(HERE, "bad_param.yaml")
+        out = os.path.join(self.tmp, "out")
+        p = bench(bad, out, 1)
+        self.assertNotEqual(p.returncode, 0, p.stdout)
+        lines = [l for l in p.stderr.splitlines() if l.strip()]
+        self.assertEqual(len(lines), 1, p.stderr)
+        self.assertIn("bad_param.yaml", lines[0])
+        self.assertIn("nope", lines[0])
+        self.assertIn("controllers[1].strategy.params", lines[0])
+        self.assertNotIn("runs done", p.stderr)
+        self.assertFalse(os.path.exists(out))
+        self.assertEqual(os.listdir(self.tmp), [])  # no staging folder either
+
+
+if __name__ == "__main__":
+    unittest.main()
