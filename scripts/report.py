@@ -357,11 +357,11 @@ class Claims:
         v, ref = self.get(scen, ctrl, metric), self.get(ref_scen, ctrl, metric)
         if v is None or ref is None:
             return None, "%s %s: %s %s, %s %s -> n/a (missing runs)" % (
-                ctrl, metric, scen, fmt(v), ref_scen, fmt(ref))
+                ctrl, metric, scen, fmt(v), ref_scen, fmt(ref)), None
         ok = v <= ratio * ref
         r = v / ref if ref > 0 else (float("inf") if v > 0 else 0.0)
         return ok, "%s %s: %s %s vs %s %s: ratio %s, limit %s -> %s" % (
-            ctrl, metric, scen, fmt(v), ref_scen, fmt(ref), fmt(r), fmt(ratio), mark(ok))
+            ctrl, metric, scen, fmt(v), ref_scen, fmt(ref), fmt(r), fmt(ratio), mark(ok)), r
 
     def rms_claim(self, num, title, scen, ratio, const_name):
         checks = [self.ratio_check(scen, COLLAPSE, m, NONSINGULAR, ratio)
@@ -371,7 +371,9 @@ class Claims:
                 "statement": "%s's rms position and rms orientation error on %s are each at most "
                              "%s x its own on %s." % (COLLAPSE, scen, fmt(ratio), NONSINGULAR),
                 "thresholds": ["%s = %s" % (const_name, fmt(ratio))],
-                "lines": [c[1] for c in checks], "value": v}
+                "lines": [c[1] for c in checks], "value": v,
+                "short": "%s/%s ratio: pos %s, ori %s (limit %s)" % (
+                    scen, NONSINGULAR, fmt(checks[0][2]), fmt(checks[1][2]), fmt(ratio))}
 
     def claim1(self):
         return self.rms_claim(1, "Feasible singular path (Section 7, A3/A4 vs A1/A2)",
@@ -414,7 +416,9 @@ class Claims:
                                "WRIST_ESCAPE_MAX_FINAL_ORI_DEG = %s" % fmt(WRIST_ESCAPE_MAX_FINAL_ORI_DEG),
                                "WRIST_ESCAPE_MAX_FINAL_ORI_FRACTION = %s" % fmt(WRIST_ESCAPE_MAX_FINAL_ORI_FRACTION),
                                "WRIST_ESCAPE_MAX_FINAL_POS_MM = %s" % fmt(WRIST_ESCAPE_MAX_FINAL_POS_MM)],
-                "lines": [t for _, t in checks], "value": and3([ok for ok, _ in checks])}
+                "lines": [t for _, t in checks], "value": and3([ok for ok, _ in checks]),
+                "short": "max ori %s deg (nonsingular %s), final ori %s deg, final pos %s mm"
+                         % (fmt(mx), fmt(mx_ns), fmt(fo), fmt(fp))}
 
     def plain_fails_on(self, scen):
         """(True/False/None, text) for osc_plain on one singular scenario."""
@@ -453,25 +457,28 @@ class Claims:
                      "%d" % (n_true, len(SINGULAR_SCENARIOS), n_none, WRIST_FEASIBLE, need))
         return {"num": 4, "title": "Plain OSC fails near singularity (Sections 1, 4)",
                 "statement": "On each singular scenario %s ends with status %s, or exceeds the "
-                             "torque limits, or has rms position error > %s x %s's; holds if on "
-                             "%s and at least %s of %s." % (
-                                 PLAIN, "/".join(PLAIN_FAIL_STATUSES), fmt(PLAIN_RMS_POS_FACTOR),
-                                 COLLAPSE, WRIST_FEASIBLE, fmt(PLAIN_MIN_SCENARIO_FRACTION),
-                                 ", ".join(SINGULAR_SCENARIOS)),
+                             "torque limits (peak_cmd_torque_ratio > %s), or has rms position error > %s x "
+                             "%s's; the claim holds if this is so on %s and on at least %d of the "
+                             "%d singular scenarios (%s)." % (
+                                 PLAIN, "/".join(PLAIN_FAIL_STATUSES), fmt(PLAIN_TORQUE_RATIO_LIMIT),
+                                 fmt(PLAIN_RMS_POS_FACTOR), COLLAPSE, WRIST_FEASIBLE, need,
+                                 len(SINGULAR_SCENARIOS), ", ".join(SINGULAR_SCENARIOS)),
                 "thresholds": ["PLAIN_FAIL_STATUSES = %s" % "/".join(PLAIN_FAIL_STATUSES),
                                "PLAIN_FAIL_STATUS_MIN_FRACTION = %s (of evaluated repeats)"
                                % fmt(PLAIN_FAIL_STATUS_MIN_FRACTION),
                                "PLAIN_TORQUE_RATIO_LIMIT = %s" % fmt(PLAIN_TORQUE_RATIO_LIMIT),
                                "PLAIN_RMS_POS_FACTOR = %s" % fmt(PLAIN_RMS_POS_FACTOR),
                                "PLAIN_MIN_SCENARIO_FRACTION = %s" % fmt(PLAIN_MIN_SCENARIO_FRACTION)],
-                "lines": lines, "value": v}
+                "lines": lines, "value": v,
+                "short": ", ".join("%s %s" % (sc, mark(x)) for sc, x, _ in per)}
 
     def claim5(self):
-        lines = []
+        lines, ratios = [], []
         known = 0.0    # sum over decided switching scenarios: 1 - f if blend lower, else -f
         unknown = 0    # scenarios whose contribution is undecided
         n_switch = 0   # scenarios where row_collapse is known to switch
         n_lower = 0
+        n_rc = 0       # scenarios with an evaluated row_collapse run
         for s in self.scenarios:
             rs = self.get(s, COLLAPSE, "restarts")
             ts = self.get(s, COLLAPSE, "time_singular_s")
@@ -479,6 +486,7 @@ class Claims:
                 unknown += 1
                 lines.append("%s: no evaluated %s run -> n/a (missing runs)" % (s, COLLAPSE))
                 continue
+            n_rc += 1
             sw = (rs is not None and rs > 0) or (ts is not None and ts > 0)
             if not sw:
                 lines.append("%s: %s does not switch (restarts %s, time singular %s s) -> not counted"
@@ -496,6 +504,7 @@ class Claims:
             n_lower += lower
             known += (1 - BLEND_MAJORITY_FRACTION) if lower else -BLEND_MAJORITY_FRACTION
             r = b / a if a > 0 else (float("inf") if b > 0 else 0.0)
+            ratios.append("%s %s" % (s, fmt(r)))
             lines.append("%s: %s switches (restarts %s, time singular %s s); peak torque rate %s %s "
                          "N m/s, %s %s N m/s, ratio %s -> %s" % (
                              s, COLLAPSE, fmt(rs), fmt(ts), COLLAPSE, fmt(a), BLEND, fmt(b), fmt(r),
@@ -519,8 +528,9 @@ class Claims:
                                 COLLAPSE, BLEND, COLLAPSE),
                "thresholds": ["BLEND_MAJORITY_FRACTION = %s (strictly more than this fraction)"
                               % fmt(BLEND_MAJORITY_FRACTION)],
-               "lines": lines, "value": v}
-        if v is None and unknown == 0 and n_switch == 0:
+               "lines": lines, "value": v,
+               "short": "blend/row_collapse peak torque rate: " + (", ".join(ratios) or "-")}
+        if v is None and unknown == 0 and n_switch == 0 and n_rc > 0:
             out["verdict"] = "not evaluated (%s does not switch on any scenario)" % COLLAPSE
         return out
 
@@ -578,7 +588,10 @@ def set_yscale(ax, arrays, decades=3.0):
         return "linear"
     lo, hi = float(np.percentile(pos, 1)), float(pos.max())
     if hi / lo > 10 ** decades:
+        from matplotlib.ticker import LogLocator, NullFormatter
         ax.set_yscale("log", nonpositive="clip")
+        ax.yaxis.set_minor_locator(LogLocator(base=10.0, subs=(2.0, 5.0)))
+        ax.yaxis.set_minor_formatter(NullFormatter())
         ax.set_ylim(10 ** math.floor(math.log10(lo)), 10 ** math.ceil(math.log10(hi) + 1e-9))
         return "log"
     ax.set_ylim(0, hi * 1.08)
@@ -954,12 +967,16 @@ def build(d):
     w = [max(len(str(x)) for x in col) for col in zip(hdr, *rows)]
     out = ["  ".join(str(x).ljust(n) for x, n in zip(r, w)).rstrip() for r in [hdr] + rows]
     for c in claims:
-        out.append("claim %d (%s): %s" % (c["num"], c["title"], c["verdict"]))
+        out.append("claim %d (%s): %s [%s]" % (c["num"], c["title"], c["verdict"], c["short"]))
     for wmsg in warnings:
         out.append("warning: %s" % wmsg)
-    out.append("wrote %s and %d figures in %s" % (path, 1 + sum(len(v) for v in scen_figs.values()),
+    out.append("wrote %s and %d figure(s) in %s" % (path, 1 + sum(len(v) for v in scen_figs.values()),
                                                   fig_dir))
-    print("\n".join(out))
+    try:
+        sys.stdout.write("\n".join(out) + "\n")
+        sys.stdout.flush()
+    except BrokenPipeError:   # e.g. piped into head
+        pass
     return 0
 
 
