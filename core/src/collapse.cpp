@@ -126,28 +126,13 @@ int collapseTask(const CollapseSpec& spec, const Data& data, const Vec6& F_star,
 }
 
 SolveStatus computeCollapsedTaskInertia(const Data& data, CollapseWorkspace& ws, double rcond_min) {
-  OscWorkspace& o = ws.osc;
-  const int k = o.rows();
-  if (ws.blended == 0) return computeTaskInertia(data, o, 0.0, rcond_min);
-  // As computeTaskInertia, with diag(w_i mu_i) instead of damping_sq I.
-  o.Ainv_Jt = data.A_llt.solve(o.J.transpose());
-  o.Lambda_inv.noalias() = o.J * o.Ainv_Jt;
-  o.Lambda_inv.diagonal() += ws.damping;
-  o.llt.compute(o.Lambda_inv);
-  o.rcond = o.llt.info() == Eigen::Success ? o.llt.rcond() : 0.0;
-  if (o.llt.info() != Eigen::Success || !(o.rcond >= rcond_min)) {
-    o.Lambda.setZero(k, k);
-    o.Jbar.setZero(6, k);
-    return SolveStatus::kSingular;
-  }
-  o.Lambda.setIdentity(k, k);
-  o.llt.solveInPlace(o.Lambda);
-  o.Jbar.noalias() = o.Ainv_Jt * o.Lambda;
-  return SolveStatus::kOk;
+  // Lambda^-1 = J A^-1 J^T + diag(w_i mu_i): computeTaskInertia with a damping per row.
+  if (ws.blended == 0) return computeTaskInertia(data, ws.osc, 0.0, rcond_min);
+  return computeTaskInertia(data, ws.osc, ws.damping, rcond_min);
 }
 
 void computeCollapsedControl(const StrategyInput& in, const CollapseSpec& spec,
-                             CollapseWorkspace& ws, double rcond_min, double fallback_kd,
+                             CollapseWorkspace& ws, const OscFallback& fallback,
                              StrategyOutput& out) {
   const Vec6 f_star = computeTaskAccel(in.gains, in.data, in.desired);
   out.rows_removed = collapseTask(spec, in.data, f_star, ws);
@@ -161,14 +146,8 @@ void computeCollapsedControl(const StrategyInput& in, const CollapseSpec& spec,
                                                                   : Vec6::Zero());
     return;
   }
-  out.status = computeCollapsedTaskInertia(in.data, ws, rcond_min);
-  if (out.status != SolveStatus::kOk) {
-    out.mode = "singular_hold";
-    out.tau = computeSafeHoldTorque(in.data, fallback_kd);
-    return;
-  }
-  const Vec6 gamma0 = computePotentialsTorque(in, f_star, out.singular);
-  out.tau = computeOscTorque(in.data, ws.osc, gamma0, in.compensation);
+  const SolveStatus status = computeCollapsedTaskInertia(in.data, ws, fallback.rcond_min);
+  finishOscCycle(in, ws.osc, status, f_star, fallback, out);
 }
 
 double collapsedSigmaMin(const CollapseWorkspace& ws, unsigned linear_rows, double length_m) {

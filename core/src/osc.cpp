@@ -30,12 +30,10 @@ void OscWorkspace::resize(int k) {
   Jbar.resize(6, k);
 }
 
-SolveStatus computeTaskInertia(const Data& data, OscWorkspace& ws, double damping_sq,
-                               double rcond_min) {
+namespace {
+// Factors Lambda^-1 (already formed in ws.Lambda_inv) and derives Lambda and Jbar.
+SolveStatus factorTaskInertia(OscWorkspace& ws, double rcond_min) {
   const int k = ws.rows();
-  ws.Ainv_Jt = data.A_llt.solve(ws.J.transpose());
-  ws.Lambda_inv.noalias() = ws.J * ws.Ainv_Jt;
-  ws.Lambda_inv.diagonal().array() += damping_sq;
   ws.llt.compute(ws.Lambda_inv);
   ws.rcond = ws.llt.info() == Eigen::Success ? ws.llt.rcond() : 0.0;
   if (ws.llt.info() != Eigen::Success || !(ws.rcond >= rcond_min)) {
@@ -47,6 +45,23 @@ SolveStatus computeTaskInertia(const Data& data, OscWorkspace& ws, double dampin
   ws.llt.solveInPlace(ws.Lambda);
   ws.Jbar.noalias() = ws.Ainv_Jt * ws.Lambda;
   return SolveStatus::kOk;
+}
+}  // namespace
+
+SolveStatus computeTaskInertia(const Data& data, OscWorkspace& ws, double damping_sq,
+                               double rcond_min) {
+  ws.Ainv_Jt = data.A_llt.solve(ws.J.transpose());
+  ws.Lambda_inv.noalias() = ws.J * ws.Ainv_Jt;
+  ws.Lambda_inv.diagonal().array() += damping_sq;
+  return factorTaskInertia(ws, rcond_min);
+}
+
+SolveStatus computeTaskInertia(const Data& data, OscWorkspace& ws, const TaskVector& damping,
+                               double rcond_min) {
+  ws.Ainv_Jt = data.A_llt.solve(ws.J.transpose());
+  ws.Lambda_inv.noalias() = ws.J * ws.Ainv_Jt;
+  ws.Lambda_inv.diagonal() += damping;
+  return factorTaskInertia(ws, rcond_min);
 }
 
 Vec6 computeNullSpaceTorque(const OscWorkspace& ws, const Vec6& gamma0) {
@@ -78,6 +93,30 @@ Vec6 computePotentialsTorque(const StrategyInput& in, const Vec6& task_accel,
     sum += g0;
   }
   return sum;
+}
+
+void addOscFallbackParams(ParamSchema& s) {
+  s.addDouble("rcond_min", 1e-12, "", 0.0, 1e-2,
+              "Reciprocal condition of J A^-1 J^T below which the solve reports 'singular' and "
+              "the torque falls back to b + g - A kd q'");
+  s.addDouble("fallback_kd", 20.0, "1/s", 0.0, 1e3,
+              "Joint damping of the fallback torque when the solve is singular");
+}
+
+OscFallback oscFallbackFromParams(const Params& p) {
+  return OscFallback{p.getDouble("rcond_min"), p.getDouble("fallback_kd")};
+}
+
+void finishOscCycle(const StrategyInput& in, const OscWorkspace& ws, SolveStatus status,
+                    const Vec6& task_accel, const OscFallback& fallback, StrategyOutput& out) {
+  out.status = status;
+  if (status != SolveStatus::kOk) {
+    out.mode = "singular_hold";
+    out.tau = computeSafeHoldTorque(in.data, fallback.fallback_kd);
+    return;
+  }
+  const Vec6 gamma0 = computePotentialsTorque(in, task_accel, out.singular);
+  out.tau = computeOscTorque(in.data, ws, gamma0, in.compensation);
 }
 
 Vec6 computeSafeHoldTorque(const Data& data, double kd_per_s) {

@@ -34,11 +34,7 @@ class Dls final : public opspace::Strategy {
         "the wrist-lock torque at its regular level (tests/baselines)");
     s.addDouble("length_m", 0.5, "m", 1e-3, 10.0,
                 "Characteristic length L: linear task rows divided by L (H = diag(I/L, I))");
-    s.addDouble("rcond_min", 1e-12, "", 0.0, 1e-2,
-                "Reciprocal condition of Lambda^-1 below which the solve reports 'singular' "
-                "and the torque falls back to b + g - A kd q'");
-    s.addDouble("fallback_kd", 20.0, "1/s", 0.0, 1e3,
-                "Joint damping of the fallback torque when the solve is singular");
+    opspace::addOscFallbackParams(s);
     return s;
   }
 
@@ -48,8 +44,7 @@ class Dls final : public opspace::Strategy {
     epsilon_ = p.getDouble("epsilon");
     lambda_max_ = p.getDouble("lambda_max");
     length_m_ = p.getDouble("length_m");
-    rcond_min_ = p.getDouble("rcond_min");
-    fallback_kd_ = p.getDouble("fallback_kd");
+    fallback_ = opspace::oscFallbackFromParams(p);
     ws_.resize(6);
   }
 
@@ -75,21 +70,16 @@ class Dls final : public opspace::Strategy {
     out.rows_removed = 0;
     out.singularity_type = 0;
     out.restart_trajectory = false;
-    out.status = opspace::computeTaskInertia(in.data, ws_, damping_sq, rcond_min_);
-    if (out.status != opspace::SolveStatus::kOk) {
-      out.mode = "singular_hold";
-      out.tau = opspace::computeSafeHoldTorque(in.data, fallback_kd_);
-      return;
-    }
-    const opspace::Vec6 gamma0 = opspace::computePotentialsTorque(in, f_star, out.singular);
-    out.tau = opspace::computeOscTorque(in.data, ws_, gamma0, in.compensation);
+    const opspace::SolveStatus status =
+        opspace::computeTaskInertia(in.data, ws_, damping_sq, fallback_.rcond_min);
+    opspace::finishOscCycle(in, ws_, status, f_star, fallback_, out);
   }
 
  private:
   opspace::OscWorkspace ws_;
   bool variable_ = true;
   double lambda_ = 0.1, epsilon_ = 0.04, lambda_max_ = 0.2, length_m_ = 0.5;
-  double rcond_min_ = 1e-12, fallback_kd_ = 20.0;
+  opspace::OscFallback fallback_;
 };
 
 }  // namespace

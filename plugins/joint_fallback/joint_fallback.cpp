@@ -35,11 +35,7 @@ class JointFallback final : public opspace::Strategy {
     s.addDouble("kv", 40.0, "1/s", 0.0, 1e4, "Joint-space damping gain (joint mode)");
     s.addVector("ik_weights", {1.0, 1.0, 1.0, 1.0, 1.0, 1.0}, 6, "", 0.0, 1e6,
                 "Weights of the joint distance sum w_i dq_i^2 choosing the IK solution");
-    s.addDouble("rcond_min", 1e-12, "", 0.0, 1e-2,
-                "OSC mode: reciprocal condition of J A^-1 J^T below which the torque falls "
-                "back to b + g - A kd q'");
-    s.addDouble("fallback_kd", 20.0, "1/s", 0.0, 1e3,
-                "Joint damping of the fallback torque when the OSC solve is singular");
+    opspace::addOscFallbackParams(s);  // OSC mode
     return s;
   }
 
@@ -57,8 +53,7 @@ class JointFallback final : public opspace::Strategy {
     kp_ = p.getDouble("kp");
     kv_ = p.getDouble("kv");
     weights_ = p.getVec6("ik_weights");
-    rcond_min_ = p.getDouble("rcond_min");
-    fallback_kd_ = p.getDouble("fallback_kd");
+    fallback_ = opspace::oscFallbackFromParams(p);
     ws_.resize(6);
     reset();
   }
@@ -112,21 +107,17 @@ class JointFallback final : public opspace::Strategy {
     ws_.F_star = f_star;
     ws_.Jdot_qdot = in.data.Jdot_qdot_0;
     out.mode = "osc";
-    out.status = opspace::computeTaskInertia(in.data, ws_, 0.0, rcond_min_);
-    if (out.status != opspace::SolveStatus::kOk) {
-      out.mode = "singular_hold";
-      out.tau = opspace::computeSafeHoldTorque(in.data, fallback_kd_);
-      return;
-    }
-    const opspace::Vec6 gamma0 = opspace::computePotentialsTorque(in, f_star, out.singular);
-    out.tau = opspace::computeOscTorque(in.data, ws_, gamma0, in.compensation);
+    const opspace::SolveStatus status =
+        opspace::computeTaskInertia(in.data, ws_, 0.0, fallback_.rcond_min);
+    opspace::finishOscCycle(in, ws_, status, f_star, fallback_, out);
   }
 
   opspace::OscWorkspace ws_;
   opspace::SingularityDetector detector_;
   bool use_sigma_ = false, joint_ = false;
   double sigma_enter_ = 0.04, sigma_exit_ = 0.06, length_m_ = 0.5;
-  double kp_ = 400.0, kv_ = 40.0, rcond_min_ = 1e-12, fallback_kd_ = 20.0;
+  double kp_ = 400.0, kv_ = 40.0;
+  opspace::OscFallback fallback_;
   opspace::Vec6 weights_ = opspace::Vec6::Ones(), q_target_ = opspace::Vec6::Zero();
 };
 

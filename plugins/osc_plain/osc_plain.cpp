@@ -9,17 +9,12 @@ class OscPlain final : public opspace::Strategy {
  public:
   static opspace::ParamSchema schema() {
     opspace::ParamSchema s;
-    s.addDouble("rcond_min", 1e-12, "", 0.0, 1e-2,
-                "Reciprocal condition of J A^-1 J^T below which the solve reports 'singular' "
-                "and the torque falls back to b + g - A kd q'");
-    s.addDouble("fallback_kd", 20.0, "1/s", 0.0, 1e3,
-                "Joint damping of the fallback torque when the solve is singular");
+    opspace::addOscFallbackParams(s);
     return s;
   }
 
   void configure(const opspace::Params& p, const opspace::Model& /*model*/) override {
-    rcond_min_ = p.getDouble("rcond_min");
-    fallback_kd_ = p.getDouble("fallback_kd");
+    fallback_ = opspace::oscFallbackFromParams(p);
     ws_.resize(6);
   }
 
@@ -32,20 +27,14 @@ class OscPlain final : public opspace::Strategy {
     out.rows_removed = 0;
     out.singularity_type = 0;
     out.restart_trajectory = false;
-    out.status = opspace::computeTaskInertia(in.data, ws_, 0.0, rcond_min_);
-    if (out.status != opspace::SolveStatus::kOk) {
-      out.mode = "singular_hold";
-      out.tau = opspace::computeSafeHoldTorque(in.data, fallback_kd_);
-      return;
-    }
-    const opspace::Vec6 gamma0 = opspace::computePotentialsTorque(in, f_star, out.singular);
-    out.tau = opspace::computeOscTorque(in.data, ws_, gamma0, in.compensation);
+    const opspace::SolveStatus status =
+        opspace::computeTaskInertia(in.data, ws_, 0.0, fallback_.rcond_min);
+    opspace::finishOscCycle(in, ws_, status, f_star, fallback_, out);
   }
 
  private:
   opspace::OscWorkspace ws_;
-  double rcond_min_ = 1e-12;
-  double fallback_kd_ = 20.0;
+  opspace::OscFallback fallback_;
 };
 
 }  // namespace

@@ -14,11 +14,7 @@ ParamSchema RowCollapse::schema() {
               "mu of the blend over the mean diagonal of the linear/angular block of J A^-1 J^T");
   s.addBool("restart_on_exit", true,
             "Ask the host to restart the trajectory when the active set becomes empty (Sec. 8)");
-  s.addDouble("rcond_min", 1e-12, "", 0.0, 1e-2,
-              "Reciprocal condition of the collapsed J A^-1 J^T below which the torque falls "
-              "back to b + g - A kd q'");
-  s.addDouble("fallback_kd", 20.0, "1/s", 0.0, 1e3,
-              "Joint damping of the fallback torque when the solve is singular");
+  addOscFallbackParams(s);
   s.addBool("report_sigma_min", false,
             "Report sigma_min of the homogeneous collapsed J (k x k eigenvalues; else NaN)");
   s.addDouble("sigma_length_m", 0.5, "m", 1e-3, 10.0,
@@ -31,8 +27,7 @@ void RowCollapse::configure(const Params& p, const Model& /*model*/) {
   blend_ = p.getBool("blend");
   blend_damping_ = p.getDouble("blend_damping");
   restart_on_exit_ = p.getBool("restart_on_exit");
-  rcond_min_ = p.getDouble("rcond_min");
-  fallback_kd_ = p.getDouble("fallback_kd");
+  fallback_ = oscFallbackFromParams(p);
   report_sigma_ = p.getBool("report_sigma_min");
   length_m_ = p.getDouble("sigma_length_m");
   reset();
@@ -55,7 +50,7 @@ void RowCollapse::compute(const StrategyInput& in, StrategyOutput& out) {
   } else {
     pumaCollapseSpec(s, treated, 1.0, 1.0, 1.0, 0.0, 0.0, spec_);
   }
-  computeCollapsedControl(in, spec_, ws_, rcond_min_, fallback_kd_, out);
+  computeCollapsedControl(in, spec_, ws_, fallback_, out);
   out.singularity_type = singularityType(treated);
   out.restart_trajectory = restart_on_exit_ && detector_.exited();
   out.sigma_min = report_sigma_ ? collapsedSigmaMin(ws_, 0x7u, length_m_)

@@ -22,7 +22,8 @@ class RowCollapse final : public Strategy {
   CollapseSpec spec_;
   CollapseWorkspace ws_;
   bool blend_ = false, restart_on_exit_ = true, report_sigma_ = false;
-  double blend_damping_ = 1.0, rcond_min_ = 1e-12, fallback_kd_ = 20.0, length_m_ = 0.5;
+  double blend_damping_ = 1.0, length_m_ = 0.5;
+  OscFallback fallback_;
 };
 
 }  // namespace opspace::strategies

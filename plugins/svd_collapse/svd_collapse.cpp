@@ -23,11 +23,7 @@ ParamSchema SvdCollapse::schema() {
               "mu of the blend over the mean diagonal of J_h A^-1 J_h^T");
   s.addBool("restart_on_exit", true,
             "Ask the host to restart the trajectory when no direction is removed any more");
-  s.addDouble("rcond_min", 1e-12, "", 0.0, 1e-2,
-              "Reciprocal condition of the collapsed J A^-1 J^T below which the torque falls "
-              "back to b + g - A kd q'");
-  s.addDouble("fallback_kd", 20.0, "1/s", 0.0, 1e3,
-              "Joint damping of the fallback torque when the solve is singular");
+  addOscFallbackParams(s);
   addSingularityDetectorParams(s);  // out.singular (reported, read by the potentials)
   return s;
 }
@@ -44,8 +40,7 @@ void SvdCollapse::configure(const Params& p, const Model& /*model*/) {
   blend_ = p.getBool("blend");
   blend_damping_ = p.getDouble("blend_damping");
   restart_on_exit_ = p.getBool("restart_on_exit");
-  rcond_min_ = p.getDouble("rcond_min");
-  fallback_kd_ = p.getDouble("fallback_kd");
+  fallback_ = oscFallbackFromParams(p);
   reset();
 }
 
@@ -93,7 +88,7 @@ void SvdCollapse::compute(const StrategyInput& in, StrategyOutput& out) {
     const Mat6 M = Jh * in.data.A_llt.solve(Jh.transpose());
     spec_.mu.setConstant(blend_damping_ * M.trace() / 6.0);
   }
-  computeCollapsedControl(in, spec_, ws_, rcond_min_, fallback_kd_, out);
+  computeCollapsedControl(in, spec_, ws_, fallback_, out);
   out.singularity_type = singularityType(out.singular.active);  // PUMA names, reporting only
   out.restart_trajectory = restart_on_exit_ && before > 0 && removed_ == 0;
   const int last_kept = 5 - out.rows_removed;

@@ -43,7 +43,8 @@ class SvdCollapse final : public Strategy {
   SingularityThresholds th_{0.04, 0.06};
   int removed_ = 0;
   bool inertia_ = false, blend_ = false, restart_on_exit_ = true;
-  double blend_damping_ = 1.0, rcond_min_ = 1e-12, fallback_kd_ = 20.0;
+  double blend_damping_ = 1.0;
+  OscFallback fallback_;
 };
 
 }  // namespace opspace::strategies

@@ -64,7 +64,7 @@ SolveStatus computeCollapsedTaskInertia(const Data& data, CollapseWorkspace& ws,
 /// w mu) and mode: "osc", "collapsed" (rows dropped), "blending" (a row with 0 < w < 1) or
 /// "singular_hold" (solve failed: b + g - A k_d q').
 void computeCollapsedControl(const StrategyInput& in, const CollapseSpec& spec,
-                             CollapseWorkspace& ws, double rcond_min, double fallback_kd,
+                             CollapseWorkspace& ws, const OscFallback& fallback,
                              StrategyOutput& out);
 
 /// Smallest singular value of the kept rows of the last collapseTask, homogeneous: rows of T

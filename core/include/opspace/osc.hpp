@@ -44,6 +44,9 @@ struct OscWorkspace {
 /// factorization fails or its reciprocal condition estimate is below rcond_min.
 SolveStatus computeTaskInertia(const Data& data, OscWorkspace& ws, double damping_sq = 0.0,
                                double rcond_min = 1e-12);
+/// The same with a damping per task row: Lambda^-1 = J A^-1 J^T + diag(damping) (k).
+SolveStatus computeTaskInertia(const Data& data, OscWorkspace& ws, const TaskVector& damping,
+                               double rcond_min);
 
 /// Gamma = J^T Lambda (F* - J'q') + comp + N^T Gamma0 with N^T G0 = G0 - J^T Jbar^T G0 and
 /// comp = b + g (kFull) or J^T Jbar^T (b + g) (kTaskOnly: the paper's J^T (mu + p)).
@@ -57,6 +60,21 @@ Vec6 computeNullSpaceTorque(const OscWorkspace& ws, const Vec6& gamma0);
 /// Sum of the potentials' Gamma0 (N m, 6).
 Vec6 computePotentialsTorque(const StrategyInput& in, const Vec6& task_accel,
                              const SingularitySet& singular);
+
+/// What every task-solving strategy does when Lambda^-1 cannot be factored (parameters
+/// rcond_min and fallback_kd, declared once by addOscFallbackParams).
+struct OscFallback {
+  double rcond_min = 1e-12;   ///< Reciprocal condition of Lambda^-1 below which it is 'singular'.
+  double fallback_kd = 20.0;  ///< 1/s: damping of the safe hold b + g - A kd q'.
+};
+void addOscFallbackParams(ParamSchema& schema);
+OscFallback oscFallbackFromParams(const Params& params);
+
+/// The end of a strategy's cycle on a solved workspace (J, F*, J'q' set, `status` from
+/// computeTaskInertia): kOk gives the potentials through N^T and the OSC torque; otherwise the
+/// safe hold with mode "singular_hold". Sets out.tau, out.status (and out.mode on fallback).
+void finishOscCycle(const StrategyInput& in, const OscWorkspace& ws, SolveStatus status,
+                    const Vec6& task_accel, const OscFallback& fallback, StrategyOutput& out);
 
 /// Fallback torque when the task cannot be solved: b + g plus mass-scaled joint damping
 /// -A k_d q' (k_d in 1/s).
