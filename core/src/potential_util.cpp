@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "opspace/error.hpp"
+#include "opspace/singularity_detector.hpp"
 
 namespace opspace {
 
@@ -42,6 +43,16 @@ double typeTwoEscapeDrive(const Vec3& need, const Vec3& d, const Vec3& d_q, doub
   if (sigma == 0.0) return 0.0;  // |a| > need_min > 0 below: no division by zero
   const double b = need.dot(d_q);
   return sigma * a * (beta * a - b) / (a * a + b * b);
+}
+
+double typeTwoEscapeTorque(const EscapeConfig& c, double measure, double strategy_weight,
+                           const Vec3& need, const Vec3& d, const Vec3& d_q, double qd) {
+  const double measure_w =
+      singularityWeight(measure, SingularityThresholds{c.measure_full, c.measure_off});
+  const double sigma = singularActivation(c.source, strategy_weight, measure_w);
+  if (sigma == 0.0) return 0.0;
+  const double beta = static_cast<double>(c.direction) * c.tie_break;
+  return sigma * (c.kp * typeTwoEscapeDrive(need, d, d_q, c.need_min, c.need_full, beta) - c.kv * qd);
 }
 
 double elbowEscapeDrive(double nu, double sin_s, double cos_s, double beta) {

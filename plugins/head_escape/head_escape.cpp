@@ -12,7 +12,6 @@
 
 #include "opspace/plugin/register.hpp"
 #include "opspace/potential_util.hpp"
-#include "opspace/singularity_detector.hpp"
 
 namespace {
 
@@ -35,17 +34,11 @@ class HeadEscape final : public opspace::NullSpacePotential {
 
   void compute(const opspace::PotentialInput& in, opspace::Vec6& gamma0) override {
     gamma0.setZero();
-    const double measure_w = opspace::singularityWeight(
-        in.data.measures.head_m, opspace::SingularityThresholds{c_.measure_full, c_.measure_off});
-    const double sigma = opspace::singularActivation(c_.source, in.singular.head_weight, measure_w);
-    if (sigma == 0.0) return;
     const opspace::Mat3& R_01 = in.data.T_0[1].linear();
     const opspace::Vec3 n =
         in.task_accel.head<3>() + c_.velocity_gain * in.desired.twist.head<3>();
-    const double beta = static_cast<double>(c_.direction) * c_.tie_break;
-    const double drive =
-        opspace::typeTwoEscapeDrive(n, R_01.col(1), -R_01.col(0), c_.need_min, c_.need_full, beta);
-    gamma0[0] = sigma * (c_.kp * drive - c_.kv * in.data.qd[0]);
+    gamma0[0] = opspace::typeTwoEscapeTorque(c_, in.data.measures.head_m, in.singular.head_weight,
+                                             n, R_01.col(1), -R_01.col(0), in.data.qd[0]);
   }
 
  private:

@@ -11,7 +11,6 @@
 
 #include "opspace/plugin/register.hpp"
 #include "opspace/potential_util.hpp"
-#include "opspace/singularity_detector.hpp"
 
 namespace {
 
@@ -33,17 +32,11 @@ class WristEscape final : public opspace::NullSpacePotential {
 
   void compute(const opspace::PotentialInput& in, opspace::Vec6& gamma0) override {
     gamma0.setZero();
-    const double measure_w = opspace::singularityWeight(
-        in.data.measures.wrist, opspace::SingularityThresholds{c_.measure_full, c_.measure_off});
-    const double sigma = opspace::singularActivation(c_.source, in.singular.wrist_weight, measure_w);
-    if (sigma == 0.0) return;
     const opspace::Mat3& R_04 = in.data.T_0[4].linear();
     const opspace::Vec3 n =
         in.task_accel.tail<3>() + c_.velocity_gain * in.desired.twist.tail<3>();
-    const double beta = static_cast<double>(c_.direction) * c_.tie_break;
-    const double drive =
-        opspace::typeTwoEscapeDrive(n, R_04.col(0), R_04.col(1), c_.need_min, c_.need_full, beta);
-    gamma0[3] = sigma * (c_.kp * drive - c_.kv * in.data.qd[3]);
+    gamma0[3] = opspace::typeTwoEscapeTorque(c_, in.data.measures.wrist, in.singular.wrist_weight,
+                                             n, R_04.col(0), R_04.col(1), in.data.qd[3]);
   }
 
  private:

@@ -87,4 +87,12 @@ struct EscapeConfig {
 EscapeConfig escapeConfigFromParams(const Params& params, const EscapeSchemaDefaults& defaults,
                                     const std::string& plugin);
 
+/// The torque of a type-2 escape on its joint (wrist_escape on joint 4, head_escape on joint 1):
+///   sigma_s (kp drive(need; d, d_q) - kv q'),
+/// sigma_s = singularActivation(source, strategy_weight, smoothstep on |measure|), drive =
+/// typeTwoEscapeDrive with beta = direction * tie_break. d: degenerate direction, d_q = dd/dq of
+/// the joint (unit vectors in {0}); need: the needed motion (F* part + velocity_gain x_d').
+double typeTwoEscapeTorque(const EscapeConfig& c, double measure, double strategy_weight,
+                           const Vec3& need, const Vec3& d, const Vec3& d_q, double qd);
+
 }  // namespace opspace
