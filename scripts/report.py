@@ -290,7 +290,11 @@ class Cell:
     def status_text(self):
         counts = {}
         for r in self.runs:
-            s = r["status"] + (" (%s)" % r["failed_plugin"] if r["failed_plugin"] else "")
+            fp = r["failed_plugin"]
+            if fp.startswith(r["status"]):   # crashed runs: "crashed (signal 11)" is in this field
+                s = fp
+            else:
+                s = r["status"] + (" (%s)" % fp if fp else "")
             counts[s] = counts.get(s, 0) + 1
         if len(self.runs) == 1:
             return next(iter(counts))
@@ -340,10 +344,33 @@ def mark(v):
     return {True: "yes", False: "no", None: "n/a"}[v]
 
 
+def mode_switches(d, scen, ctrl, repeats):
+    """Changes of the strategy's mode column over a run's trace (summed over the repeats that
+    have one), or None when no trace is there: a mode switch is what can cause jerk."""
+    total, found = 0, False
+    for r in repeats:
+        p = os.path.join(d, "runs", scen, ctrl, str(r), "trace.csv")
+        if not os.path.isfile(p):
+            continue
+        with open(p, newline="") as f:
+            reader = csv.reader(f)
+            header = next(reader, [])
+            if "mode" not in header:
+                continue
+            k, prev = header.index("mode"), None
+            for row in reader:
+                if prev is not None and row[k] != prev:
+                    total += 1
+                prev = row[k]
+        found = True
+    return total if found else None
+
+
 class Claims:
-    def __init__(self, cells, scenarios):
+    def __init__(self, cells, scenarios, switches=None):
         self.cells = cells
         self.scenarios = scenarios
+        self.switches = switches or {}  # scenario -> mode switches of COLLAPSE (None: no trace)
 
     def get(self, scen, ctrl, metric):
         c = self.cells.get((scen, ctrl))
@@ -487,10 +514,14 @@ class Claims:
                 lines.append("%s: no evaluated %s run -> n/a (missing runs)" % (s, COLLAPSE))
                 continue
             n_rc += 1
-            sw = (rs is not None and rs > 0) or (ts is not None and ts > 0)
+            ms = self.switches.get(s)
+            # A switch is a change of the strategy's mode during the run (from its trace); a run
+            # that starts collapsed and stays collapsed never switches. Without a trace, a
+            # restart (leaving the singular region) is the evidence.
+            sw = ms > 0 if ms is not None else (rs is not None and rs > 0)
             if not sw:
-                lines.append("%s: %s does not switch (restarts %s, time singular %s s) -> not counted"
-                             % (s, COLLAPSE, fmt(rs), fmt(ts)))
+                lines.append("%s: %s does not switch (mode switches %s, restarts %s, time singular "
+                             "%s s) -> not counted" % (s, COLLAPSE, fmt(ms), fmt(rs), fmt(ts)))
                 continue
             n_switch += 1
             a, b = self.get(s, COLLAPSE, "peak_torque_rate_Nm_s"), self.get(s, BLEND, "peak_torque_rate_Nm_s")
@@ -523,7 +554,8 @@ class Claims:
         lines.append("%s lower on %d of %d switching scenarios (%d undecided); majority needed"
                      % (BLEND, n_lower, n_switch, unknown))
         out = {"num": 5, "title": "Switch jerk removed by blending (Section 8)",
-               "statement": "On the scenarios where %s switches (restarts > 0 or time_singular_s > 0), "
+               "statement": "On the scenarios where %s switches mode during the run (mode changes in its "
+                            "trace; restarts > 0 where there is no trace), "
                             "%s has a lower peak_torque_rate_Nm_s than %s on the majority." % (
                                 COLLAPSE, BLEND, COLLAPSE),
                "thresholds": ["BLEND_MAJORITY_FRACTION = %s (strictly more than this fraction)"
@@ -603,6 +635,13 @@ def shade(ax, spans, label):
         ax.axvspan(a, b, color="0.85", zorder=0, lw=0, label=label if i == 0 else None)
 
 
+LINE_STYLE = {}
+
+
+def line(ax, t, y, c, color, label):
+    ax.plot(t, y, color=color, lw=1.0, label=label, **LINE_STYLE.get(c, {}))
+
+
 def scenario_figures(plt, fig_dir, scen, info, ctrls, traces, colors, limits):
     import numpy as np
     have = [(c, traces[c]) for c in ctrls if traces.get(c) is not None]
@@ -614,7 +653,7 @@ def scenario_figures(plt, fig_dir, scen, info, ctrls, traces, colors, limits):
     shade_label = "host singular region (%s)" % ref
     sub = info.get("description", "")
     rep = info.get("reproduces", "")
-    title = scen + (" (paper %s)" % rep if rep else "")
+    title = scen + (" (paper %s)" % rep if rep and "(paper " not in sub else "")
     if sub:
         title += "\n" + "\n".join(textwrap.wrap(sub, 110))
     repeats = {c: tr.get("_repeat", 0) for c, tr in have}
@@ -629,7 +668,7 @@ def scenario_figures(plt, fig_dir, scen, info, ctrls, traces, colors, limits):
                           (axes[1], "ori_err_deg", "orientation error (deg)")):
         shade(ax, spans, shade_label)
         for c, tr in have:
-            ax.plot(tr["t"], tr[col], color=colors[c], lw=1.0, label=lbl(c))
+            line(ax, tr["t"], tr[col], c, colors[c], lbl(c))
         set_yscale(ax, [tr[col] for _, tr in have])
         ax.set_ylabel(ylab)
     axes[1].set_xlabel("time (s)")
@@ -657,13 +696,13 @@ def scenario_figures(plt, fig_dir, scen, info, ctrls, traces, colors, limits):
         rates.append((c, t[1:], rate))
     shade(axes[0], spans, shade_label)
     for c, t, r in ratios:
-        axes[0].plot(t, r, color=colors[c], lw=1.0, label=lbl(c))
+        line(axes[0], t, r, c, colors[c], lbl(c))
     set_yscale(axes[0], [r for _, _, r in ratios] + [np.array([1.0])])
     axes[0].axhline(1.0, color="k", ls="--", lw=1.0, label="torque limit")
     axes[0].set_ylabel(r"max$_i$ |$\tau_{cmd,i}$| / $\tau_{max,i}$ (-)")
     shade(axes[1], spans, shade_label)
     for c, t, r in rates:
-        axes[1].plot(t, r, color=colors[c], lw=1.0, label=lbl(c))
+        line(axes[1], t, r, c, colors[c], lbl(c))
     set_yscale(axes[1], [r for _, _, r in rates])
     axes[1].set_ylabel(r"max$_i$ |d$\tau_{cmd,i}$/dt| (N m/s)")
     axes[1].set_xlabel("time (s)")
@@ -768,7 +807,12 @@ def build(d):
         med = median([t["cycle_us_median"] for t in tgroups[k] if t["cycle_us_median"] is not None])
         timing_cells[k] = (med, None)
 
-    claims = Claims(cells, scenarios).all()
+    switches = {}
+    for s in scenarios:
+        cell = cells.get((s, COLLAPSE))
+        if cell is not None:
+            switches[s] = mode_switches(d, s, COLLAPSE, [r["repeat"] for r in cell.runs])
+    claims = Claims(cells, scenarios, switches).all()
 
     # Figures.
     fig_dir = os.path.join(d, "figures")
@@ -778,6 +822,8 @@ def build(d):
     palette = plt.get_cmap("tab10").colors
     for i, c in enumerate(ctrls):
         colors[c] = palette[i % len(palette)]
+    for i, c in enumerate(ctrls):   # odd controllers dashed, earlier ones on top: equal curves show
+        LINE_STYLE[c] = {"ls": "-" if i % 2 == 0 else "--", "zorder": 3.0 - 0.01 * i}
     scen_figs = {}
     trace_notes = {}
     shade_ref = {}
@@ -864,7 +910,8 @@ def build(d):
         L.append("")
         if i.get("description"):
             L.append(i["description"] + (" (paper figures %s)" % i["reproduces"]
-                                         if i.get("reproduces") else ""))
+                                         if i.get("reproduces") and "(paper " not in i["description"]
+                                         else ""))
             L.append("")
         header = ["controller"] + (["n"] if multi else []) + ["status"] + [h for _, h in TABLE_METRICS]
         rows = []
@@ -903,7 +950,7 @@ def build(d):
         L.append("")
         rows = []
         for c in ctrls:
-            ts = [t for t in timing if t["controller"] == c]
+            ts = [t for t in timing if t["controller"] == c and t["cycle_us_median"] is not None]
             if not ts:
                 continue
             def vals(k):
