@@ -46,6 +46,7 @@ add_subdirectory(core)
 add_subdirectory(plugins)
 add_subdirectory(sim)
 add_subdirectory(apps)
+include(cmake/OpspacePackage.cmake)  # install rules and the CMake package (find_package(opspace))
 
 if(OPSPACE_BUILD_TESTS)
   enable_testing()

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "data_dir.hpp"
 #include "opspace/error.hpp"
 #include "opspace/json_writer.hpp"
 #include "opspace/robot_model.hpp"
@@ -33,7 +34,7 @@ std::vector<double> parseNumbers(const std::string& text, std::size_t n, const s
 namespace {
 
 struct ModelOptions {
-  std::string robot = OPSPACE_SOURCE_DIR "/robots/puma560/puma560.yaml";
+  std::string robot = dataPath("robots/puma560/puma560.yaml");
   std::string q, qd;
   bool json = false;
   bool degrees = false;

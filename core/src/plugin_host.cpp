@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <optional>
 
+#include <dlfcn.h>
+
 #include <boost/dll/shared_library.hpp>
 
 #include "opspace/error.hpp"
@@ -56,6 +58,21 @@ std::string loadReason(const std::exception& e, const std::string& file) {
   if (close != std::string::npos) w.erase(close);
   if (w.compare(0, file.size() + 2, file + ": ") == 0) w.erase(0, file.size() + 2);
   return w;
+}
+
+/// The plugin folder of this copy of opspace: the build's plugin folder when this library is the
+/// build tree's libopspace_core, else lib/opspace/plugins beside the installed library (so that
+/// a prefix given at `cmake --install --prefix` time works). The build folder when unknown.
+std::string ownPluginDir() {
+  Dl_info info{};
+  if (::dladdr(reinterpret_cast<void*>(&ownPluginDir), &info) == 0 || !info.dli_fname)
+    return OPSPACE_BUILD_PLUGIN_DIR;
+  std::error_code ec, ec_build;
+  const fs::path self_dir = fs::canonical(info.dli_fname, ec).parent_path();
+  if (ec) return OPSPACE_BUILD_PLUGIN_DIR;
+  const fs::path build_dir = fs::canonical(OPSPACE_BUILD_CORE_DIR, ec_build);
+  if (!ec_build && self_dir == build_dir) return OPSPACE_BUILD_PLUGIN_DIR;
+  return (self_dir / "opspace" / "plugins").string();
 }
 
 std::optional<PluginKind> kindFromText(const std::string& k) {
@@ -216,6 +233,8 @@ PluginHandle<T> create(const std::vector<std::string>& dirs, const std::string& 
   try {
     h.object->configure(h.params, model);
   } catch (const ConfigError& e) {
+    // A plugin's own check of its parameters: it cannot know the file, the params block can.
+    if (params) throw ConfigError(params->location() + ": plugin '" + name + "': " + e.what());
     throw ConfigError(e.what());
   } catch (const std::exception& e) {
     throw PluginError("plugin '" + name + "': configure failed: " + e.what());
@@ -242,7 +261,7 @@ PluginHost::PluginHost(std::vector<std::string> extra_dirs) {
       start = end + 1;
     }
   }
-  all.push_back(OPSPACE_BUILD_PLUGIN_DIR);
+  all.push_back(ownPluginDir());
   all.push_back(OPSPACE_INSTALL_PLUGIN_DIR);
   for (const auto& d : all) {
     if (d.empty()) continue;

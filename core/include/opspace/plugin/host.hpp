@@ -49,8 +49,10 @@ struct PluginHandle {
 
 class PluginHost {
  public:
-  /// Search folders, in order: `extra_dirs`, then OPSPACE_PLUGIN_PATH (':'-separated), then the
-  /// build's plugin folder, then the install prefix's lib/opspace/plugins.
+  /// Search folders, in order: `extra_dirs`, then OPSPACE_PLUGIN_PATH (':'-separated), then this
+  /// copy's own plugin folder (the build's plugin folder for the build tree's libopspace_core,
+  /// lib/opspace/plugins beside an installed one), then the configured install prefix's
+  /// lib/opspace/plugins.
   explicit PluginHost(std::vector<std::string> extra_dirs = {});
 
   const std::vector<std::string>& searchPath() const { return dirs_; }
