@@ -1,6 +1,7 @@
 #include "opspace/robot_description.hpp"
 
 #include <cmath>
+#include <functional>
 #include <sstream>
 
 #include <Eigen/Eigenvalues>
@@ -87,50 +88,99 @@ Vec6 RobotDescription::torqueLimits() const {
   return t;
 }
 
-void validateRobotDescription(const RobotDescription& d) {
+namespace {
+
+/// Reports a failed physical check: the key (a path such as "links[2].inertia_kgm2") and the
+/// message ("expected ..., got ..."). Must throw.
+using CheckFailure = std::function<void(const std::string& key, const std::string& message)>;
+
+std::string vec3Text(const Vec3& v) {
+  return "[" + num(v[0]) + ", " + num(v[1]) + ", " + num(v[2]) + "]";
+}
+
+std::string inertiaText(const Mat3& I) {
+  // As written in the file: Ixx Iyy Izz Ixy Iyz Ixz.
+  return "[" + num(I(0, 0)) + ", " + num(I(1, 1)) + ", " + num(I(2, 2)) + ", " + num(I(0, 1)) +
+         ", " + num(I(1, 2)) + ", " + num(I(0, 2)) + "]";
+}
+
+void checkRobot(const RobotDescription& d, const CheckFailure& fail) {
   for (std::size_t i = 0; i < d.links.size(); ++i) {
     const LinkDescription& l = d.links[i];
     const std::string key = "links[" + std::to_string(i) + "]";
     if (!(l.mass_kg >= 0.0) || !std::isfinite(l.mass_kg))
-      throw ConfigError(where(d, key + ".mass_kg") + ": expected a mass >= 0, got " +
-                        num(l.mass_kg));
+      fail(key + ".mass_kg", "expected a mass >= 0, got " + num(l.mass_kg));
+    if (!l.com_m.allFinite())
+      fail(key + ".com_m", "expected finite numbers, got " + vec3Text(l.com_m));
     const Mat3& I = l.inertia_com_kgm2;
     if (!I.allFinite() || (I - I.transpose()).norm() > 1e-12 * (1.0 + I.norm()))
-      throw ConfigError(where(d, key + ".inertia_kgm2") + ": expected a finite symmetric inertia");
+      fail(key + ".inertia_kgm2", "expected a finite symmetric inertia, got " + inertiaText(I));
     const Eigen::Vector3d ev = Eigen::SelfAdjointEigenSolver<Mat3>(I).eigenvalues();
     const double tol = 1e-12 * (1.0 + ev.cwiseAbs().maxCoeff());
     if (ev.minCoeff() < -tol)
-      throw ConfigError(where(d, key + ".inertia_kgm2") +
-                        ": expected a positive semi-definite inertia, got principal moment " +
-                        num(ev.minCoeff()));
+      fail(key + ".inertia_kgm2",
+           "expected a positive semi-definite inertia, got principal moment " +
+               num(ev.minCoeff()) + " (non-physical)");
     // Principal moments of a physical body satisfy the triangle inequality I1 + I2 >= I3.
     if (ev[0] + ev[1] < ev[2] - tol)
-      throw ConfigError(where(d, key + ".inertia_kgm2") +
-                        ": expected principal moments with I1 + I2 >= I3 (triangle inequality), "
-                        "got " + num(ev[0]) + " + " + num(ev[1]) + " < " + num(ev[2]));
+      fail(key + ".inertia_kgm2",
+           "expected principal moments with I1 + I2 >= I3 (triangle inequality), got " +
+               num(ev[0]) + " + " + num(ev[1]) + " < " + num(ev[2]) + " (non-physical)");
   }
   for (std::size_t i = 0; i < d.joints.size(); ++i) {
     const JointDescription& j = d.joints[i];
     const std::string key = "joints[" + std::to_string(i) + "]";
-    if (!(j.torque_limit_Nm > 0.0))
-      throw ConfigError(where(d, key + ".torque_limit_Nm") + ": expected a number > 0, got " +
-                        num(j.torque_limit_Nm));
-    if (!(j.q_min_rad < j.q_max_rad))
-      throw ConfigError(where(d, key + ".range_deg") + ": expected min < max");
-    if (j.gear_ratio == 0.0 || !(j.motor_inertia_kgm2 >= 0.0))
-      throw ConfigError(where(d, key + ".motor") +
-                        ": expected a non-zero gear ratio and an inertia >= 0");
+    if (!(j.torque_limit_Nm > 0.0) || !std::isfinite(j.torque_limit_Nm))
+      fail(key + ".torque_limit_Nm", "expected a number > 0, got " + num(j.torque_limit_Nm));
+    if (!(j.q_min_rad < j.q_max_rad) || !std::isfinite(j.q_min_rad) || !std::isfinite(j.q_max_rad))
+      fail(key + ".range_deg", "expected [min, max] with min < max, got [" +
+                                   num(j.q_min_rad / kDeg) + ", " + num(j.q_max_rad / kDeg) + "]");
+    if (j.gear_ratio == 0.0 || !std::isfinite(j.gear_ratio) || !(j.motor_inertia_kgm2 >= 0.0) ||
+        !std::isfinite(j.motor_inertia_kgm2))
+      fail(key + ".motor", "expected a non-zero gear ratio and an inertia >= 0, got gear ratio " +
+                               num(j.gear_ratio) + ", inertia " + num(j.motor_inertia_kgm2));
+    if (!std::isfinite(j.alpha_rad) || !std::isfinite(j.a_m) || !std::isfinite(j.d_m))
+      fail(key, "expected finite alpha_deg, a_m and d_m, got " + num(j.alpha_rad / kDeg) + ", " +
+                    num(j.a_m) + ", " + num(j.d_m));
   }
   if (!d.gravity_mps2.allFinite())
-    throw ConfigError(where(d, "gravity_mps2") + ": expected finite numbers");
+    fail("gravity_mps2", "expected finite numbers, got " + vec3Text(d.gravity_mps2));
 }
 
-RobotDescription loadRobotDescription(const std::string& path) {
-  const YamlNode root = YamlNode::loadFile(path);
+/// The node at a key path of the checks ("links[2].inertia_kgm2", "gravity_mps2").
+YamlNode nodeAtPath(const YamlNode& root, const std::string& key) {
+  YamlNode n = root;
+  std::size_t p = 0;
+  while (p < key.size()) {
+    const std::size_t end = key.find_first_of(".[", p);
+    const std::string name = key.substr(p, end == std::string::npos ? std::string::npos : end - p);
+    if (!name.empty()) n = n.at(name);
+    if (end == std::string::npos) break;
+    if (key[end] == '[') {
+      const std::size_t close = key.find(']', end);
+      n = n.at(static_cast<std::size_t>(std::stoul(key.substr(end + 1, close - end - 1))));
+      p = close + 1;
+      if (p < key.size() && key[p] == '.') ++p;
+    } else {
+      p = end + 1;
+    }
+  }
+  return n;
+}
+
+}  // namespace
+
+void validateRobotDescription(const RobotDescription& d) {
+  checkRobot(d, [&](const std::string& key, const std::string& message) {
+    throw ConfigError(where(d, key) + ": " + message);
+  });
+}
+
+RobotDescription parseRobotDescription(const YamlNode& root) {
   root.requireOnlyKeys({"name", "gravity_mps2", "reflected_motor_inertia", "joints", "links",
-                        "poses_deg"});
+                        "poses_deg", "visual"});
   RobotDescription d;
-  d.file = path;
+  d.file = root.file();
   d.name = root.at("name").asString();
   d.gravity_mps2 = root.at("gravity_mps2").asVec3();
   d.reflected_motor_inertia = root.at("reflected_motor_inertia").asBool();
@@ -147,11 +197,27 @@ RobotDescription loadRobotDescription(const std::string& path) {
   if (root.has("poses_deg")) {
     const YamlNode poses = root.at("poses_deg");
     if (!poses.isMap()) poses.fail("a map of pose name to 6 angles", poses.describe());
-    for (const auto& name : poses.keys())
+    for (const auto& name : poses.keys()) {
+      for (const auto& p : d.poses)
+        if (p.name == name) poses.at(name).failMessage("duplicate pose name");
       d.poses.push_back({name, poses.at(name).asVec6() * kDeg});
+    }
   }
-  validateRobotDescription(d);
+  if (root.has("visual")) {  // drawing-only sizes (VisualDescription)
+    const YamlNode visual = root.at("visual");
+    visual.requireOnlyKeys({"pedestal_height_m"});
+    if (visual.has("pedestal_height_m"))
+      d.visual.pedestal_height_m = visual.at("pedestal_height_m").asDoubleIn(0.0, 100.0);
+  }
+  // The physical checks, reported at the line of the key they concern.
+  checkRobot(d, [&](const std::string& key, const std::string& message) {
+    nodeAtPath(root, key).failMessage(message);
+  });
   return d;
+}
+
+RobotDescription loadRobotDescription(const std::string& path) {
+  return parseRobotDescription(YamlNode::loadFile(path));
 }
 
 }  // namespace opspace

@@ -34,6 +34,7 @@ double positive(const YamlNode& n, double max) {
 PluginConfig readPlugin(const YamlNode& n) {
   n.requireOnlyKeys({"name", "params"});
   PluginConfig p;
+  p.node = n;
   p.name = n.at("name").asString();
   if (p.name.empty()) n.at("name").fail("a plugin name or path", "an empty string");
   if (n.has("params")) {
@@ -49,6 +50,8 @@ Vec6 readJoints(const YamlNode& parent, const char* deg_key, const char* rad_key
     parent.at(rad_key).failMessage(std::string("give either '") + deg_key + "' or '" + rad_key +
                                    "', not both");
   if (parent.has(deg_key)) return parent.at(deg_key).asVec6() * kDeg;
+  if (!parent.has(rad_key))
+    parent.failMessage(std::string("expected '") + deg_key + "' or '" + rad_key + "', got neither");
   return parent.at(rad_key).asVec6();
 }
 
@@ -126,13 +129,18 @@ long Scenario::cycles() const { return std::lround(duration_s * rate_hz); }
 
 namespace {
 
-// Applies the keys of `root` over `s` (a base scenario, or defaults). Keys required of a
-// complete scenario are checked by the caller when there is no base.
+const std::initializer_list<const char*> kScenarioKeys = {
+    "base",     "scenario",   "description", "robot",       "initial",       "trajectory",
+    "control",  "strategy",   "potentials",  "plugin_dirs", "duration_s",    "seed",
+    "imperfections", "plant", "safety"};
+
+// Control periods of one run at most: the run keeps one trace row (~1 kB) per period in memory.
+constexpr double kMaxCycles = 1e6;
+
+}  // namespace
+
 void applyScenarioKeys(const YamlNode& root, const std::string& dir, Scenario& s) {
-  root.requireOnlyKeys({"base", "scenario", "description", "robot", "initial", "trajectory",
-                        "control", "strategy", "potentials", "plugin_dirs", "duration_s", "seed",
-                        "imperfections", "plant", "safety"});
-  s.file = root.file();
+  root.requireOnlyKeys(kScenarioKeys);
   if (root.has("scenario")) s.name = root.at("scenario").asString();
   if (root.has("description")) s.description = root.at("description").asString();
   if (root.has("robot")) {
@@ -151,11 +159,20 @@ void applyScenarioKeys(const YamlNode& root, const std::string& dir, Scenario& s
       if (initial.has("q_deg") || initial.has("q_rad"))
         initial.failMessage("give either 'pose' or 'q_deg'/'q_rad', not both");
       const YamlNode pose = initial.at("pose");
-      try {
-        s.q0 = s.robot.pose(pose.asString());
-      } catch (const ConfigError&) {
-        pose.fail("a pose named in " + s.robot_file, pose.describe());
+      const std::string name = pose.asString();
+      bool found = false;
+      std::string known;
+      for (const NamedPose& p : s.robot.poses) {
+        known += (known.empty() ? "" : ", ") + p.name;
+        if (p.name == name) {
+          s.q0 = p.q_rad;
+          found = true;
+        }
       }
+      if (!found)
+        pose.fail("a pose of " + (s.robot_file.empty() ? std::string("the robot") : s.robot_file) +
+                      " (" + (known.empty() ? std::string("it has none") : known) + ")",
+                  pose.describe());
     } else {
       s.q0 = readJoints(initial, "q_deg", "q_rad");
     }
@@ -222,27 +239,68 @@ void applyScenarioKeys(const YamlNode& root, const std::string& dir, Scenario& s
   }
 }
 
-Scenario parseWithBase(const YamlNode& root, const std::string& dir, int depth) {
+namespace {
+
+std::string canonicalFile(const std::string& path) {
+  boost::system::error_code ec;
+  const boost::filesystem::path p = boost::filesystem::weakly_canonical(path, ec);
+  return ec ? path : p.string();
+}
+
+// `chain`: the files of the scenarios that include this one through `base:`, outermost first.
+Scenario parseWithBase(const YamlNode& root, const std::string& dir,
+                       std::vector<std::string>& chain) {
+  root.requireOnlyKeys(kScenarioKeys);  // an unknown key first: it may be a misspelt 'base'
   Scenario s;
   if (root.has("base")) {
     const YamlNode base = root.at("base");
-    if (depth > 8) base.failMessage("too many nested 'base' files (a cycle?)");
     const std::string path = resolvePath(dir, base.asString());
-    const YamlNode base_root = YamlNode::loadFile(path);
-    s = parseWithBase(base_root, boost::filesystem::path(path).parent_path().string(), depth + 1);
+    const std::string canonical = canonicalFile(path);
+    std::string cycle;
+    for (const auto& f : chain) cycle += f + " -> ";
+    for (const auto& f : chain)
+      if (f == canonical)
+        base.fail("a base scenario that does not include this file", "a cycle: " + cycle + canonical);
+    if (chain.size() >= 16) base.fail("at most 16 nested base scenarios", "more");
+    chain.push_back(canonical);
+    try {
+      const YamlNode base_root = YamlNode::loadFile(path);
+      s = parseWithBase(base_root, boost::filesystem::path(path).parent_path().string(), chain);
+    } catch (const ConfigError& e) {
+      base.failMessage(std::string("in base scenario: ") + e.what());
+    }
+    chain.pop_back();
   } else {
     for (const char* key : {"scenario", "robot", "initial", "trajectory", "strategy", "duration_s"})
-      (void)root.at(key);  // throws "missing key" for a complete scenario
+      if (!root.has(key))
+        root.failMessage(std::string("missing key '") + key +
+                         "' (required in a scenario without 'base')");
   }
   applyScenarioKeys(root, dir, s);
+  s.file = root.file();
   return s;
 }
 
 }  // namespace
 
+void checkMergedScenario(const Scenario& s, const YamlNode& root) {
+  const double cycles = s.duration_s * s.rate_hz;
+  if (s.cycles() >= 1 && cycles <= kMaxCycles) return;
+  std::ostringstream os;
+  os << "a duration_s x rate_hz of 1 to " << kMaxCycles << " control periods";
+  std::ostringstream got;
+  got << s.duration_s << " s x " << s.rate_hz << " Hz = " << cycles;
+  if (root.has("duration_s")) root.at("duration_s").fail(os.str(), got.str());
+  if (root.has("control") && root.at("control").has("rate_hz"))
+    root.at("control").at("rate_hz").fail(os.str(), got.str());
+  root.fail(os.str(), got.str());
+}
+
 Scenario parseScenario(const YamlNode& root, const std::string& dir) {
-  Scenario s = parseWithBase(root, dir, 0);
-  if (s.cycles() < 1) root.failMessage("duration_s: expected at least one control period");
+  std::vector<std::string> chain;
+  if (!root.file().empty()) chain.push_back(canonicalFile(root.file()));
+  Scenario s = parseWithBase(root, dir, chain);
+  checkMergedScenario(s, root);
   return s;
 }
 

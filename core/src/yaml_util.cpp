@@ -1,6 +1,10 @@
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
+
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/parser.h>
 
 #include "opspace/error.hpp"
 #include "opspace/yaml_node.hpp"
@@ -10,33 +14,123 @@ namespace opspace {
 YamlNode::YamlNode(YAML::Node node, std::string file, std::string path)
     : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {}
 
-static YamlNode parse(const std::string& text, const std::string& file) {
+namespace {
+
+// Nodes of a document once its aliases are expanded: above this, a file is refused (an alias
+// "bomb" of a few lines can stand for billions of nodes; a real config has a few hundred).
+constexpr std::size_t kMaxExpandedNodes = 1000000;
+
+std::string lineText(const YAML::Mark& m) {
+  return m.line >= 0 ? ":" + std::to_string(m.line + 1) : std::string();
+}
+
+/// A first pass over the parser's events, before the node tree is built: refuses an alias to a
+/// node that contains it (a cycle, which would make every later walk of the tree recurse
+/// forever) and documents that expand to too many nodes through aliases.
+class AliasGuard final : public YAML::EventHandler {
+ public:
+  explicit AliasGuard(std::string file) : file_(std::move(file)) {}
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& m, YAML::anchor_t a) override { leaf(m, a); }
+  void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t a,
+                const std::string&) override {
+    leaf(m, a);
+  }
+  void OnAlias(const YAML::Mark& m, YAML::anchor_t a) override {
+    for (const Frame& f : open_)
+      if (f.anchor == a && a != YAML::NullAnchor)
+        throw ConfigError(file_ + lineText(m) +
+                          ": expected an alias to a node defined before it, got an alias (*) "
+                          "inside the node it refers to (a cycle)");
+    add(m, a < sizes_.size() ? sizes_[a] : 1);
+  }
+  void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t a,
+                       YAML::EmitterStyle::value) override {
+    start(m, a);
+  }
+  void OnSequenceEnd() override { end(); }
+  void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t a,
+                  YAML::EmitterStyle::value) override {
+    start(m, a);
+  }
+  void OnMapEnd() override { end(); }
+
+ private:
+  struct Frame {
+    YAML::anchor_t anchor;
+    std::size_t count;  ///< Nodes inside this collection, aliases expanded.
+  };
+  void add(const YAML::Mark& m, std::size_t n) {
+    total_ += n;
+    if (total_ > kMaxExpandedNodes)
+      throw ConfigError(file_ + lineText(m) + ": expected at most " +
+                        std::to_string(kMaxExpandedNodes) +
+                        " nodes with aliases expanded, got more (an alias bomb?)");
+    if (!open_.empty()) open_.back().count += n;
+  }
+  void setSize(YAML::anchor_t a, std::size_t n) {
+    if (a == YAML::NullAnchor) return;
+    if (sizes_.size() <= a) sizes_.resize(a + 1, 1);
+    sizes_[a] = n;
+  }
+  void leaf(const YAML::Mark& m, YAML::anchor_t a) {
+    setSize(a, 1);
+    add(m, 1);
+  }
+  void start(const YAML::Mark& m, YAML::anchor_t a) {
+    add(m, 1);
+    open_.push_back({a, 0});  // the 1 above is the collection itself, counted in its parent
+  }
+  void end() {
+    if (open_.empty()) return;
+    const Frame f = open_.back();
+    open_.pop_back();
+    setSize(f.anchor, f.count + 1);
+    if (!open_.empty()) open_.back().count += f.count;  // its contents (total_ has them)
+  }
+
+  std::string file_;
+  std::vector<Frame> open_;
+  std::vector<std::size_t> sizes_;
+  std::size_t total_ = 0;
+};
+
+YamlNode parse(const std::string& text, const std::string& file) {
+  if (text.find('\0') != std::string::npos)
+    throw ConfigError(file + ": expected a YAML text file, got binary data (NUL byte)");
   YAML::Node root;
   try {
+    {
+      std::istringstream in(text);
+      YAML::Parser parser(in);
+      AliasGuard guard(file);
+      parser.HandleNextDocument(guard);
+    }
     root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw ConfigError(file + ":" + std::to_string(e.mark.line + 1) +
-                      ": YAML syntax error: " + e.msg);
+    throw ConfigError(file + lineText(e.mark) + ": YAML syntax error: " + e.msg);
   }
   if (!root || root.IsNull()) throw ConfigError(file + ": empty document, expected a YAML map");
   if (!root.IsMap()) {
     YamlNode n(root, file, "");
-    throw ConfigError(file + ":" + std::to_string(n.line()) +
-                      ": expected a YAML map at the top level, got " + n.describe());
+    n.fail("a YAML map at the top level", n.describe());
   }
   return YamlNode(root, file, "");
 }
 
+}  // namespace
+
 YamlNode YamlNode::loadFile(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw ConfigError(path + ": cannot open file: expected a YAML file, got a directory");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ConfigError(path + ": cannot open file");
   std::ostringstream text;
   text << in.rdbuf();
   if (in.bad()) throw ConfigError(path + ": cannot read file");
-  const std::string s = text.str();
-  if (s.find('\0') != std::string::npos)
-    throw ConfigError(path + ": expected a YAML text file, got binary data (NUL byte)");
-  return parse(s, path);
+  return parse(text.str(), path);
 }
 
 YamlNode YamlNode::loadString(const std::string& text, const std::string& file) {
@@ -57,11 +151,15 @@ std::string YamlNode::describe() const {
   return "'" + s + "'";
 }
 
-void YamlNode::failMessage(const std::string& message) const {
+std::string YamlNode::location() const {
   std::string where = file_;
   if (line() > 0) where += ":" + std::to_string(line());
   if (!path_.empty()) where += ": key '" + path_ + "'";
-  throw ConfigError(where + ": " + message);
+  return where;
+}
+
+void YamlNode::failMessage(const std::string& message) const {
+  throw ConfigError(location() + ": " + message);
 }
 
 void YamlNode::fail(const std::string& expected, const std::string& got) const {
@@ -78,7 +176,8 @@ YamlNode YamlNode::at(const std::string& key) const {
   if (!node_.IsMap()) fail("a map with key '" + key + "'", describe());
   YAML::Node child = node_[key];
   if (!child) {
-    std::string where = file_ + ":" + std::to_string(line());
+    std::string where = file_;
+    if (line() > 0) where += ":" + std::to_string(line());
     throw ConfigError(where + ": missing key '" + join(path_, key) + "'");
   }
   return YamlNode(child, file_, join(path_, key));
@@ -95,7 +194,11 @@ std::size_t YamlNode::size() const { return node_.IsSequence() || node_.IsMap() 
 std::vector<std::string> YamlNode::keys() const {
   std::vector<std::string> out;
   if (!node_.IsMap()) return out;
-  for (const auto& kv : node_) out.push_back(kv.first.as<std::string>());
+  for (const auto& kv : node_) {
+    if (!kv.first.IsScalar())
+      YamlNode(kv.first, file_, path_).fail("a name as key", YamlNode(kv.first, file_, "").describe());
+    out.push_back(kv.first.Scalar());
+  }
   return out;
 }
 

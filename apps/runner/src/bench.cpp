@@ -2,6 +2,7 @@
 
 #include <cctype>
 #include <sstream>
+#include <stdexcept>
 
 #include <boost/filesystem.hpp>
 
@@ -9,6 +10,7 @@
 #include "opspace/json_writer.hpp"
 #include "opspace/plugin/host.hpp"
 #include "opspace/robot_model.hpp"
+#include "opspace/runner/validate.hpp"
 #include "opspace/scenario.hpp"
 
 namespace opspace {
@@ -37,6 +39,25 @@ std::string reproducesOf(const std::string& description) {
   return description.substr(p + 7, q == std::string::npos ? std::string::npos : q - p - 7);
 }
 
+/// The scenario keys a controller entry sets, as a map of the bench file's own nodes (lines kept):
+/// strategy, potentials (none: an empty list, as in the run's config) and control.
+YamlNode controllerKeys(const BenchController& c, const std::string& file, std::size_t index) {
+  YAML::Node m(YAML::NodeType::Map);
+  m["strategy"] = c.strategy.raw();
+  m["potentials"] = c.potentials ? c.potentials->raw() : YAML::Node(YAML::NodeType::Sequence);
+  if (c.control) m["control"] = c.control->raw();
+  return YamlNode(m, file, "controllers[" + std::to_string(index) + "]");
+}
+
+/// The overrides applied to a controller's runs: all, but its own `control` block replaces theirs.
+YamlNode overridesFor(const YamlNode& overrides, const BenchController& c) {
+  if (!c.control || !overrides.has("control")) return overrides;
+  YAML::Node m(YAML::NodeType::Map);
+  for (const auto& key : overrides.keys())
+    if (key != "control") m[key] = overrides.at(key).raw();
+  return YamlNode(m, overrides.file(), overrides.path());
+}
+
 }  // namespace
 
 unsigned long runSeed(const BenchConfig& bench, const BenchScenario& s, int repeat) {
@@ -51,8 +72,21 @@ std::string runConfigText(const BenchConfig& bench, const BenchScenario& s,
      << ", repeat " << repeat << "\n";
   os << "base: " << JsonWriter::escape(s.file) << "\n";
   if (bench.overrides)
-    for (const auto& key : bench.overrides->keys())
+    for (const auto& key : bench.overrides->keys()) {
+      if (key == "control" && c.control) continue;  // the controller's block replaces it
+      if (key == "plugin_dirs") {
+        // Relative to the bench file; the run's config.yaml lives elsewhere.
+        const YamlNode dirs = bench.overrides->at(key);
+        os << "plugin_dirs: [";
+        for (std::size_t i = 0; i < dirs.size(); ++i)
+          os << (i ? ", " : "")
+             << JsonWriter::escape(absolute(fs::path(bench.file).parent_path().string(),
+                                            dirs.at(i).asString()));
+        os << "]\n";
+        continue;
+      }
       os << key << ": " << emit(bench.overrides->at(key).raw()) << "\n";
+    }
   os << "strategy: " << emit(c.strategy.raw()) << "\n";
   os << "potentials: " << (c.potentials ? emit(c.potentials->raw()) : std::string("[]")) << "\n";
   if (c.control) os << "control: " << emit(c.control->raw()) << "\n";
@@ -124,31 +158,36 @@ BenchConfig loadBench(const std::string& path) {
     b.controllers.push_back(c);
   }
 
-  // Validate every run before the first one starts: the merged scenario keys, and each
-  // plugin's parameters against its schema (errors carry this file's lines).
-  std::vector<std::string> plugin_dirs;
+  // Validate every run before the first one starts, each key at its line in this file: the
+  // scenario, then the overrides, then the controller's blocks over it (as the run's `base:`
+  // does), then each plugin's parameters against its schema, through the plugin host.
   for (const BenchScenario& s : b.scenarios) {
-    for (const BenchController& c : b.controllers) {
-      const std::string text = runConfigText(b, s, c, 0);
-      const Scenario sc = parseScenario(
-          YamlNode::loadString(text, b.file + " [scenario " + s.name + ", controller " + c.label + "]"),
-          dir);
-      plugin_dirs = sc.plugin_dirs;
-      const Model model(sc.robot);
-      const PluginHost host(plugin_dirs);
-      const YamlNode strat = c.strategy;
-      strat.requireOnlyKeys({"name", "params"});
-      const std::optional<YamlNode> params =
-          strat.has("params") ? std::optional<YamlNode>(strat.at("params")) : std::nullopt;
-      host.createStrategy(strat.at("name").asString(), params ? &*params : nullptr, model);
-      if (c.potentials) {
-        for (std::size_t k = 0; k < c.potentials->size(); ++k) {
-          const YamlNode p = c.potentials->at(k);
-          p.requireOnlyKeys({"name", "params"});
-          const std::optional<YamlNode> pp =
-              p.has("params") ? std::optional<YamlNode>(p.at("params")) : std::nullopt;
-          host.createPotential(p.at("name").asString(), pp ? &*pp : nullptr, model);
-        }
+    const Scenario base = loadScenario(s.file);
+    for (std::size_t ci = 0; ci < b.controllers.size(); ++ci) {
+      const BenchController& c = b.controllers[ci];
+      const std::string context = " (scenario '" + s.name + "', controller '" + c.label + "')";
+      try {
+        Scenario sc = base;
+        if (b.overrides) applyScenarioKeys(overridesFor(*b.overrides, c), dir, sc);
+        const YamlNode keys = controllerKeys(c, b.file, ci);
+        applyScenarioKeys(keys, dir, sc);
+        sc.seed = runSeed(b, s, 0);
+        checkMergedScenario(sc, b.overrides && b.overrides->has("duration_s") ? *b.overrides : keys);
+        validateScenario(sc);
+        // What each run's process reads: the same scenario, from the text written for it.
+        const std::string text = runConfigText(b, s, c, 0);
+        const Scenario run = parseScenario(
+            YamlNode::loadString(text, b.file + " [generated config of scenario " + s.name +
+                                           ", controller " + c.label + "]"),
+            dir);
+        if (canonicalText(run) != canonicalText(sc))
+          throw std::logic_error("bench: the generated run config of scenario '" + s.name +
+                                 "', controller '" + c.label +
+                                 "' differs from the validated one:\n" + text);
+      } catch (const PluginError& e) {
+        throw PluginError(e.what() + context);
+      } catch (const ConfigError& e) {
+        throw ConfigError(e.what() + context);
       }
     }
   }

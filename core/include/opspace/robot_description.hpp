@@ -13,6 +13,8 @@
 
 namespace opspace {
 
+class YamlNode;
+
 /// One joint i (1..6). Link transform (Craig's modified DH):
 ///   ^{i-1}T_i = Rx(alpha_{i-1}) Tx(a_{i-1}) Rz(q_i) Tz(d_i).
 struct JointDescription {
@@ -41,6 +43,12 @@ struct LinkDescription {
   Mat3 inertia_com_kgm2 = Mat3::Zero();        ///< About the centre of mass, axes of {i}.
 };
 
+/// Drawing-only sizes, the optional `visual:` block (`opspace run --visualize`, `opspace snapshot`).
+/// Nothing else reads them; the links, joints and wrist are drawn sized from the DH lengths.
+struct VisualDescription {
+  double pedestal_height_m = 0.0;  ///< Base column from the floor up to frame {0} (0: none).
+};
+
 struct NamedPose {
   std::string name;
   Vec6 q_rad = Vec6::Zero();
@@ -55,6 +63,7 @@ struct RobotDescription {
   /// When true, the model adds G^2 Jm to the diagonal of A(q) and the plant simulates rotors.
   bool reflected_motor_inertia = true;
   std::vector<NamedPose> poses;
+  VisualDescription visual;
 
   /// The named pose, or throws ConfigError naming the pose and the file.
   const Vec6& pose(const std::string& pose_name) const;
@@ -64,9 +73,13 @@ struct RobotDescription {
 /// Loads and validates a description. Throws ConfigError naming the file, the line and the key
 /// ("puma560.yaml:12: key 'links[2].mass_kg': expected a number > 0, got -1").
 RobotDescription loadRobotDescription(const std::string& path);
+/// The same from an already parsed file (the fuzz target parses from memory). Errors name the
+/// node's file and line, including those of the physical checks below.
+RobotDescription parseRobotDescription(const YamlNode& root);
 
 /// Physical checks (positive masses and limits, symmetric positive semi-definite inertias that
-/// satisfy the triangle inequality, ordered ranges). Throws ConfigError naming the key.
+/// satisfy the triangle inequality, ordered ranges). Throws ConfigError naming the file and key
+/// (no line: a description built in code has none; the loaders report the same checks with it).
 void validateRobotDescription(const RobotDescription& description);
 
 }  // namespace opspace

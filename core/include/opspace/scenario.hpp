@@ -19,6 +19,7 @@ namespace opspace {
 struct PluginConfig {
   std::string name;                 ///< Name or path, as written.
   std::optional<YamlNode> params;   ///< Absent: all defaults.
+  std::optional<YamlNode> node;     ///< The block that names it (file, line, key for messages).
 };
 
 /// A waypoint as written: a joint configuration or a pose change, resolved against the
@@ -85,6 +86,14 @@ Scenario loadScenario(const std::string& path);
 /// The same from an already parsed node (used by the benchmark to build variants); `dir` is the
 /// folder that relative paths in it are resolved against.
 Scenario parseScenario(const YamlNode& root, const std::string& dir);
+
+/// Applies the keys of a scenario map over `s`, each top-level block whole (what `base:` does).
+/// The benchmark applies its overrides and controller blocks with it, so that their errors carry
+/// the bench file's lines and keys.
+void applyScenarioKeys(const YamlNode& keys, const std::string& dir, Scenario& s);
+/// The checks that need the merged scenario (1 to 1e6 control periods); messages name `root`'s
+/// duration_s or control.rate_hz when it has them.
+void checkMergedScenario(const Scenario& s, const YamlNode& root);
 
 /// The robot of the scenario with the controller's inertial error applied: per link, mass and
 /// inertia scaled by factors drawn (seeded) from U[1 - e, 1 + e].

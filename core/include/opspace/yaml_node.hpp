@@ -52,6 +52,8 @@ class YamlNode {
   [[noreturn]] void fail(const std::string& expected, const std::string& got) const;
   /// Throws ConfigError "<file>:<line>: key '<path>': <message>".
   [[noreturn]] void failMessage(const std::string& message) const;
+  /// "<file>:<line>: key '<path>'" (the line and key when known), the prefix of the messages.
+  std::string location() const;
   /// What this node holds, for messages: "'abc'", "a map", "a sequence of 3", "nothing".
   std::string describe() const;
 

@@ -1,0 +1,74 @@
+#include "opspace/runner/validate.hpp"
+
+#include "opspace/error.hpp"
+#include "opspace/robot_model.hpp"
+#include "opspace/runner/bench.hpp"
+
+namespace opspace {
+
+namespace {
+
+/// "x.yaml:17: key 'strategy.name'" for a plugin block, or "" when it was built in code.
+std::string where(const PluginConfig& p) {
+  if (!p.node) return "";
+  return p.node->has("name") ? p.node->at("name").location() : p.node->location();
+}
+
+template <class T, class Create>
+PluginHandle<T> located(const PluginConfig& p, Create&& create) {
+  try {
+    return create();
+  } catch (const PluginError& e) {
+    if (!p.node) throw;
+    throw PluginError(where(p) + ": " + e.what());
+  } catch (const ConfigError& e) {
+    // Parameter errors carry their own location; a plugin refusing its defaults does not.
+    if (!p.node || p.params) throw;
+    throw ConfigError(where(p) + ": " + e.what());
+  }
+}
+
+}  // namespace
+
+std::vector<std::string> scenarioPluginDirs(const Scenario& s,
+                                            const std::vector<std::string>& extra) {
+  std::vector<std::string> dirs = extra;
+  dirs.insert(dirs.end(), s.plugin_dirs.begin(), s.plugin_dirs.end());
+  return dirs;
+}
+
+ScenarioPlugins createScenarioPlugins(const Scenario& s, const PluginHost& host,
+                                      const Model& model) {
+  ScenarioPlugins out;
+  const PluginConfig& st = s.strategy;
+  out.strategy = located<Strategy>(st, [&] {
+    return host.createStrategy(st.name, st.params ? &*st.params : nullptr, model);
+  });
+  for (const PluginConfig& p : s.potentials)
+    out.potentials.push_back(located<NullSpacePotential>(p, [&] {
+      return host.createPotential(p.name, p.params ? &*p.params : nullptr, model);
+    }));
+  return out;
+}
+
+void validateScenario(const Scenario& s, const std::vector<std::string>& extra_plugin_dirs) {
+  const PluginHost host(scenarioPluginDirs(s, extra_plugin_dirs));
+  const Model model(perturbedModel(s, s.seed));
+  (void)createScenarioPlugins(s, host, model);
+}
+
+ConfigKind configKind(const YamlNode& root) {
+  return root.has("bench") ? ConfigKind::kBench : ConfigKind::kScenario;
+}
+
+ConfigKind validateConfigFile(const std::string& path) {
+  const ConfigKind kind = configKind(YamlNode::loadFile(path));
+  if (kind == ConfigKind::kBench) {
+    (void)loadBench(path);  // validates every run
+  } else {
+    validateScenario(loadScenario(path));
+  }
+  return kind;
+}
+
+}  // namespace opspace
