@@ -587,6 +587,19 @@ def setup_matplotlib():
     return plt
 
 
+def snapshot_figures(fig_dir, scen):
+    """[(t, file name)] of fig_dir/<scen>_t<T>.png, the arm at time T, sorted by time."""
+    prefix = scen + "_t"
+    out = []
+    for f in (os.listdir(fig_dir) if os.path.isdir(fig_dir) else []):
+        if f.startswith(prefix) and f.endswith(".png"):
+            try:
+                out.append((float(f[len(prefix):-4]), f))
+            except ValueError:
+                pass
+    return sorted(out)
+
+
 def savefig(fig, path):
     tmp = path + ".tmp.png"
     fig.savefig(tmp, format="png", metadata={"Software": None})
@@ -937,6 +950,14 @@ def build(d):
                 L.append("")
         else:
             L.append("No trace available for this scenario.")
+            L.append("")
+        shots = snapshot_figures(fig_dir, s)
+        if shots:   # written by `opspace bench` (opspace snapshot) when Xvfb and ImageMagick exist
+            L.append("The arm (`opspace snapshot`, repeat 0 of the run with the scenario's own "
+                     "strategy) at %s: the start and the first host-singular cycle (the middle of "
+                     "the run if there is none)." % ", ".join("t = %s s" % fmt(t) for t, _ in shots))
+            L.append("")
+            L.append(" ".join("![%s](figures/%s)" % (f[:-4], f) for _, f in shots))
             L.append("")
 
     L.append("## Timing")

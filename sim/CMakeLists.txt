@@ -1,9 +1,12 @@
-# opspace_sim: the Simbody plant. Only this target includes SimTK headers (plant.hpp is SimTK-free).
+# opspace_sim: the Simbody plant and viewer. Only this target includes SimTK headers (plant.hpp
+# and viewer.hpp are SimTK-free).
 add_library(opspace_sim STATIC
   src/plant.cpp
   src/puma_system.cpp
   src/joint_friction.cpp
   src/rotor_coupler.cpp
+  src/viewer.cpp
+  src/x11_tools.cpp
 )
 add_library(opspace::sim ALIAS opspace_sim)
 target_include_directories(opspace_sim PUBLIC
@@ -14,3 +17,30 @@ target_include_directories(opspace_sim SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})
 target_link_libraries(opspace_sim PUBLIC opspace_core PRIVATE ${Simbody_LIBRARIES} opspace_warnings)
 # Debian's Simbody 3.7 changes class layout under NDEBUG (docs/toolchain.md): never define it here.
 target_compile_options(opspace_sim PRIVATE -UNDEBUG)
+
+# The viewer's program, simbody-visualizer (Debian: libsimbody3.7, in Simbody_VIZ_DIR). Debian's
+# SimTKsimbody was built without NDEBUG, so its Visualizer looks for "simbody-visualizer_d",
+# first in the folder of the running program: the build links that name to the real program in
+# bin/ (next to `opspace`), and so does the install. The viewer also falls back to naming the real
+# program itself (SIMBODY_VISUALIZER_NAME) when the link is missing. Nobody makes links by hand.
+find_program(OPSPACE_SIMBODY_VISUALIZER simbody-visualizer HINTS ${Simbody_VIZ_DIR}
+             /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/simbody/libexec)
+if(OPSPACE_SIMBODY_VISUALIZER)
+  get_filename_component(OPSPACE_SIMBODY_VISUALIZER_REAL "${OPSPACE_SIMBODY_VISUALIZER}" REALPATH)
+  target_compile_definitions(opspace_sim PRIVATE
+    OPSPACE_SIMBODY_VISUALIZER="${OPSPACE_SIMBODY_VISUALIZER_REAL}")
+  set(OPSPACE_VISUALIZER_LINK ${CMAKE_BINARY_DIR}/bin/simbody-visualizer_d)
+  add_custom_command(OUTPUT ${OPSPACE_VISUALIZER_LINK}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/bin
+    COMMAND ${CMAKE_COMMAND} -E create_symlink ${OPSPACE_SIMBODY_VISUALIZER_REAL}
+            ${OPSPACE_VISUALIZER_LINK}
+    COMMENT "Linking bin/simbody-visualizer_d -> ${OPSPACE_SIMBODY_VISUALIZER_REAL}")
+  add_custom_target(opspace_visualizer_link ALL DEPENDS ${OPSPACE_VISUALIZER_LINK})
+  add_dependencies(opspace_sim opspace_visualizer_link)
+  install(CODE "file(MAKE_DIRECTORY \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/bin\")
+    file(CREATE_LINK \"${OPSPACE_SIMBODY_VISUALIZER_REAL}\"
+         \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/bin/simbody-visualizer_d\" SYMBOLIC)")
+else()
+  message(STATUS "simbody-visualizer not found: `opspace run --visualize` and `opspace snapshot` "
+                 "will say so (it ships in Debian's libsimbody3.7)")
+endif()

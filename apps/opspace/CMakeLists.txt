@@ -5,8 +5,13 @@ add_executable(opspace
   cmd_plugins.cpp
   cmd_run.cpp
   cmd_bench.cpp
+  cmd_validate.cpp
+  cmd_new_plugin.cpp
+  data_dir.cpp
+  cmd_snapshot.cpp
 )
 target_link_libraries(opspace PRIVATE opspace_core opspace_runner opspace_alloc_counter CLI11::CLI11
                                       opspace_warnings)
 target_compile_definitions(opspace PRIVATE OPSPACE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_compile_definitions(opspace PRIVATE OPSPACE_INSTALL_DATA_DIR="${CMAKE_INSTALL_PREFIX}/share/opspace")
 set_target_properties(opspace PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")

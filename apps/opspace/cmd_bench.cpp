@@ -7,17 +7,20 @@
 #include <unistd.h>
 
 #include "commands.hpp"
+#include "data_dir.hpp"
 #include "opspace/error.hpp"
 #include "opspace/runner/bench.hpp"
+#include "view_frames.hpp"
 
 namespace opspace::cli {
 
 namespace {
 struct BenchCmdOptions {
-  std::string config = OPSPACE_SOURCE_DIR "/configs/bench/paper.yaml";
+  std::string config = dataPath("configs/bench/paper.yaml");
   std::string out = "results/latest";
   int jobs = 0;
   bool no_report = false;
+  bool snapshots = false, no_snapshots = false;
 };
 
 std::string selfExe() {
@@ -30,6 +33,9 @@ std::string selfExe() {
 
 void runBenchCmd(const BenchCmdOptions& o) {
   const BenchConfig bench = loadBench(o.config);  // validates every run first
+  const bool want_snapshots = o.snapshots || (!o.no_snapshots && !o.no_report);
+  const std::string snapshots_off = want_snapshots ? snapshotProblem() : "";
+  if (o.snapshots && !snapshots_off.empty()) throw ConfigError("--snapshots: " + snapshots_off);
   BenchOptions bo;
   bo.out_dir = o.out;
   bo.jobs = o.jobs;
@@ -42,8 +48,14 @@ void runBenchCmd(const BenchCmdOptions& o) {
   const int crashed = runBench(bench, bo);
   if (crashed > 0) std::printf("%d run(s) crashed; see their log.txt under %s/runs\n", crashed, o.out.c_str());
   std::printf("wrote %s/summary.csv, timing.csv, bench.json, runs/\n", o.out.c_str());
+  if (want_snapshots) {  // pictures of the arm for the report
+    if (snapshots_off.empty())
+      writeBenchSnapshots(bench, o.out, bo.self_exe);
+    else
+      std::printf("snapshots: off (%s)\n", snapshots_off.c_str());
+  }
   if (o.no_report) return;
-  const std::string cmd = "/usr/bin/python3 '" OPSPACE_SOURCE_DIR "/scripts/report.py' '" + o.out + "'";
+  const std::string cmd = "/usr/bin/python3 '" + dataPath("scripts/report.py") + "' '" + o.out + "'";
   const int rc = std::system(cmd.c_str());
   if (rc != 0) throw ConfigError("the report script failed (" + cmd + ")");
   std::printf("report: %s/report.md\n", o.out.c_str());
@@ -57,6 +69,10 @@ void registerBenchCommand(CLI::App& app) {
   cmd->add_option("--out", o->out, "Output folder")->capture_default_str();
   cmd->add_option("-j,--jobs", o->jobs, "Runs at a time (default: all cores)")->check(CLI::Range(0, 256));
   cmd->add_flag("--no-report", o->no_report, "Write the tables only, not report.md and figures");
+  cmd->add_flag("--snapshots", o->snapshots,
+                "Render each scenario's start and singular moment into OUT/figures (default: on "
+                "with the report when Xvfb and ImageMagick are installed)");
+  cmd->add_flag("--no-snapshots", o->no_snapshots, "No pictures of the arm")->excludes("--snapshots");
   cmd->callback([o] { runBenchCmd(*o); });
 }
 

@@ -1,8 +1,12 @@
-// `opspace run CONFIG [--out DIR]`: one closed-loop simulation, its trace and summary.
+// `opspace run CONFIG [--out DIR] [--visualize [--rate X]]`: one closed-loop simulation, its
+// trace and summary; with --visualize, the arm on screen as it runs (Simbody's visualizer).
 #include <cstdio>
+#include <memory>
 
 #include "commands.hpp"
 #include "opspace/runner/closed_loop.hpp"
+#include "opspace/sim/viewer.hpp"
+#include "view_frames.hpp"
 
 namespace opspace::cli {
 
@@ -12,6 +16,8 @@ struct RunCmdOptions {
   std::string out;
   bool no_trace = false;
   bool quiet = false;
+  bool visualize = false;
+  double rate = 1.0;
 };
 
 void runRun(const RunCmdOptions& o) {
@@ -19,7 +25,24 @@ void runRun(const RunCmdOptions& o) {
   RunOptions ro;
   ro.out_dir = o.out.empty() ? "results/run/" + s.name : o.out;
   ro.write_trace = !o.no_trace;
+  std::unique_ptr<sim::Viewer> viewer;
+  if (o.visualize) {
+    sim::ViewerOptions vo;
+    vo.title = s.name;
+    vo.rate = o.rate;
+    vo.desired_path = desiredPath(s);
+    try {
+      viewer = std::make_unique<sim::Viewer>(s.robot, vo);
+    } catch (const sim::ViewerUnavailable& e) {
+      std::fprintf(stderr, "opspace: --visualize: %s; running without the visualizer\n", e.what());
+    }
+    if (viewer) ro.on_cycle = [&viewer](const CycleView& c) { viewer->observe(toViewFrame(c)); };
+  }
   const RunResult r = runScenario(s, ro);
+  if (viewer) {
+    viewer->finish(1.5);  // the final pose, a moment
+    viewer.reset();
+  }
   if (o.quiet) return;
   const RunMetrics& m = r.metrics;
   std::printf("%s: status %s%s%s | pos err rms %.3f max %.3f final %.3f mm | ori err rms %.3f "
@@ -41,6 +64,13 @@ void registerRunCommand(CLI::App& app) {
   cmd->add_option("--out", o->out, "Output folder (default results/run/<scenario>)");
   cmd->add_flag("--no-trace", o->no_trace, "Do not write trace.csv");
   cmd->add_flag("-q,--quiet", o->quiet, "Print nothing on success");
+  CLI::Option* vis = cmd->add_flag(
+      "--visualize", o->visualize,
+      "Show the arm in Simbody's visualizer as it runs (without a display: says so, runs anyway)");
+  cmd->add_option("--rate", o->rate, "With --visualize: playback speed, 1 = real time")
+      ->check(CLI::PositiveNumber)
+      ->needs(vis)
+      ->capture_default_str();
   cmd->callback([o] { runRun(*o); });
 }
 

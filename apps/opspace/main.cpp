@@ -14,6 +14,9 @@ int main(int argc, char** argv) {
   opspace::cli::registerPluginsCommand(app);
   opspace::cli::registerRunCommand(app);
   opspace::cli::registerBenchCommand(app);
+  opspace::cli::registerNewPluginCommand(app);
+  opspace::cli::registerValidateCommand(app);
+  opspace::cli::registerSnapshotCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

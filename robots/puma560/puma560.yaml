@@ -8,6 +8,10 @@
 name: puma560
 gravity_mps2: [0.0, 0.0, -9.81]      # in frame {0}
 reflected_motor_inertia: true         # add G^2 Jm to A(q); the plant simulates the rotors
+# Drawing only (opspace run --visualize, opspace snapshot): the pedestal from the floor up to
+# frame {0} (the shoulder height, about 0.67 m on the PUMA 560: approximate, not in the DH table).
+# Links, joints and the wrist are drawn sized from the DH lengths below.
+visual: {pedestal_height_m: 0.67}
 
 joints:
   # range_deg: the Python toolbox's ranges (q1 +-160, q2 +-110, q3 +-135, q4 +-266, q5 +-100,

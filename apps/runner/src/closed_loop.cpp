@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "checked_potential.hpp"
@@ -13,6 +14,7 @@
 #include "opspace/plugin/host.hpp"
 #include "opspace/robot_model.hpp"
 #include "opspace/runner/trace.hpp"
+#include "opspace/runner/validate.hpp"
 #include "opspace/sim/plant.hpp"
 #include "run_files.hpp"
 
@@ -58,6 +60,30 @@ void fail(RunMetrics& m, const char* status, const std::string& who, const std::
   m.failure = what;
 }
 
+std::string microseconds(double us) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.0f us", us);
+  return buf;
+}
+
+/// A cycle over the compute budget: names the plugin that took the most of it (the strategy's
+/// own share is the cycle's time less its potentials', which it calls).
+void overBudget(RunMetrics& m, const std::string& strategy, const std::vector<CheckedPotential>& pots,
+                double us, double budget_us) {
+  std::string who = strategy;
+  double own = us, worst = 0.0;
+  for (const auto& p : pots) own -= p.cycleUs();
+  for (const auto& p : pots)
+    if (p.cycleUs() > own && p.cycleUs() > worst) {
+      who = p.name();
+      worst = p.cycleUs();
+    }
+  const double share = who == strategy ? own : worst;
+  fail(m, "failed", who,
+       "compute took " + microseconds(us) + " (" + who + ": " + microseconds(share) +
+           "), over the budget of " + microseconds(budget_us) + " (safety.compute_budget_us)");
+}
+
 }  // namespace
 
 RunResult runScenario(const Scenario& s, const RunOptions& o) {
@@ -66,18 +92,15 @@ RunResult runScenario(const Scenario& s, const RunOptions& o) {
   RunMetrics& m = result.metrics;
 
   // Set-up (may allocate): plugins, models, plant, trajectories.
-  std::vector<std::string> dirs = o.extra_plugin_dirs;
-  dirs.insert(dirs.end(), s.plugin_dirs.begin(), s.plugin_dirs.end());
-  const PluginHost host(dirs);
+  // The plugins first (validateScenario's checks): a bad config throws before anything else.
+  const PluginHost host(scenarioPluginDirs(s, o.extra_plugin_dirs));
   const Model model(perturbedModel(s, s.seed));  // the controller's own model
   Data data(model);
   const Model truth(s.robot);  // the host's measurement model (exact kinematics)
   Data truth_data(truth);
-  PluginHandle<Strategy> strategy =
-      host.createStrategy(s.strategy.name, s.strategy.params ? &*s.strategy.params : nullptr, model);
-  std::vector<PluginHandle<NullSpacePotential>> potentials;
-  for (const PluginConfig& p : s.potentials)
-    potentials.push_back(host.createPotential(p.name, p.params ? &*p.params : nullptr, model));
+  ScenarioPlugins plugins = createScenarioPlugins(s, host, model);
+  PluginHandle<Strategy>& strategy = plugins.strategy;
+  std::vector<PluginHandle<NullSpacePotential>>& potentials = plugins.potentials;
   std::vector<CheckedPotential> checked;
   checked.reserve(potentials.size());
   for (auto& p : potentials) checked.emplace_back(p.object.get(), p.record.name);
@@ -127,6 +150,7 @@ RunResult runScenario(const Scenario& s, const RunOptions& o) {
     // compute (timed, allocation-counted: the model update and the strategy)
     StrategyOutput out;
     const std::uint64_t a0 = counting ? allocationCount() : 0;
+    for (auto& c : checked) c.startCycle();
     const auto c0 = Clock::now();
     computeAll(model, data, q_meas, qd_meas);
     if (!safe_mode) {
@@ -149,9 +173,7 @@ RunResult runScenario(const Scenario& s, const RunOptions& o) {
     if (!safe_mode && m.status != "failed" && !out.tau.allFinite())
       fail(m, "diverged", strategy.record.name, "compute returned a non-finite torque");
     if (!safe_mode && s.safety.compute_budget_us > 0 && us > s.safety.compute_budget_us)
-      fail(m, "failed", strategy.record.name,
-           "compute took " + std::to_string(us) + " us, budget " +
-               std::to_string(s.safety.compute_budget_us) + " us");
+      overBudget(m, strategy.record.name, checked, us, s.safety.compute_budget_us);
     safe_mode = safe_mode || m.status == "failed" || m.status == "diverged";
     if (safe_mode) {
       out = StrategyOutput{};
@@ -207,6 +229,25 @@ RunResult runScenario(const Scenario& s, const RunOptions& o) {
       r.rows_removed = out.rows_removed;
       r.restart = out.restart_trajectory;
       trace.add(r);
+    }
+
+    if (o.on_cycle) {
+      CycleView v;
+      v.t = t;
+      v.q = q_true;
+      v.actual = truth_data.T_0c;
+      v.desired = desired.pose;
+      v.mode = out.mode;
+      v.strategy_active = out.singular.active;
+      v.host_active = (std::abs(sm.head_m) < HostDetector::kHeadM ? kHeadLock : 0u) |
+                      (std::abs(sm.elbow_m) < HostDetector::kElbowM ? kElbowLock : 0u) |
+                      (std::abs(sm.wrist) < HostDetector::kWrist ? kWristLock : 0u);
+      computeDegenerateDirections(truth, truth_data, v.directions);
+      if (out.singular.active & kHeadLock) v.directions.head_dir = out.singular.head_dir;
+      if (out.singular.active & kElbowLock) v.directions.elbow_dir = out.singular.elbow_dir;
+      if (out.singular.active & kWristLock) v.directions.wrist_dir = out.singular.wrist_dir;
+      v.directions.active = v.strategy_active | v.host_active;
+      o.on_cycle(v);
     }
 
     // write

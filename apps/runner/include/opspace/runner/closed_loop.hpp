@@ -3,6 +3,7 @@
 // possibly perturbed, model.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -11,10 +12,27 @@
 
 namespace opspace {
 
+/// One control cycle as a per-cycle observer sees it (RunOptions::on_cycle), after the compute.
+struct CycleView {
+  double t = 0.0;                 ///< Time of the cycle (s).
+  Vec6 q = Vec6::Zero();          ///< True joint positions (rad).
+  Iso3 actual = Iso3::Identity(); ///< True control-point pose in {0}.
+  Iso3 desired = Iso3::Identity();///< The pose the controller is asked for (after any restart).
+  const char* mode = "";          ///< The strategy's mode this cycle.
+  unsigned strategy_active = 0;   ///< SingularityFlag bits the strategy reports.
+  unsigned host_active = 0;       ///< SingularityFlag bits of the host detector (true state).
+  /// Degenerate directions in {0}: the strategy's for the singularities it reports, the true
+  /// state's (computeDegenerateDirections) for the others.
+  SingularitySet directions;
+};
+
 struct RunOptions {
   std::string out_dir;        ///< Where trace.csv, summary.json, timing.json go ("" = none).
   bool write_trace = true;
   std::vector<std::string> extra_plugin_dirs;
+  /// Called once per cycle when set (e.g. the visualizer); runs without it are unchanged. It runs
+  /// outside the timed section; what it throws ends the run.
+  std::function<void(const CycleView&)> on_cycle;
 };
 
 struct RunTiming {

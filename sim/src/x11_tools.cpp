@@ -1,0 +1,275 @@
+#include "x11_tools.hpp"
+
+#include <cerrno>
+#include <cstddef>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include <fcntl.h>
+#include <netdb.h>
+#include <poll.h>
+#include <sys/prctl.h>
+#include <sys/socket.h>
+#include <sys/stat.h>
+#include <sys/un.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "opspace/sim/viewer.hpp"
+
+namespace opspace::sim {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+bool isExecutable(const std::string& path) {
+  struct stat st {};
+  return ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode) && ::access(path.c_str(), X_OK) == 0;
+}
+
+/// Waits for pid until the deadline; kills it (SIGKILL) past it. Returns the wait status, or -1.
+int waitUntil(pid_t pid, Clock::time_point deadline) {
+  int status = 0;
+  for (;;) {
+    const pid_t r = ::waitpid(pid, &status, WNOHANG);
+    if (r == pid) return status;
+    if (r < 0 && errno != EINTR) return -1;
+    if (Clock::now() > deadline) {
+      ::kill(pid, SIGKILL);
+      ::waitpid(pid, &status, 0);
+      return -1;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+}
+
+/// True if something accepts connections on the X server of `display` (":N", ":N.S",
+/// "unix:N", "host:N").
+bool xServerReachable(const std::string& display) {
+  const auto colon = display.rfind(':');
+  if (colon == std::string::npos) return false;
+  const std::string host = display.substr(0, colon);
+  std::string num = display.substr(colon + 1);
+  num = num.substr(0, num.find('.'));
+  if (num.empty() || num.find_first_not_of("0123456789") != std::string::npos) return false;
+  if (host.empty() || host == "unix") {
+    const std::string path = "/tmp/.X11-unix/X" + num;
+    for (const bool abstract : {false, true}) {
+      const int fd = ::socket(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0);
+      if (fd < 0) return false;
+      sockaddr_un addr{};
+      addr.sun_family = AF_UNIX;
+      const std::size_t off = abstract ? 1 : 0;  // Linux abstract socket: leading NUL
+      std::memcpy(addr.sun_path + off, path.c_str(), path.size());
+      const auto len = static_cast<socklen_t>(offsetof(sockaddr_un, sun_path) + off + path.size() +
+                                              (abstract ? 0 : 1));
+      const bool ok = ::connect(fd, reinterpret_cast<sockaddr*>(&addr), len) == 0;
+      ::close(fd);
+      if (ok) return true;
+    }
+    return false;
+  }
+  addrinfo hints{};
+  hints.ai_socktype = SOCK_STREAM;
+  addrinfo* res = nullptr;
+  const std::string port = std::to_string(6000 + std::atoi(num.c_str()));
+  if (::getaddrinfo(host.c_str(), port.c_str(), &hints, &res) != 0) return false;
+  bool ok = false;
+  for (addrinfo* a = res; a != nullptr && !ok; a = a->ai_next) {
+    const int fd = ::socket(a->ai_family, a->ai_socktype | SOCK_CLOEXEC, a->ai_protocol);
+    if (fd < 0) continue;
+    timeval tv{2, 0};
+    ::setsockopt(fd, SOL_SOCKET, SO_SNDTIMEO, &tv, sizeof tv);
+    ok = ::connect(fd, a->ai_addr, a->ai_addrlen) == 0;
+    ::close(fd);
+  }
+  ::freeaddrinfo(res);
+  return ok;
+}
+
+}  // namespace
+
+std::string findProgram(const std::string& name) {
+  if (name.find('/') != std::string::npos) return isExecutable(name) ? name : "";
+  const char* path = std::getenv("PATH");
+  std::istringstream dirs(path != nullptr && *path != '\0' ? path : "/usr/local/bin:/usr/bin:/bin");
+  std::string dir;
+  while (std::getline(dirs, dir, ':')) {
+    const std::string p = (dir.empty() ? std::string(".") : dir) + "/" + name;
+    if (isExecutable(p)) return p;
+  }
+  return "";
+}
+
+ProgramResult runProgram(const std::vector<std::string>& argv, double timeout_s) {
+  ProgramResult result;
+  if (argv.empty()) return result;
+  const std::string exe = findProgram(argv[0]);
+  if (exe.empty()) {
+    result.output = argv[0] + ": not found";
+    return result;
+  }
+  int fds[2];
+  if (::pipe2(fds, O_CLOEXEC) != 0) return result;
+  std::vector<char*> args;
+  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    ::close(fds[0]);
+    ::close(fds[1]);
+    return result;
+  }
+  if (pid == 0) {  // child: only async-signal-safe calls until exec
+    const int devnull = ::open("/dev/null", O_RDONLY);
+    if (devnull >= 0) ::dup2(devnull, 0);
+    ::dup2(fds[1], 1);
+    ::dup2(fds[1], 2);
+    ::execv(exe.c_str(), args.data());
+    ::_exit(127);
+  }
+  ::close(fds[1]);
+  const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                           std::chrono::duration<double>(timeout_s));
+  char buf[4096];
+  for (;;) {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
+    if (left.count() <= 0) break;
+    pollfd p{fds[0], POLLIN, 0};
+    const int r = ::poll(&p, 1, static_cast<int>(left.count()));
+    if (r < 0 && errno == EINTR) continue;
+    if (r <= 0) break;
+    const ssize_t n = ::read(fds[0], buf, sizeof buf);
+    if (n <= 0) break;
+    result.output.append(buf, static_cast<std::size_t>(n));
+  }
+  ::close(fds[0]);
+  const int status = waitUntil(pid, deadline);
+  if (status != -1 && WIFEXITED(status)) result.exit_code = WEXITSTATUS(status);
+  return result;
+}
+
+std::string displayProblem() {
+  const char* d = std::getenv("DISPLAY");
+  if (d == nullptr || *d == '\0') return "no display (DISPLAY is not set)";
+  if (!xServerReachable(d)) return std::string("no display (no X server answers on DISPLAY=") + d + ")";
+  return "";
+}
+
+std::string VirtualDisplay::problem() {
+  return findProgram("Xvfb").empty() ? "Xvfb is not installed (scripts/deps --visual installs it)"
+                                     : "";
+}
+
+VirtualDisplay::VirtualDisplay(int width, int height) {
+  const std::string xvfb = findProgram("Xvfb");
+  if (xvfb.empty()) throw std::runtime_error(problem());
+  char log_path[] = "/tmp/opspace-xvfb-XXXXXX";
+  const int log = ::mkstemp(log_path);
+  int fds[2];
+  if (::pipe2(fds, O_CLOEXEC) != 0) throw std::runtime_error("Xvfb: cannot create a pipe");
+  const std::string screen = std::to_string(width) + "x" + std::to_string(height) + "x24";
+  const std::string fd_text = std::to_string(fds[1]);
+  std::vector<std::string> argv = {xvfb, "-displayfd", fd_text, "-screen", "0", screen,
+                                   "-nolisten", "tcp", "-noreset"};
+  std::vector<char*> args;
+  for (auto& a : argv) args.push_back(a.data());
+  args.push_back(nullptr);
+  const pid_t parent = ::getpid();
+  const pid_t pid = ::fork();
+  if (pid < 0) throw std::runtime_error("Xvfb: cannot fork");
+  if (pid == 0) {  // child
+    ::prctl(PR_SET_PDEATHSIG, SIGTERM);  // never outlive opspace
+    if (::getppid() != parent) ::_exit(1);
+    ::fcntl(fds[1], F_SETFD, 0);  // Xvfb writes the display number here
+    const int devnull = ::open("/dev/null", O_RDONLY);
+    if (devnull >= 0) ::dup2(devnull, 0);
+    if (log >= 0) {
+      ::dup2(log, 1);
+      ::dup2(log, 2);
+    }
+    ::setpgid(0, 0);  // not in the caller's process group (terminal signals)
+    ::execv(xvfb.c_str(), args.data());
+    ::_exit(127);
+  }
+  pid_ = pid;
+  ::close(fds[1]);
+  std::string number;
+  const auto deadline = Clock::now() + std::chrono::seconds(20);
+  while (number.find('\n') == std::string::npos) {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
+    if (left.count() <= 0) break;
+    pollfd p{fds[0], POLLIN, 0};
+    const int r = ::poll(&p, 1, static_cast<int>(left.count()));
+    if (r < 0 && errno == EINTR) continue;
+    if (r <= 0) break;
+    char c[16];
+    const ssize_t n = ::read(fds[0], c, sizeof c);
+    if (n <= 0) break;
+    number.append(c, static_cast<std::size_t>(n));
+  }
+  ::close(fds[0]);
+  while (!number.empty() && (number.back() == '\n' || number.back() == ' ')) number.pop_back();
+  if (number.empty() || number.find_first_not_of("0123456789") != std::string::npos) {
+    ::kill(pid_, SIGTERM);
+    waitUntil(pid_, Clock::now() + std::chrono::seconds(2));
+    pid_ = -1;
+    std::string why;
+    if (log >= 0) {
+      char buf[512];
+      const ssize_t n = ::pread(log, buf, sizeof buf - 1, 0);
+      if (n > 0) why.assign(buf, static_cast<std::size_t>(n));
+      for (char& ch : why)
+        if (ch == '\n') ch = ' ';
+    }
+    if (log >= 0) ::close(log);
+    ::unlink(log_path);
+    throw std::runtime_error("Xvfb did not start" + (why.empty() ? std::string() : ": " + why));
+  }
+  if (log >= 0) ::close(log);
+  ::unlink(log_path);
+  name_ = ":" + number;
+  const char* prev = std::getenv("DISPLAY");
+  had_display_ = prev != nullptr;
+  if (had_display_) previous_display_ = prev;
+  ::setenv("DISPLAY", name_.c_str(), 1);
+  // Xvfb writes the number once it listens; wait until it accepts connections too.
+  for (int i = 0; i < 200 && !xServerReachable(name_); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+}
+
+VirtualDisplay::~VirtualDisplay() {
+  if (had_display_)
+    ::setenv("DISPLAY", previous_display_.c_str(), 1);
+  else
+    ::unsetenv("DISPLAY");
+  if (pid_ > 0) {
+    ::kill(pid_, SIGTERM);
+    waitUntil(pid_, Clock::now() + std::chrono::seconds(3));
+  }
+}
+
+std::string imageToolProblem() {
+  return findProgram("import").empty() || findProgram("identify").empty()
+             ? "ImageMagick is not installed (scripts/deps --visual installs it)"
+             : "";
+}
+
+ImageStats imageStats(const std::string& png_path) {
+  const ProgramResult r =
+      runProgram({"identify", "-format", "%w %h %[fx:standard_deviation]", png_path}, 60.0);
+  ImageStats s;
+  std::istringstream in(r.output);
+  if (r.exit_code != 0 || !(in >> s.width >> s.height >> s.standard_deviation))
+    throw std::runtime_error("cannot read " + png_path + " (identify: " + r.output + ")");
+  return s;
+}
+
+}  // namespace opspace::sim

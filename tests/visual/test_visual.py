@@ -1,0 +1,274 @@
+#!/usr/bin/python3
+"""Tests of the viewer, run by CTest (tests/visual/CMakeLists.txt), one unittest class each:
+
+  test_visual.py CLASS
+
+Environment: OPSPACE_EXE (the opspace program), VISUALTEST_DIR (this folder). A class whose
+tests need Xvfb exits 77 (CTest: skipped) when Xvfb is not installed, saying so.
+"""
+import csv
+import os
+import re
+import shutil
+import signal
+import struct
+import subprocess
+import sys
+import tempfile
+import time
+import unittest
+
+EXE = os.environ.get("OPSPACE_EXE", "")
+HERE = os.environ.get("VISUALTEST_DIR", os.path.dirname(os.path.abspath(__file__)))
+QZ = os.path.join(HERE, "qz.yaml")
+ROBOT = os.path.join(HERE, "..", "..", "robots", "puma560", "puma560.yaml")
+NO_XVFB = "Xvfb not found (./scripts/deps --visual installs it): test skipped"
+# A rendered scene (sky, floor, arm) has a pixel standard deviation about 0.2; blank is 0.
+MIN_STD = 0.05
+
+
+def env_without_display(**extra):
+    env = {k: v for k, v in os.environ.items() if k != "DISPLAY"}
+    env.update(extra)
+    return env
+
+
+def run(args, env=None, timeout=200):
+    return subprocess.run([EXE] + args, capture_output=True, text=True, timeout=timeout,
+                          env=env if env is not None else env_without_display())
+
+
+def png_size(path):
+    """(width, height) from the PNG's IHDR chunk; fails on anything that is not a PNG."""
+    with open(path, "rb") as f:
+        head = f.read(24)
+    if len(head) < 24 or head[:8] != b"\x89PNG\r\n\x1a\n" or head[12:16] != b"IHDR":
+        raise AssertionError("%s is not a PNG file" % path)
+    return struct.unpack(">II", head[16:24])
+
+
+def pixel_std(path):
+    """Standard deviation of the pixel values, 0..1 (ImageMagick's identify)."""
+    out = subprocess.run(["identify", "-format", "%[fx:standard_deviation]", path],
+                         capture_output=True, text=True, timeout=60)
+    if out.returncode != 0:
+        raise AssertionError("identify failed on %s: %s" % (path, out.stderr))
+    return float(out.stdout.strip())
+
+
+class Xvfb:
+    """An Xvfb of the test's own on a free display number (-displayfd)."""
+
+    def __init__(self):
+        r, w = os.pipe()
+        self.proc = subprocess.Popen(["Xvfb", "-displayfd", str(w), "-screen", "0", "1280x1024x24",
+                                      "-nolisten", "tcp"], pass_fds=(w,),
+                                     stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        os.close(w)
+        num = b""
+        deadline = time.time() + 20
+        while not num.endswith(b"\n") and time.time() < deadline:
+            chunk = os.read(r, 16)
+            if not chunk:
+                break
+            num += chunk
+        os.close(r)
+        if not num.strip().isdigit():
+            self.close()
+            raise AssertionError("Xvfb did not start")
+        self.display = ":" + num.strip().decode()
+
+    def close(self):
+        if self.proc.poll() is None:
+            self.proc.send_signal(signal.SIGTERM)
+            try:
+                self.proc.wait(timeout=5)
+            except subprocess.TimeoutExpired:
+                self.proc.kill()
+
+
+class VisualTest(unittest.TestCase):
+    needs_xvfb = False
+
+    def setUp(self):
+        self.assertTrue(EXE and os.access(EXE, os.X_OK), "OPSPACE_EXE not executable: %r" % EXE)
+        if self.needs_xvfb and shutil.which("Xvfb") is None:
+            self.skipTest(NO_XVFB)
+        self.tmp = tempfile.mkdtemp(prefix="opspace_visualtest_")
+
+    def tearDown(self):
+        shutil.rmtree(self.tmp, ignore_errors=True)
+
+    def assertRendered(self, path, size):
+        self.assertTrue(os.path.isfile(path), "no picture %s" % path)
+        self.assertEqual(png_size(path), size)
+        std = pixel_std(path)
+        self.assertGreater(std, MIN_STD, "%s looks blank (pixel std %g)" % (path, std))
+
+
+class SnapshotQz(VisualTest):
+    """`opspace snapshot` renders the qz pose to a PNG of the requested size that is not blank,
+    on an Xvfb of its own (DISPLAY unset, or --xvfb)."""
+    needs_xvfb = True
+
+    def test_qz_without_display(self):
+        p = run(["snapshot", QZ, "--at", "0", "--out", self.tmp, "--size", "320x240"])
+        self.assertEqual(p.returncode, 0, "snapshot failed:\n%s\n%s" % (p.stdout, p.stderr))
+        path = os.path.join(self.tmp, "qz_t0.000.png")
+        self.assertIn("wrote " + path, p.stdout)
+        self.assertRendered(path, (320, 240))
+
+    def test_xvfb_flag_ignores_display(self):
+        # DISPLAY names no server: only an Xvfb of its own can work.
+        p = run(["snapshot", QZ, "--at", "0.02,0", "--out", self.tmp, "--size", "400x300",
+                 "--xvfb"], env=env_without_display(DISPLAY=":4242"))
+        self.assertEqual(p.returncode, 0, "snapshot failed:\n%s\n%s" % (p.stdout, p.stderr))
+        for t in ("0.000", "0.020"):
+            self.assertRendered(os.path.join(self.tmp, "qz_t%s.png" % t), (400, 300))
+
+
+class VisualizeNoDisplay(VisualTest):
+    """`opspace run --visualize` without a display says why in one line, runs, and exits 0."""
+
+    def check(self, env, why):
+        out = os.path.join(self.tmp, "run")
+        p = run(["run", QZ, "--out", out, "--visualize"], env=env)
+        self.assertEqual(p.returncode, 0, "run failed:\n%s\n%s" % (p.stdout, p.stderr))
+        lines = [ln for ln in p.stderr.splitlines() if "--visualize" in ln]
+        self.assertEqual(len(lines), 1, p.stderr)
+        self.assertIn(why, lines[0])
+        self.assertIn("running without the visualizer", lines[0])
+        self.assertTrue(os.path.isfile(os.path.join(out, "summary.json")))
+        self.assertIn("qz: status", p.stdout)
+
+    def test_display_unset(self):
+        self.check(env_without_display(), "no display (DISPLAY is not set)")
+
+    def test_display_without_server(self):
+        self.check(env_without_display(DISPLAY=":4242"), "no X server answers on DISPLAY=:4242")
+
+
+class VisualizeXvfb(VisualTest):
+    """With a display, --visualize draws the run (no 'running without' line), exits 0, and
+    the run's summary is the same as without the visualizer."""
+    needs_xvfb = True
+
+    def test_live(self):
+        x = Xvfb()
+        try:
+            env = env_without_display(DISPLAY=x.display)
+            d1, d2 = os.path.join(self.tmp, "viz"), os.path.join(self.tmp, "plain")
+            p = run(["run", QZ, "--out", d1, "--visualize", "--rate", "4"], env=env)
+            self.assertEqual(p.returncode, 0, "run failed:\n%s\n%s" % (p.stdout, p.stderr))
+            self.assertNotIn("running without", p.stderr)
+            self.assertNotIn("stopped drawing", p.stderr)
+            p2 = run(["run", QZ, "--out", d2], env=env)
+            self.assertEqual(p2.returncode, 0, p2.stderr)
+            with open(os.path.join(d1, "summary.json")) as a, open(os.path.join(d2, "summary.json")) as b:
+                self.assertEqual(a.read(), b.read())
+        finally:
+            x.close()
+
+
+class VisualKeys(VisualTest):
+    """The optional `visual:` block of a robot description is checked with file, line and key."""
+
+    def model(self, text):
+        path = os.path.join(self.tmp, "robot.yaml")
+        with open(path, "w") as f:
+            f.write(text)
+        p = run(["model", "--robot", path, "--q", "0 0 0 0 0 0"])
+        return path, p
+
+    def robot_with(self, visual_line):
+        with open(ROBOT) as f:
+            text = f.read()
+        self.assertIn("\nvisual: ", text)
+        text = re.sub(r"\nvisual: [^\n]*", "\n" + visual_line, text)
+        line = text[:text.index(visual_line)].count("\n") + 1
+        return text, line
+
+    def test_shipped_description_has_a_pedestal(self):
+        path, p = self.model(open(ROBOT).read())
+        self.assertEqual(p.returncode, 0, p.stderr)
+
+    def test_negative_height(self):
+        text, line = self.robot_with("visual: {pedestal_height_m: -1}")
+        path, p = self.model(text)
+        self.assertEqual(p.returncode, 2, p.stdout + p.stderr)
+        self.assertIn("%s:%d: key 'visual.pedestal_height_m': expected a number in [0, 100]"
+                      % (path, line), p.stderr)
+
+    def test_unknown_key(self):
+        text, line = self.robot_with("visual: {colour: red}")
+        path, p = self.model(text)
+        self.assertEqual(p.returncode, 2, p.stdout + p.stderr)
+        self.assertIn("%s:%d: key 'visual.colour': unknown key, expected one of: pedestal_height_m"
+                      % (path, line), p.stderr)
+
+    def test_optional(self):
+        text, _ = self.robot_with("")
+        _, p = self.model(text)
+        self.assertEqual(p.returncode, 0, p.stderr)
+
+
+class SnapshotToolsMissing(VisualTest):
+    """Without the tools (an empty PATH), snapshot fails saying what is missing, and an explicit
+    bench --snapshots refuses before running anything."""
+
+    def test_snapshot(self):
+        p = run(["snapshot", QZ, "--at", "0", "--out", self.tmp],
+                env=env_without_display(PATH="/nonexistent"))
+        self.assertNotEqual(p.returncode, 0)
+        self.assertIn("not installed", p.stderr)
+        self.assertFalse(os.listdir(self.tmp))
+
+    def test_bench_explicit(self):
+        out = os.path.join(self.tmp, "b")
+        p = run(["bench", os.path.join(HERE, "bench.yaml"), "--out", out, "--snapshots"],
+                env=env_without_display(PATH="/nonexistent"))
+        self.assertEqual(p.returncode, 2, p.stdout + p.stderr)
+        self.assertIn("--snapshots: ", p.stderr)
+        self.assertFalse(os.path.exists(out))
+
+
+class BenchSnapshots(VisualTest):
+    """`opspace bench` renders each scenario's start and first host-singular moment into
+    OUT/figures, and report.md shows them."""
+    needs_xvfb = True
+
+    def test_bench(self):
+        out = os.path.join(self.tmp, "b")
+        p = run(["bench", os.path.join(HERE, "bench.yaml"), "--out", out, "--jobs", "2"])
+        self.assertEqual(p.returncode, 0, "bench failed:\n%s\n%s" % (p.stdout, p.stderr))
+        self.assertIn("snapshots: 2 picture(s)", p.stdout)
+        # The singular moment: the first host_singular row of the scenario's own controller.
+        with open(os.path.join(out, "runs", "wrist_feasible", "row_collapse", "0", "trace.csv")) as f:
+            rows = list(csv.DictReader(f))
+        t_sing = next(float(r["t"]) for r in rows if r["host_singular"] == "1")
+        self.assertGreater(t_sing, 0.0)
+        figs = os.path.join(out, "figures")
+        names = ["wrist_feasible_t0.000.png", "wrist_feasible_t%.3f.png" % t_sing]
+        with open(os.path.join(out, "report.md")) as f:
+            report = f.read()
+        for n in names:
+            self.assertRendered(os.path.join(figs, n), (640, 480))
+            self.assertIn("![%s](figures/%s)" % (n[:-4], n), report)
+
+
+def main():
+    if len(sys.argv) != 2:
+        sys.stderr.write("usage: test_visual.py CLASS\n")
+        return 2
+    suite = unittest.defaultTestLoader.loadTestsFromName(sys.argv[1], sys.modules[__name__])
+    result = unittest.TextTestRunner(verbosity=2).run(suite)
+    if not result.wasSuccessful():
+        return 1
+    if result.skipped and len(result.skipped) == result.testsRun:
+        print("skipped: %s" % result.skipped[0][1])
+        return 77
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
