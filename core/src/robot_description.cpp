@@ -3,6 +3,7 @@
 #include <cmath>
 #include <functional>
 #include <sstream>
+#include <vector>
 
 #include <Eigen/Eigenvalues>
 
@@ -14,6 +15,13 @@ namespace opspace {
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
+// Bounds far beyond any arm, so that an accepted description gives a finite model: finite but
+// huge lengths, masses, inertias or gear ratios overflow A(q), b and g (fuzz_robot_description).
+constexpr double kMaxLength_m = 100.0;
+constexpr double kMaxMass_kg = 1e6;
+constexpr double kMaxInertia_kgm2 = 1e6;
+constexpr double kMaxGearRatio = 1e5;
+constexpr double kMaxGravity_mps2 = 1e3;
 
 std::string where(const RobotDescription& d, const std::string& key) {
   return (d.file.empty() ? std::string("robot description") : d.file) + ": key '" + key + "'";
@@ -31,8 +39,8 @@ JointDescription readJoint(const YamlNode& n) {
   JointDescription j;
   j.name = n.at("name").asString();
   j.alpha_rad = n.at("alpha_deg").asDouble() * kDeg;
-  j.a_m = n.at("a_m").asDouble();
-  j.d_m = n.at("d_m").asDouble();
+  j.a_m = n.at("a_m").asDoubleIn(-kMaxLength_m, kMaxLength_m);
+  j.d_m = n.at("d_m").asDoubleIn(-kMaxLength_m, kMaxLength_m);
   const YamlNode range = n.at("range_deg");
   const auto r = range.asDoubles(2);
   if (!(r[0] < r[1])) range.fail("[min, max] with min < max", range.describe());
@@ -45,7 +53,7 @@ JointDescription readJoint(const YamlNode& n) {
   motor.requireOnlyKeys({"inertia_kgm2", "gear_ratio"});
   j.motor_inertia_kgm2 = motor.at("inertia_kgm2").asDoubleIn(0.0, 1e3);
   const YamlNode g = motor.at("gear_ratio");
-  j.gear_ratio = g.asDouble();
+  j.gear_ratio = g.asDoubleIn(-kMaxGearRatio, kMaxGearRatio);
   if (j.gear_ratio == 0.0) g.fail("a non-zero gear ratio", g.describe());
   const YamlNode f = n.at("friction");
   f.requireOnlyKeys({"viscous_Nms_per_rad", "coulomb_pos_Nm", "coulomb_neg_Nm"});
@@ -62,9 +70,12 @@ LinkDescription readLink(const YamlNode& n) {
   const YamlNode m = n.at("mass_kg");
   l.mass_kg = m.asDouble();
   if (l.mass_kg < 0.0) m.fail("a mass >= 0", m.describe());
-  l.com_m = n.at("com_m").asVec3();
+  if (l.mass_kg > kMaxMass_kg) m.fail("a mass <= " + num(kMaxMass_kg), m.describe());
+  l.com_m = n.at("com_m").asVec3In(-kMaxLength_m, kMaxLength_m);
   const YamlNode in = n.at("inertia_kgm2");
-  const auto v = in.asDoubles(6);  // Ixx Iyy Izz Ixy Iyz Ixz
+  std::vector<double> v = in.asDoubles(6);  // Ixx Iyy Izz Ixy Iyz Ixz
+  for (std::size_t i = 0; i < v.size(); ++i)
+    v[i] = in.at(i).asDoubleIn(-kMaxInertia_kgm2, kMaxInertia_kgm2);
   l.inertia_com_kgm2 << v[0], v[3], v[5],  //
       v[3], v[1], v[4],                   //
       v[5], v[4], v[2];
@@ -182,7 +193,7 @@ RobotDescription parseRobotDescription(const YamlNode& root) {
   RobotDescription d;
   d.file = root.file();
   d.name = root.at("name").asString();
-  d.gravity_mps2 = root.at("gravity_mps2").asVec3();
+  d.gravity_mps2 = root.at("gravity_mps2").asVec3In(-kMaxGravity_mps2, kMaxGravity_mps2);
   d.reflected_motor_inertia = root.at("reflected_motor_inertia").asBool();
   const YamlNode joints = root.at("joints");
   if (!joints.isSequence() || joints.size() != kDof)

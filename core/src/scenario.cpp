@@ -15,6 +15,14 @@ namespace opspace {
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
+// Bounds far beyond any arm's motion, so that an accepted scenario gives finite targets and model
+// terms: finite but huge displacements and speeds overflow them (fuzz_scenario).
+constexpr double kMaxDistance_m = 100.0;
+constexpr double kMaxRotation_deg = 1e4;
+constexpr double kMaxSpeed_deg_s = 1e4;
+// Shortest segment of a trajectory (a waypoint's or a restart's): the targets' accelerations go
+// as 1 / T^2, which is 0 / 0 at t = 0 once T^2 underflows (duration_s: 1e-300).
+constexpr double kMinSegment_s = 1e-3;
 
 std::string resolvePath(const std::string& dir, const std::string& p) {
   if (p.empty() || p[0] == '/') return p;
@@ -26,6 +34,16 @@ double positive(const YamlNode& n, double max) {
   if (!(v > 0.0) || v > max) {
     std::ostringstream os;
     os << "a number in (0, " << max << "]";
+    n.fail(os.str(), n.describe());
+  }
+  return v;
+}
+
+double segmentDuration(const YamlNode& n, double max) {
+  const double v = positive(n, max);
+  if (v < kMinSegment_s) {
+    std::ostringstream os;
+    os << "a duration of at least " << kMinSegment_s << " s";
     n.fail(os.str(), n.describe());
   }
   return v;
@@ -45,30 +63,36 @@ PluginConfig readPlugin(const YamlNode& n) {
   return p;
 }
 
-Vec6 readJoints(const YamlNode& parent, const char* deg_key, const char* rad_key) {
+// `max_deg`: the largest magnitude of an element (in rad: max_deg * kDeg).
+Vec6 readJoints(const YamlNode& parent, const char* deg_key, const char* rad_key,
+                double max_deg = HUGE_VAL) {
   if (parent.has(deg_key) && parent.has(rad_key))
     parent.at(rad_key).failMessage(std::string("give either '") + deg_key + "' or '" + rad_key +
                                    "', not both");
-  if (parent.has(deg_key)) return parent.at(deg_key).asVec6() * kDeg;
+  if (parent.has(deg_key)) return parent.at(deg_key).asVec6In(-max_deg, max_deg) * kDeg;
   if (!parent.has(rad_key))
     parent.failMessage(std::string("expected '") + deg_key + "' or '" + rad_key + "', got neither");
-  return parent.at(rad_key).asVec6();
+  return parent.at(rad_key).asVec6In(-max_deg * kDeg, max_deg * kDeg);
 }
 
 WaypointSpec readWaypoint(const YamlNode& n) {
   n.requireOnlyKeys({"duration_s", "q_deg", "q_rad", "position_m", "delta_position_m",
                      "delta_rotation_deg", "frame"});
   WaypointSpec w;
-  w.duration_s = positive(n.at("duration_s"), 1e4);
+  w.duration_s = segmentDuration(n.at("duration_s"), 1e4);
   if (n.has("q_deg") || n.has("q_rad")) {
     if (n.has("position_m") || n.has("delta_position_m") || n.has("delta_rotation_deg"))
       n.failMessage("a waypoint is either a joint configuration (q_deg) or a pose change, not both");
     w.q_rad = readJoints(n, "q_deg", "q_rad");
     return w;
   }
-  if (n.has("position_m")) w.position_m = n.at("position_m").asVec3();
-  if (n.has("delta_position_m")) w.delta_position_m = n.at("delta_position_m").asVec3();
-  if (n.has("delta_rotation_deg")) w.delta_rotation_rad = n.at("delta_rotation_deg").asVec3() * kDeg;
+  if (n.has("position_m"))
+    w.position_m = n.at("position_m").asVec3In(-kMaxDistance_m, kMaxDistance_m);
+  if (n.has("delta_position_m"))
+    w.delta_position_m = n.at("delta_position_m").asVec3In(-kMaxDistance_m, kMaxDistance_m);
+  if (n.has("delta_rotation_deg"))
+    w.delta_rotation_rad =
+        n.at("delta_rotation_deg").asVec3In(-kMaxRotation_deg, kMaxRotation_deg) * kDeg;
   if (n.has("frame")) {
     const YamlNode f = n.at("frame");
     w.frame = f.asString();
@@ -178,13 +202,13 @@ void applyScenarioKeys(const YamlNode& root, const std::string& dir, Scenario& s
     }
     s.qd0 = Vec6::Zero();
     if (initial.has("qd_deg_s") || initial.has("qd_rad_s"))
-      s.qd0 = readJoints(initial, "qd_deg_s", "qd_rad_s");
+      s.qd0 = readJoints(initial, "qd_deg_s", "qd_rad_s", kMaxSpeed_deg_s);
   }
   if (root.has("trajectory")) {
     const YamlNode traj = root.at("trajectory");
     traj.requireOnlyKeys({"waypoints", "restart_min_duration_s"});
     if (traj.has("restart_min_duration_s"))
-      s.restart_min_duration_s = positive(traj.at("restart_min_duration_s"), 100.0);
+      s.restart_min_duration_s = segmentDuration(traj.at("restart_min_duration_s"), 100.0);
     const YamlNode wps = traj.at("waypoints");
     if (!wps.isSequence() || wps.size() == 0)
       wps.fail("a non-empty sequence of waypoints", wps.describe());

@@ -291,4 +291,16 @@ Vec6 YamlNode::asVec6() const {
   return out;
 }
 
+Vec3 YamlNode::asVec3In(double lo, double hi) const {
+  Vec3 v = asVec3();
+  for (int i = 0; i < 3; ++i) v[i] = at(static_cast<std::size_t>(i)).asDoubleIn(lo, hi);
+  return v;
+}
+
+Vec6 YamlNode::asVec6In(double lo, double hi) const {
+  Vec6 v = asVec6();
+  for (int i = 0; i < 6; ++i) v[i] = at(static_cast<std::size_t>(i)).asDoubleIn(lo, hi);
+  return v;
+}
+
 }  // namespace opspace

@@ -5,6 +5,9 @@
 #include <fstream>
 #include <regex>
 #include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "opspace/error.hpp"
 #include "puma_fixture.hpp"
@@ -92,6 +95,38 @@ TEST(RobotDescription, OtherBadInputs) {
     EXPECT_STREQ(e.what(), "/nonexistent/robot.yaml: cannot open file");
   }
   EXPECT_THROW(test::puma().pose("nope"), ConfigError);
+}
+
+// Found by fuzz_robot_description: finite but huge values passed and overflowed the model (A, g
+// infinite; the plant refused the inertia) after `opspace validate` had accepted the file.
+TEST(RobotDescription, HugeValuesThatOverflowTheModelRejected) {
+  const std::vector<std::pair<std::pair<std::string, std::string>, std::string>> cases = {
+      {{"gear_ratio: -62.6111", "gear_ratio: -1e200"},
+       "key 'joints[0].motor.gear_ratio': expected a number in [-100000, 100000], got '-1e200'"},
+      {{"d_m: 0.2435", "d_m: 1e200"},
+       "key 'joints[1].d_m': expected a number in [-100, 100], got '1e200'"},
+      {{"com_m: [0.068, 0.006, -0.016]", "com_m: [1e200, 0.006, -0.016]"},
+       "key 'links[1].com_m[0]': expected a number in [-100, 100], got '1e200'"},
+      {{"mass_kg: 17.4", "mass_kg: 1e300"},
+       "key 'links[1].mass_kg': expected a mass <= 1e+06, got '1e300'"},
+      {{"[0.13, 0.524, 0.539", "[1e300, 1e300, 0.539"},
+       "key 'links[1].inertia_kgm2[0]': expected a number in [-1e+06, 1e+06], got '1e300'"},
+      {{"gravity_mps2: [0.0, 0.0, -9.81]", "gravity_mps2: [0.0, 0.0, -1e308]"},
+       "key 'gravity_mps2[2]': expected a number in [-1000, 1000], got '-1e308'"},
+  };
+  for (const auto& [edit, expected] : cases) {
+    const std::string e = loadError(replaced(edit.first, edit.second));
+    EXPECT_NE(e.find(expected), std::string::npos) << edit.second << ": " << e;
+  }
+}
+
+// Found by fuzz_robot_description: a quoted key with a line break made a two-line message.
+TEST(RobotDescription, MessagesStayOnOneLine) {
+  const std::string e = loadError(replaced("name: puma560", "name: puma560\n\"col\\nour\": red"));
+  EXPECT_NE(e.find("key 'col\\nour': unknown key"), std::string::npos) << e;
+  EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+  const std::string controls = std::string("a\tb") + '\x01' + "c\r\n";
+  EXPECT_EQ(ConfigError(controls).what(), std::string("a\\tb\\x01c\\r\\n"));
 }
 
 }  // namespace

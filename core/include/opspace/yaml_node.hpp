@@ -47,6 +47,8 @@ class YamlNode {
   std::vector<double> asDoubles(std::size_t n) const;  ///< ... of exactly n.
   Vec3 asVec3() const;
   Vec6 asVec6() const;
+  Vec3 asVec3In(double lo, double hi) const;  ///< Each element a finite number in [lo, hi].
+  Vec6 asVec6In(double lo, double hi) const;
 
   /// Throws ConfigError "<file>:<line>: key '<path>': expected <expected>, got <got>".
   [[noreturn]] void fail(const std::string& expected, const std::string& got) const;

@@ -1,0 +1,31 @@
+# Paper figures A7/A8 (Section 7.1, type 1): start at elbow lock, the arm stretched
+# (q3 = atan2(d4, a3) = 92.6836 deg, d4 C3 - a3 S3 = 0), with a path along the degenerate
+# direction x of {B}, toward the base (10 cm). Null-space motion of joint 3 moves the wrist along
+# that direction (type 1): the elbow_escape potential bends the elbow.
+scenario: elbow_escape
+description: escape from elbow lock toward the base along x_B (paper A7/A8)
+robot: ../../robots/puma560/puma560.yaml
+initial:
+  q_deg: [20, -20, 92.6836, 0, -45, 0]
+trajectory:
+  waypoints:
+    - {duration_s: 2.5, frame: "B", delta_position_m: [-0.10, 0.0, 0.0]}
+control:
+  rate_hz: 1000
+  gains: {kp_pos: 400, kv_pos: 40, kp_ori: 400, kv_ori: 40}
+strategy:
+  name: row_collapse
+potentials:
+  - {name: wrist_escape}
+  - {name: head_escape}
+  - {name: elbow_escape}
+duration_s: 4.0
+seed: 1
+imperfections:                 # realistic default conditions (the paper ran a real PUMA)
+  plant_friction: true         # viscous + Coulomb joint friction, not modelled by the controller
+  model_mass_error_pct: 5      # controller model: link masses x U[0.95, 1.05], drawn per seed
+  model_inertia_error_pct: 5   # ... and link inertias
+  q_quantum_rad: 1.0e-4        # encoder resolution at the joint (about 1000 counts/rev x gear)
+  q_noise_std_rad: 2.0e-5      # electrical noise on q
+  qd_noise_std_rad_s: 2.0e-3   # noise of the speed estimate
+  control_delay_cycles: 0
