@@ -20,6 +20,15 @@ string(REPLACE "-DNDEBUG" "" CMAKE_CXX_FLAGS_RELEASE "${CMAKE_CXX_FLAGS_RELEASE}
 string(REPLACE "-DNDEBUG" "" CMAKE_CXX_FLAGS_RELWITHDEBINFO "${CMAKE_CXX_FLAGS_RELWITHDEBINFO}")
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+# OPSPACE_FUZZ: a Clang build of opspace_core and the libFuzzer targets of tests/fuzz only (no
+# Simbody, apps or plugins), configured by tests/fuzz/run_fuzz.sh for the fuzz_loaders test.
+option(OPSPACE_FUZZ "Build only opspace_core and the libFuzzer targets (Clang)" OFF)
+if(OPSPACE_FUZZ)
+  include(tests/fuzz/FuzzBuild.cmake)
+  return()
+endif()
+
 find_package(Simbody REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS filesystem)
 find_package(spdlog REQUIRED)
@@ -37,6 +46,9 @@ target_compile_definitions(opspace_warnings INTERFACE $<$<CONFIG:Release>:EIGEN_
 if(OPSPACE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # GCC's manual warns that sanitizers raise false-positive warnings; seen here: -Warray-bounds in
+  # Simbody's inlined Rotation, -Wmaybe-uninitialized in std::regex. The release build checks both.
+  target_compile_options(opspace_warnings INTERFACE -Wno-array-bounds -Wno-maybe-uninitialized)
 endif()
 
 set(OPSPACE_PLUGIN_DIR "${CMAKE_BINARY_DIR}/plugins" CACHE INTERNAL "")

@@ -14,9 +14,9 @@ target_compile_definitions(opspace_core PRIVATE
   OPSPACE_INSTALL_PLUGIN_DIR="${CMAKE_INSTALL_PREFIX}/lib/opspace/plugins")
 
 # Counting operator new for programs that report heap allocations per cycle (not under ASan,
-# which must keep its own allocator).
+# which must keep its own allocator). PUBLIC: the tests' allocation checks know it is off.
 add_library(opspace_alloc_counter OBJECT alloc/replace_new.cpp)
 target_link_libraries(opspace_alloc_counter PUBLIC opspace_core PRIVATE opspace_warnings)
 if(OPSPACE_SANITIZE)
-  target_compile_definitions(opspace_alloc_counter PRIVATE OPSPACE_NO_REPLACE_NEW)
+  target_compile_definitions(opspace_alloc_counter PUBLIC OPSPACE_NO_REPLACE_NEW)
 endif()

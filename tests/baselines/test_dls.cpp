@@ -8,8 +8,8 @@
 
 #include <Eigen/SVD>
 
+#include "alloc_check.hpp"
 #include "baseline_fixture.hpp"
-#include "opspace/alloc_counter.hpp"
 #include "opspace/osc.hpp"
 #include "opspace/trajectory.hpp"
 
@@ -147,7 +147,7 @@ TEST(Dls, TorqueStaysBoundedNearWristLockWhilePlainLambdaBlowsUp) {
 
 TEST(Dls, ComputeDoesNotAllocate) {
   auto dls = test::loadStrategy(model(), "dls");
-  ASSERT_TRUE(allocationCountingEnabled());
+  ASSERT_EQ(allocationCountingEnabled(), test::kCountsAllocations);
   Scene s(model());
   for (double q5 : {0.8, 1e-4}) {
     s.setState(wristQ(q5), Vec6::Constant(0.3));

@@ -6,8 +6,8 @@
 #include <cstdio>
 #include <cstring>
 
+#include "alloc_check.hpp"
 #include "baseline_fixture.hpp"
-#include "opspace/alloc_counter.hpp"
 #include "opspace/puma_ik.hpp"
 
 namespace opspace {
@@ -122,7 +122,7 @@ TEST(JointFallback, SigmaMinDetector) {
 
 TEST(JointFallback, ComputeDoesNotAllocate) {
   auto jf = test::loadStrategy(model(), "joint_fallback");
-  ASSERT_TRUE(allocationCountingEnabled());
+  ASSERT_EQ(allocationCountingEnabled(), test::kCountsAllocations);
   Scene regular(model()), singular(model());
   regular.setState(wristQ(0.8), Vec6::Constant(0.3));
   regular.desired.pose = poseOf(wristQ(0.75));

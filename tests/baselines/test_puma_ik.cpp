@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "opspace/alloc_counter.hpp"
+#include "alloc_check.hpp"
 #include "opspace/puma_ik.hpp"
 #include "opspace/trajectory.hpp"
 #include "puma_fixture.hpp"
@@ -166,7 +166,7 @@ TEST(PumaIk, UnreachablePosesHaveNoSolution) {
 }
 
 TEST(PumaIk, DoesNotAllocate) {
-  ASSERT_TRUE(allocationCountingEnabled());
+  ASSERT_EQ(allocationCountingEnabled(), test::kCountsAllocations);
   const Iso3 T = poseOf(puma().pose("qstretch") + Vec6::Constant(0.1));
   Vec6 out;
   const auto before = allocationCount();

@@ -18,6 +18,13 @@ else()
   set(BENCHTEST_PYTHON /usr/bin/python3)
 endif()
 
+# The sanitizer build's opspace does not count heap allocations (core/CMakeLists.txt).
+if(OPSPACE_SANITIZE)
+  set(BENCHTEST_COUNTS_ALLOCS 0)
+else()
+  set(BENCHTEST_COUNTS_ALLOCS 1)
+endif()
+
 # Each test is one unittest class of test_bench.py, run through the opspace program.
 foreach(pair IN ITEMS jobs_determinism:JobsDeterminism crash:CrashingPlugin bad_entry:BadEntry)
   string(REPLACE ":" ";" pair ${pair})
@@ -27,5 +34,5 @@ foreach(pair IN ITEMS jobs_determinism:JobsDeterminism crash:CrashingPlugin bad_
            COMMAND ${BENCHTEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_bench.py -v ${class})
   set_tests_properties(bench_${name} PROPERTIES
     TIMEOUT 120
-    ENVIRONMENT "OPSPACE_EXE=$<TARGET_FILE:opspace>;BENCHTEST_DIR=${CMAKE_CURRENT_SOURCE_DIR};BENCHTEST_CRASH_BENCH=${BENCHTEST_CRASH_BENCH};BENCHTEST_CRASH_PLUGIN=${BENCHTEST_CRASH_PLUGIN}")
+    ENVIRONMENT "OPSPACE_EXE=$<TARGET_FILE:opspace>;BENCHTEST_DIR=${CMAKE_CURRENT_SOURCE_DIR};BENCHTEST_CRASH_BENCH=${BENCHTEST_CRASH_BENCH};BENCHTEST_CRASH_PLUGIN=${BENCHTEST_CRASH_PLUGIN};BENCHTEST_COUNTS_ALLOCS=${BENCHTEST_COUNTS_ALLOCS}")
 endforeach()

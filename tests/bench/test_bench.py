@@ -2,7 +2,8 @@
 """End-to-end tests of `opspace bench`, run by CTest (tests/bench/CMakeLists.txt).
 
 Environment: OPSPACE_EXE (the opspace program), BENCHTEST_DIR (this folder),
-BENCHTEST_CRASH_BENCH (the configured crash bench file), BENCHTEST_CRASH_PLUGIN (its .so).
+BENCHTEST_CRASH_BENCH (the configured crash bench file), BENCHTEST_CRASH_PLUGIN (its .so),
+BENCHTEST_COUNTS_ALLOCS (0 when opspace does not count heap allocations: the sanitizer build).
 """
 import csv
 import io
@@ -14,6 +15,8 @@ import unittest
 
 EXE = os.environ.get("OPSPACE_EXE", "")
 HERE = os.environ.get("BENCHTEST_DIR", os.path.dirname(os.path.abspath(__file__)))
+# heap_allocs_per_cycle: 0 when counted, -1 when not (the sanitizer build).
+ALLOCS_PER_CYCLE = 0.0 if os.environ.get("BENCHTEST_COUNTS_ALLOCS", "1") == "1" else -1.0
 
 SUMMARY_HEADER = [
     "scenario", "controller", "strategy", "potentials", "repeat", "seed", "status",
@@ -84,7 +87,7 @@ class JobsDeterminism(BenchTest):
                 self.assertEqual(len(row), len(TIMING_HEADER), row)
                 r = dict(zip(header, row))
                 self.assertNotEqual(r["heap_allocs_per_cycle"], "", row)
-                self.assertEqual(float(r["heap_allocs_per_cycle"]), 0.0, row)
+                self.assertEqual(float(r["heap_allocs_per_cycle"]), ALLOCS_PER_CYCLE, row)
 
             self.assertTrue(os.path.isfile(os.path.join(d, "bench.json")))
             for s in ("nonsingular", "wrist_feasible"):

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "opspace/alloc_counter.hpp"
+#include "alloc_check.hpp"
 #include "opspace/error.hpp"
 #include "opspace/plugin/host.hpp"
 #include "opspace/robot_model.hpp"
@@ -89,7 +89,7 @@ inline double maxAbs(const std::vector<Vec6>& g) {
 
 /// compute() allocates nothing: warm-up, then 100 calls.
 inline void expectNoAllocation(NullSpacePotential& p, const PotScene& s) {
-  ASSERT_TRUE(allocationCountingEnabled());
+  ASSERT_EQ(allocationCountingEnabled(), test::kCountsAllocations);
   const PotentialInput in = s.input();
   Vec6 g;
   p.compute(in, g);

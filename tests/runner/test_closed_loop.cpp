@@ -6,6 +6,7 @@
 
 #include <boost/filesystem.hpp>
 
+#include "alloc_check.hpp"
 #include "opspace/error.hpp"
 #include "opspace/runner/closed_loop.hpp"
 
@@ -66,7 +67,7 @@ TEST(ClosedLoop, TwoRunsGiveByteIdenticalFiles) {
 
 TEST(ClosedLoop, OscPlainCycleDoesNotAllocate) {
   const RunResult r = runScenario(nonsingular("{name: osc_plain}", 0.5), RunOptions{});
-  EXPECT_EQ(r.timing.heap_allocs_per_cycle, 0.0);
+  EXPECT_EQ(r.timing.heap_allocs_per_cycle, test::kCountsAllocations ? 0.0 : -1.0);  // -1: off
 }
 
 TEST(ClosedLoop, MissingPluginFailsBeforeWritingAnything) {

@@ -3,7 +3,7 @@
 
 #include <random>
 
-#include "opspace/alloc_counter.hpp"
+#include "alloc_check.hpp"
 #include "opspace/osc.hpp"
 #include "opspace/sim/plant.hpp"
 #include "opspace/trajectory.hpp"
@@ -120,7 +120,7 @@ TEST(Osc, SingularJacobianReportedNotFactored) {
 
 // The model update and the OSC solve do not allocate (Pinocchio's habit).
 TEST(Osc, ModelUpdateAndSolveDoNotAllocate) {
-  ASSERT_TRUE(allocationCountingEnabled());
+  ASSERT_EQ(allocationCountingEnabled(), test::kCountsAllocations);
   const Model model(puma());
   Data data(model);
   OscWorkspace ws;
