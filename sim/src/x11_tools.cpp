@@ -34,6 +34,22 @@ bool isExecutable(const std::string& path) {
   return ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode) && ::access(path.c_str(), X_OK) == 0;
 }
 
+/// Appends what fd gives to out until EOF, the deadline, or (when stop_at_newline) a newline.
+void readUntil(int fd, Clock::time_point deadline, std::string& out, bool stop_at_newline) {
+  char buf[4096];
+  while (!stop_at_newline || out.find('\n') == std::string::npos) {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
+    if (left.count() <= 0) break;
+    pollfd p{fd, POLLIN, 0};
+    const int r = ::poll(&p, 1, static_cast<int>(left.count()));
+    if (r < 0 && errno == EINTR) continue;
+    if (r <= 0) break;
+    const ssize_t n = ::read(fd, buf, stop_at_newline ? 16 : sizeof buf);
+    if (n <= 0) break;
+    out.append(buf, static_cast<std::size_t>(n));
+  }
+}
+
 /// Waits for pid until the deadline; kills it (SIGKILL) past it. Returns the wait status, or -1.
 int waitUntil(pid_t pid, Clock::time_point deadline) {
   int status = 0;
@@ -138,18 +154,7 @@ ProgramResult runProgram(const std::vector<std::string>& argv, double timeout_s)
   ::close(fds[1]);
   const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                            std::chrono::duration<double>(timeout_s));
-  char buf[4096];
-  for (;;) {
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
-    if (left.count() <= 0) break;
-    pollfd p{fds[0], POLLIN, 0};
-    const int r = ::poll(&p, 1, static_cast<int>(left.count()));
-    if (r < 0 && errno == EINTR) continue;
-    if (r <= 0) break;
-    const ssize_t n = ::read(fds[0], buf, sizeof buf);
-    if (n <= 0) break;
-    result.output.append(buf, static_cast<std::size_t>(n));
-  }
+  readUntil(fds[0], deadline, result.output, false);
   ::close(fds[0]);
   const int status = waitUntil(pid, deadline);
   if (status != -1 && WIFEXITED(status)) result.exit_code = WEXITSTATUS(status);
@@ -203,18 +208,7 @@ VirtualDisplay::VirtualDisplay(int width, int height) {
   ::close(fds[1]);
   std::string number;
   const auto deadline = Clock::now() + std::chrono::seconds(20);
-  while (number.find('\n') == std::string::npos) {
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
-    if (left.count() <= 0) break;
-    pollfd p{fds[0], POLLIN, 0};
-    const int r = ::poll(&p, 1, static_cast<int>(left.count()));
-    if (r < 0 && errno == EINTR) continue;
-    if (r <= 0) break;
-    char c[16];
-    const ssize_t n = ::read(fds[0], c, sizeof c);
-    if (n <= 0) break;
-    number.append(c, static_cast<std::size_t>(n));
-  }
+  readUntil(fds[0], deadline, number, true);
   ::close(fds[0]);
   while (!number.empty() && (number.back() == '\n' || number.back() == ' ')) number.pop_back();
   if (number.empty() || number.find_first_not_of("0123456789") != std::string::npos) {
