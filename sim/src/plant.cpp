@@ -85,6 +85,13 @@ void Plant::setState(const Vec6& q, const Vec6& qd) {
     }
   }
   s.setTime(0.0);
+  // Armature: error weights in motor units. Simbody scales each u's error by min(w, 1/|u|) (w the
+  // weight, 1 by default). A rotor body's speed G u with w = 1 gave the joint min(|G|, 1/|u|);
+  // w = |G| on the joint keeps that accuracy without the rotor state (docs/plant.md).
+  if (d.ps->armature.any()) {
+    d.ps->system.realizeModel(s);  // weights exist from Stage::Model on
+    for (int k = 0; k < kDof; ++k) s.updUWeights()[k] = d.ps->u_weights[k];
+  }
   if (d.initialized) d.steps_before += d.integ->getNumStepsTaken();
   d.integ->initialize(s);
   d.initialized = true;
@@ -129,7 +136,9 @@ Vec6 Plant::step(const Vec6& tau_cmd) {
 }
 
 double Plant::kineticEnergy() const {
-  return impl_->ps->system.calcKineticEnergy(impl_->state(SimTK::Stage::Velocity));
+  const Vec6 v = qd();  // armature: + 1/2 sum G^2 Jm q'^2
+  return impl_->ps->system.calcKineticEnergy(impl_->state(SimTK::Stage::Velocity)) +
+         0.5 * v.dot(impl_->ps->armature.cwiseProduct(v));
 }
 
 double Plant::potentialEnergy() const {
@@ -142,17 +151,18 @@ Mat6 Plant::massMatrix() const {
   Eigen::MatrixXd m(d.ps->nu, d.ps->nu);
   for (int r = 0; r < d.ps->nu; ++r)
     for (int c = 0; c < d.ps->nu; ++c) m(r, c) = d.m(r, c);
-  return d.ps->P.transpose() * m * d.ps->P;
+  return d.ps->P.transpose() * m * d.ps->P + Mat6(d.ps->armature.asDiagonal());
 }
 
 Vec6 Plant::inverseDynamics(const Vec6& qdd) const {
   const Impl& d = *impl_;
   const SimTK::State& s = d.state(SimTK::Stage::Velocity);
   for (int r = 0; r < d.ps->nu; ++r) d.udot[r] = d.ps->P.row(r).dot(qdd);
-  // residual = M udot + C(q, u) - f_gravity; the coupler forces drop out under P^T.
+  // residual = M udot + C(q, u) - f_gravity; the coupler forces drop out under P^T. The armature
+  // force is not applied here: its torque D qdd is added.
   d.ps->matter.calcResidualForceIgnoringConstraints(
       s, SimTK::Vector(), d.ps->gravity.getBodyForces(s), d.udot, d.residual);
-  return d.project(d.residual);
+  return d.project(d.residual) + d.ps->armature.cwiseProduct(qdd);
 }
 
 Vec6 Plant::forwardDynamics(const Vec6& tau) const {

@@ -1,8 +1,11 @@
 #include "puma_system.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
+#include "armature_force.hpp"
 #include "joint_friction.hpp"
 #include "rotor_coupler.hpp"
 
@@ -58,17 +61,34 @@ std::unique_ptr<PumaSystem> buildPumaSystem(const RobotDescription& description,
     parent = ps->links[i];
   }
 
-  // Rotors: inertia Jm about the spin axis z, thin-disc transverse moments Jm/2 (the least the
-  // triangle inequality allows), tiny mass on the axis. Coupled u_r = G u (rotor_coupler.hpp).
+  // kGround: the armature diag(G^2 Jm) as a force on the bare chain (armature_force.hpp).
+  const bool armature =
+      description.reflected_motor_inertia && options.rotor_mount == RotorMount::kGround;
+  if (armature) {
+    for (std::size_t i = 0; i < kDof; ++i) {
+      const JointDescription& j = description.joints[i];
+      if (j.motor_inertia_kgm2 <= 0.0) continue;
+      ps->armature[static_cast<int>(i)] = j.reflectedInertia();
+      ps->u_weights[static_cast<int>(i)] = std::max(1.0, std::abs(j.gear_ratio));
+    }
+    SimTK::Force::Custom(
+        ps->forces,
+        new ArmatureForce(ps->matter, ps->gravity, ps->torques, description.joints,
+                          options.friction ? options.coulomb_velocity_rad_s : 0.0, ps->armature));
+  }
+
+  // Rotor bodies (kParent, kGroundBodies): inertia Jm about the spin axis z, thin-disc transverse
+  // moments Jm/2 (the least the triangle inequality allows), tiny mass on the axis. Coupled
+  // u_r = G u (rotor_coupler.hpp).
   std::vector<RotorPair> pairs;
-  if (description.reflected_motor_inertia) {
+  if (description.reflected_motor_inertia && !armature) {
     for (std::size_t i = 0; i < kDof; ++i) {
       const JointDescription& j = description.joints[i];
       const double jm = j.motor_inertia_kgm2;
       if (jm <= 0.0 || j.gear_ratio == 0.0) continue;
       SimTK::Body::Rigid body(SimTK::MassProperties(kTinyMassKg, SimTK::Vec3(0),
                                                     SimTK::Inertia(0.5 * jm, 0.5 * jm, jm)));
-      const bool on_ground = options.rotor_mount == RotorMount::kGround;
+      const bool on_ground = options.rotor_mount != RotorMount::kParent;
       SimTK::MobilizedBody& mount =
           (on_ground || i == 0) ? ps->matter.updGround() : ps->links[i - 1];
       const SimTK::Transform x_pf = on_ground ? SimTK::Transform() : jointFrameOnParent(j);
@@ -89,6 +109,7 @@ std::unique_ptr<PumaSystem> buildPumaSystem(const RobotDescription& description,
   ps->system.realizeModel(s);
   ps->system.realize(s, SimTK::Stage::Instance);
   if (!coupler.isEmptyHandle()) checkRotorCouplerLayout(coupler, s);
+  if (armature) checkArmatureLayout(ps->links, s);
   ps->nu = s.getNU();
   ps->P = Eigen::MatrixXd::Zero(ps->nu, kDof);
   for (int i = 0; i < kDof; ++i) {

@@ -25,8 +25,12 @@ struct PumaSystem {
   std::array<SimTK::MobilizedBody, kDof> links;   ///< links[i] carries frame {i+1}.
   std::array<SimTK::MobilizedBody, kDof> rotors;  ///< Empty handle: joint i has no rotor.
   Vec6 gear = Vec6::Zero();                       ///< G of each rotor (0 where there is none).
-  int nu = 0;                                     ///< Mobilities: 6, plus one per rotor.
-  Eigen::MatrixXd P;                              ///< nu x 6, u = P qd (rows of rotors hold G).
+  Vec6 armature = Vec6::Zero();  ///< G^2 Jm applied by ArmatureForce (kGround), else 0.
+  /// Integrator error weights of the link speeds (1 / unit change, Simbody's default 1): |G|
+  /// where the armature stands for a rotor (motor-side units; plant.cpp, setState).
+  Vec6 u_weights = Vec6::Ones();
+  int nu = 0;         ///< Mobilities: 6, plus one per rotor body.
+  Eigen::MatrixXd P;  ///< nu x 6, u = P qd (rows of rotors hold G).
 };
 
 /// Builds and realizes the topology. Throws std::invalid_argument on a description Simbody

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include <Eigen/Eigenvalues>
 
@@ -56,7 +57,7 @@ TEST(Plant, LinkFramesMatchModifiedDhProduct) {
 }
 
 TEST(Plant, MassMatrixIsSpdAndGivesKineticEnergy) {
-  for (RotorMount mount : {RotorMount::kGround, RotorMount::kParent}) {
+  for (RotorMount mount : {RotorMount::kGround, RotorMount::kParent, RotorMount::kGroundBodies}) {
     PlantOptions o;
     o.rotor_mount = mount;
     Plant plant(puma(), o);
@@ -74,9 +75,11 @@ TEST(Plant, MassMatrixIsSpdAndGivesKineticEnergy) {
 }
 
 // Total energy of the passive plant over 2 s at 1 kHz, RungeKuttaMerson at 1e-6. Measured max
-// |E - E0| (|E0| about 35 J): 1.2e-11 J with ground or parent rotors, 7.1e-9 J without rotors
-// (the wrist, 4e-5 kg m^2, moves fast). The bounds are about 5x those: the arithmetic is
-// deterministic, the headroom is for another compiler or libm only.
+// |E - E0| (|E0| about 35 J): 1.2e-11 J with the armature (kGround), ground rotor bodies or
+// parent rotors, 7.1e-9 J without rotors (the wrist, 4e-5 kg m^2, moves fast). For kGround this
+// also checks the armature force: energy with 1/2 G^2 Jm q'^2 is conserved only if f_D is right.
+// The bounds are about 5x those: the arithmetic is deterministic, the headroom is for another
+// compiler or libm only.
 TEST(Plant, PassiveRunConservesEnergy) {
   struct Case {
     const char* name;
@@ -84,7 +87,8 @@ TEST(Plant, PassiveRunConservesEnergy) {
     RotorMount mount;
     double bound_J;
   };
-  for (const Case& c : {Case{"ground rotors", true, RotorMount::kGround, 6e-11},
+  for (const Case& c : {Case{"ground rotors (armature)", true, RotorMount::kGround, 6e-11},
+                        Case{"ground rotor bodies", true, RotorMount::kGroundBodies, 6e-11},
                         Case{"parent rotors", true, RotorMount::kParent, 6e-11},
                         Case{"no rotors", false, RotorMount::kGround, 4e-8}}) {
     RobotDescription r = puma();
@@ -194,26 +198,32 @@ TEST(Plant, GravityTorqueIsMinusGradientOfPotential) {
   }
 }
 
+// Rotor bodies on Ground (Simbody's calcM over twelve mobilities, projected) add exactly the
+// diagonal armature; so does kGround, whose massMatrix() adds it by construction.
 TEST(Plant, GroundRotorsAddExactlyTheReflectedInertia) {
   RobotDescription links_only = puma();
   links_only.reflected_motor_inertia = false;
   Plant bare(links_only, PlantOptions{});
-  Plant rotors(puma(), PlantOptions{});
   Vec6 armature;
   for (std::size_t i = 0; i < 6; ++i)
     armature[static_cast<int>(i)] = puma().joints[i].reflectedInertia();
-  std::mt19937 rng(4);
-  for (int trial = 0; trial < 10; ++trial) {
-    const Vec6 q = randomVec(rng, M_PI);
-    bare.setState(q, Vec6::Zero());
-    rotors.setState(q, Vec6::Zero());
-    const Mat6 expect = bare.massMatrix() + Mat6(armature.asDiagonal());
-    EXPECT_LT((rotors.massMatrix() - expect).cwiseAbs().maxCoeff(), 1e-9);
+  for (RotorMount mount : {RotorMount::kGroundBodies, RotorMount::kGround}) {
+    PlantOptions o;
+    o.rotor_mount = mount;
+    Plant rotors(puma(), o);
+    std::mt19937 rng(4);
+    for (int trial = 0; trial < 10; ++trial) {
+      const Vec6 q = randomVec(rng, M_PI);
+      bare.setState(q, Vec6::Zero());
+      rotors.setState(q, Vec6::Zero());
+      const Mat6 expect = bare.massMatrix() + Mat6(armature.asDiagonal());
+      EXPECT_LT((rotors.massMatrix() - expect).cwiseAbs().maxCoeff(), 1e-9);
+    }
   }
 }
 
 TEST(Plant, ForwardDynamicsInvertsInverseDynamics) {
-  for (RotorMount mount : {RotorMount::kGround, RotorMount::kParent}) {
+  for (RotorMount mount : {RotorMount::kGround, RotorMount::kParent, RotorMount::kGroundBodies}) {
     PlantOptions o;
     o.rotor_mount = mount;
     Plant plant(puma(), o);
@@ -225,6 +235,74 @@ TEST(Plant, ForwardDynamicsInvertsInverseDynamics) {
       EXPECT_LT((back - qdd).cwiseAbs().maxCoeff(), 1e-8) << "mount " << static_cast<int>(mount);
     }
   }
+}
+
+// kGround's armature force against the rotor bodies it replaced (kGroundBodies): the same
+// dynamics, friction on. Forward dynamics, kinetic energy and inverse dynamics agree to rounding
+// (measured: 3e-12 relative, 3e-16 relative, 2e-10 N m). A 1 s actuated trajectory (torques
+// swept around the gravity hold at 1-2x the Coulomb levels: joints stick and slip) agrees to the
+// integration error; measured max |dq|, |dqd| against the bodies at accuracy 1e-10:
+//   armature at 1e-10                       4e-12 rad, 7e-11 rad/s
+//   bodies at 1e-6 (the former plant)       3.9e-8,    1.7e-7
+//   armature at 1e-6 (motor-unit weights)   4.2e-9,    2.7e-7
+//   armature at 1e-6, Simbody's weights 1   9.3e-7,    1.3e-5  (what the weights prevent)
+// Bounds about 10x (tight) and 5x (default) the measured values.
+TEST(Plant, ArmatureMatchesRotorBodies) {
+  PlantOptions oa, ob;
+  oa.friction = ob.friction = true;
+  ob.rotor_mount = RotorMount::kGroundBodies;
+  {
+    Plant a(puma(), oa), b(puma(), ob);
+    std::mt19937 rng(6);
+    for (int trial = 0; trial < 20; ++trial) {
+      const Vec6 q = randomVec(rng, M_PI);
+      const Vec6 qd = randomVec(rng, trial % 2 ? 2.0 : 0.02);  // half in the tanh region
+      const Vec6 tau = randomVec(rng, 20.0);
+      a.setState(q, qd);
+      b.setState(q, qd);
+      const Vec6 qdd_b = b.forwardDynamics(tau);
+      EXPECT_LT((a.forwardDynamics(tau) - qdd_b).cwiseAbs().maxCoeff(),
+                1e-10 * std::max(1.0, qdd_b.cwiseAbs().maxCoeff()));
+      EXPECT_NEAR(a.kineticEnergy(), b.kineticEnergy(), 1e-12 * b.kineticEnergy());
+      EXPECT_LT((a.inverseDynamics(qdd_b) - tau - b.frictionTorque(qd)).cwiseAbs().maxCoeff(),
+                1e-8);
+    }
+  }
+  const Vec6 q0 = (Vec6() << 0.3, -0.8, 1.2, 0.5, 0.7, -0.4).finished();
+  const Vec6 amp = (Vec6() << 40, 40, 15, 1.5, 1.5, 1.0).finished();  // about 1-2x Coulomb
+  auto run = [&](PlantOptions o, double accuracy) {
+    o.integrator_accuracy = accuracy;
+    Plant p(puma(), o);
+    p.setState(q0, Vec6::Zero());
+    const Vec6 hold = p.inverseDynamics(Vec6::Zero());
+    std::vector<Vec6> xs;
+    for (int k = 0; k < 1000; ++k) {
+      const double t = 1e-3 * k;
+      Vec6 tau = hold;
+      for (int i = 0; i < 6; ++i) tau[i] += amp[i] * std::sin(2 * M_PI * (1.0 + 0.5 * i) * t);
+      p.step(tau);
+      xs.push_back(p.q());
+      xs.push_back(p.qd());
+    }
+    return xs;
+  };
+  auto maxDiff = [](const std::vector<Vec6>& x, const std::vector<Vec6>& y, int parity) {
+    double m = 0.0;
+    for (std::size_t k = static_cast<std::size_t>(parity); k < x.size(); k += 2)
+      m = std::max(m, (x[k] - y[k]).cwiseAbs().maxCoeff());
+    return m;
+  };
+  const auto ref = run(ob, 1e-10), tight = run(oa, 1e-10);
+  const auto bodies = run(ob, 1e-6), armature = run(oa, 1e-6);
+  std::printf(
+      "against the bodies at 1e-10, max |dq| |dqd|: armature at 1e-10 %.3g %.3g, bodies at "
+      "1e-6 %.3g %.3g, armature at 1e-6 %.3g %.3g\n",
+      maxDiff(tight, ref, 0), maxDiff(tight, ref, 1), maxDiff(bodies, ref, 0),
+      maxDiff(bodies, ref, 1), maxDiff(armature, ref, 0), maxDiff(armature, ref, 1));
+  EXPECT_LT(maxDiff(tight, ref, 0), 4e-11);
+  EXPECT_LT(maxDiff(tight, ref, 1), 7e-10);
+  EXPECT_LT(maxDiff(armature, ref, 0), 2e-8);
+  EXPECT_LT(maxDiff(armature, ref, 1), 1.5e-6);
 }
 
 }  // namespace

@@ -11,21 +11,26 @@ namespace opspace::sim {
 
 /// How the reflected motor inertia G^2 Jm is simulated (when the description enables it).
 enum class RotorMount {
-  /// Rotor body on a Pin to Ground, coupled u_rotor = G u_joint: kinetic energy 1/2 G^2 Jm q'^2,
-  /// exactly the diagonal armature of the AKB model and of the controller's model.
+  /// The diagonal armature of the AKB model and of the controller's model: kinetic energy
+  /// 1/2 G^2 Jm q'^2 per joint, mass matrix A(q) + diag(G^2 Jm). Simulated as a joint-space
+  /// armature force on the six links (no rotor bodies, no constraint; docs/plant.md).
   kGround,
-  /// Rotor body on a Pin on the parent link at the joint frame, coupled the same way: adds the
-  /// rotor's gyroscopic and cross terms (|G| Jm, about 1 % of G^2 Jm) that the controller's
+  /// Rotor body on a Pin on the parent link at the joint frame, coupled u_rotor = G u_joint: adds
+  /// the rotor's gyroscopic and cross terms (|G| Jm, about 1 % of G^2 Jm) that the controller's
   /// model leaves out.
   kParent,
+  /// The same dynamics as kGround, simulated by rotor bodies on Pins to Ground coupled
+  /// u_rotor = G u_joint (kGround's implementation before the armature force, several times
+  /// slower): the reference kGround is tested against.
+  kGroundBodies,
 };
 
 struct PlantOptions {
-  bool friction = false;                ///< Joint friction: viscous plus smooth Coulomb.
-  double coulomb_velocity_rad_s = 0.01; ///< Coulomb smoothing: tau_c * tanh(q' / v).
+  bool friction = false;                 ///< Joint friction: viscous plus smooth Coulomb.
+  double coulomb_velocity_rad_s = 0.01;  ///< Coulomb smoothing: tau_c * tanh(q' / v).
   RotorMount rotor_mount = RotorMount::kGround;
-  double control_period_s = 1e-3;       ///< Zero-order-hold period of step().
-  double integrator_accuracy = 1e-6;    ///< RungeKuttaMerson relative accuracy.
+  double control_period_s = 1e-3;     ///< Zero-order-hold period of step().
+  double integrator_accuracy = 1e-6;  ///< RungeKuttaMerson accuracy (docs/plant.md).
 };
 
 /// A Simbody model of the arm with joint-torque actuation, advanced one control period at a time
@@ -47,12 +52,12 @@ class Plant {
   /// period, and returns the torque applied.
   Vec6 step(const Vec6& tau_cmd);
 
-  /// Kinetic energy (links and rotors) and gravitational potential energy (J), at the state.
+  /// Kinetic energy (links and rotors or armature) and gravitational potential energy (J).
   double kineticEnergy() const;
   double potentialEnergy() const;
 
   /// Joint-space mass matrix from Simbody's calcM, projected onto the joint coordinates through
-  /// the rotor couplers: P^T M P with P = [I; diag(G)] (6x6).
+  /// the rotor couplers, P^T M P with P = [I; diag(G)] (6x6), plus the armature (kGround).
   Mat6 massMatrix() const;
   /// Joint torques for joint accelerations qdd at the current state (Simbody inverse dynamics,
   /// projected like massMatrix), gravity included, friction excluded.
