@@ -955,7 +955,7 @@ def build(d):
         if shots:   # written by `opspace bench` (opspace snapshot) when Xvfb and ImageMagick exist
             L.append("The arm (`opspace snapshot`, repeat 0 of the run with the scenario's own "
                      "strategy) at %s: the start and the first host-singular cycle (the middle of "
-                     "the run if there is none)." % ", ".join("t = %s s" % fmt(t) for t, _ in shots))
+                     "the run if there is none or the run starts singular)." % ", ".join("t = %s s" % fmt(t) for t, _ in shots))
             L.append("")
             L.append(" ".join("![%s](figures/%s)" % (f[:-4], f) for _, f in shots))
             L.append("")

@@ -220,7 +220,8 @@ void writeBenchSnapshots(const BenchConfig& bench, const std::string& out_dir,
       continue;
     }
     double t = firstHostSingular(run + "/trace.csv");
-    if (t < 0.0) t = 0.5 * loadScenario(run + "/config.yaml").duration_s;
+    // None, or the run starts singular (the escapes): the middle of the run shows more.
+    if (t <= 0.0) t = 0.5 * loadScenario(run + "/config.yaml").duration_s;
     const int rc = runChild({self_exe, "snapshot", run + "/config.yaml", "--at", "0," + fileTime(t),
                              "--out", figures, "--size", "640x480", "--xvfb", "--quiet"});
     if (rc == 0) {
@@ -231,7 +232,7 @@ void writeBenchSnapshots(const BenchConfig& bench, const std::string& out_dir,
       ++failed;
     }
   }
-  std::printf("snapshots: %d picture(s) in %s (start and first host-singular moment per scenario)%s\n",
+  std::printf("snapshots: %d picture(s) in %s (start and first host-singular moment, or mid-run, per scenario)%s\n",
               written, figures.c_str(), failed > 0 ? ", some failed" : "");
   std::fflush(stdout);
 }
