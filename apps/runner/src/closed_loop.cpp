@@ -201,9 +201,8 @@ RunResult runScenario(const Scenario& s, const RunOptions& o) {
     const TaskTarget reference = original.evaluate(t);
     const Vec6 e = computeTaskError(truth_data.T_0c, reference.pose);
     const SingularityMeasures& sm = truth_data.measures;
-    const bool host_singular = std::abs(sm.head_m) < HostDetector::kHeadM ||
-                               std::abs(sm.elbow_m) < HostDetector::kElbowM ||
-                               std::abs(sm.wrist) < HostDetector::kWrist;
+    const unsigned host_active = HostDetector::activeFlags(sm);
+    const bool host_singular = host_active != 0;
     acc.addCycle(e.head<3>().norm(), e.tail<3>().norm(), out.tau, limits, saturated, qd_true,
                  host_singular, dt);
     if (o.write_trace) {
@@ -239,9 +238,7 @@ RunResult runScenario(const Scenario& s, const RunOptions& o) {
       v.desired = desired.pose;
       v.mode = out.mode;
       v.strategy_active = out.singular.active;
-      v.host_active = (std::abs(sm.head_m) < HostDetector::kHeadM ? kHeadLock : 0u) |
-                      (std::abs(sm.elbow_m) < HostDetector::kElbowM ? kElbowLock : 0u) |
-                      (std::abs(sm.wrist) < HostDetector::kWrist ? kWristLock : 0u);
+      v.host_active = host_active;
       computeDegenerateDirections(truth, truth_data, v.directions);
       if (out.singular.active & kHeadLock) v.directions.head_dir = out.singular.head_dir;
       if (out.singular.active & kElbowLock) v.directions.elbow_dir = out.singular.elbow_dir;

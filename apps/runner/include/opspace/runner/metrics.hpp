@@ -2,8 +2,11 @@
 // strategy), from the plant's true state, with a fixed singularity detector for every strategy.
 #pragma once
 
+#include <cmath>
 #include <string>
 
+#include "opspace/plugin/task.hpp"
+#include "opspace/robot_model.hpp"
 #include "opspace/types.hpp"
 
 namespace opspace {
@@ -14,6 +17,12 @@ struct HostDetector {
   static constexpr double kHeadM = 0.03;
   static constexpr double kElbowM = 0.03;
   static constexpr double kWrist = 0.1;
+  /// SingularityFlag bits (task.hpp) of the locks these thresholds detect in `m`; 0: regular.
+  static unsigned activeFlags(const SingularityMeasures& m) {
+    return (std::abs(m.head_m) < kHeadM ? kHeadLock : 0u) |
+           (std::abs(m.elbow_m) < kElbowM ? kElbowLock : 0u) |
+           (std::abs(m.wrist) < kWrist ? kWristLock : 0u);
+  }
 };
 
 struct RunMetrics {
