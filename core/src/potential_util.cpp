@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <Eigen/SVD>
+
 #include "opspace/error.hpp"
 #include "opspace/singularity_detector.hpp"
 
@@ -36,32 +38,81 @@ double singularActivation(ActivationSource source, double strategy_weight, doubl
   return std::max(w, measure_weight);
 }
 
-double typeTwoEscapeDrive(const Vec3& need, const Vec3& d, const Vec3& d_q, double need_min,
-                          double need_full, double beta) {
-  const double a = need.dot(d);
-  const double sigma = smoothStep(std::abs(a), need_min, need_full);
-  if (sigma == 0.0) return 0.0;  // |a| > need_min > 0 below: no division by zero
-  const double b = need.dot(d_q);
-  return sigma * a * (beta * a - b) / (a * a + b * b);
+double updateEscapeLatch(const EscapeConfig& c, EscapeLatch& l, double sigma_s, double need_d,
+                         double path_d, bool feasible, bool& latched_now) {
+  latched_now = false;
+  const double sigma_n = feasible ? smoothStep(std::abs(need_d), c.need_min, c.need_full) : 0.0;
+  if (sigma_s == 0.0 || sigma_n == 0.0) {
+    l = EscapeLatch{};
+    return 0.0;
+  }
+  const double path_w = smoothStep(std::abs(path_d), c.need_min, c.need_full);
+  if (l.sign == 0.0) {
+    if (path_w == 0.0) return 0.0;  // the path does not need the lost direction: stay still
+    latched_now = true;
+  }
+  l.hold = std::max(l.hold, path_w);
+  return sigma_n * l.hold;
 }
 
-double typeTwoEscapeTorque(const EscapeConfig& c, double measure, double strategy_weight,
-                           const Vec3& need, const Vec3& d, const Vec3& d_q, double qd) {
+double escapeTorque(const EscapeConfig& c, const EscapeLatch& l, double sigma_s, double w,
+                    double qd) {
+  if (sigma_s == 0.0) return 0.0;
+  const double kv = l.sign == 0.0 ? c.kv : c.kv + w * (l.kv - c.kv);
+  return sigma_s * (w * l.sign * l.magnitude - kv * qd);
+}
+
+double nullMotionFriction(const Model& model, const Data& data, const Vec6& e, int joint,
+                          double sign) {
+  const Mat6 jr = (Mat6::Identity() - e * e.transpose()) * data.J_0;
+  const Eigen::JacobiSVD<Mat6> svd(jr, Eigen::ComputeFullV);
+  const Vec6 u = svd.matrixV().col(5);
+  if (!(std::abs(u[joint]) > 1e-6 * u.norm())) return 0.0;
+  const Vec6 v = u / u[joint] * sign;  // joint speeds per unit speed of `joint` in `sign`
+  double f = 0.0;
+  for (int i = 0; i < kDof; ++i) {
+    const JointDescription& j = model.description().joints[static_cast<std::size_t>(i)];
+    f += std::abs(v[i]) * (v[i] >= 0.0 ? j.coulomb_pos_Nm : j.coulomb_neg_Nm);
+  }
+  return f;
+}
+
+double escapeMagnitude(const EscapeConfig& c, const Model& model, int joint, double friction) {
+  return std::min(std::max(c.kp, c.friction_factor * friction), model.torqueLimits()[joint]);
+}
+
+void setEscapeLatch(const EscapeConfig& c, const Model& model, const Data& data, const Vec6& e,
+                    int joint, double sign, EscapeLatch& l) {
+  if (sign == 0.0) {
+    l = EscapeLatch{};
+    return;
+  }
+  l.sign = sign;
+  l.magnitude = escapeMagnitude(c, model, joint, nullMotionFriction(model, data, e, joint, sign));
+  l.kv = c.kp > 0.0 ? c.kv * l.magnitude / c.kp : c.kv;
+}
+
+double typeTwoEscapeTorque(const EscapeConfig& c, EscapeLatch& l, const Model& model,
+                           const Data& data, const TypeTwoEscapeInput& in) {
   const double measure_w =
-      singularityWeight(measure, SingularityThresholds{c.measure_full, c.measure_off});
-  const double sigma = singularActivation(c.source, strategy_weight, measure_w);
-  if (sigma == 0.0) return 0.0;
-  const double beta = static_cast<double>(c.direction) * c.tie_break;
-  return sigma * (c.kp * typeTwoEscapeDrive(need, d, d_q, c.need_min, c.need_full, beta) - c.kv * qd);
-}
-
-double elbowEscapeDrive(double nu, double sin_s, double cos_s, double beta) {
-  return -nu * sin_s + beta * std::max(-nu * cos_s, 0.0);
-}
-
-double rampedSign(double x, double need_min, double need_full) {
-  const double m = smoothStep(std::abs(x), need_min, need_full);
-  return x < 0.0 ? -m : m;
+      singularityWeight(in.measure, SingularityThresholds{c.measure_full, c.measure_off});
+  const double sigma_s = singularActivation(c.source, in.strategy_weight, measure_w);
+  const double a = in.need.dot(in.d);
+  const bool feasible = in.sense == 0.0 || a * in.sense > 0.0;
+  bool latched_now = false;
+  double w = updateEscapeLatch(c, l, sigma_s, a, in.path.dot(in.d), feasible, latched_now);
+  if (latched_now) {
+    const double b = in.need.dot(in.d_q);
+    const double phi = std::atan(b / a);  // |a| > need_min > 0 once sigma_n > 0
+    double sign = 0.0;
+    if (std::abs(phi) >= c.tie_band)
+      sign = a * b > 0.0 ? -1.0 : 1.0;
+    else
+      sign = static_cast<double>(c.direction);  // 0: no sense to take in the tie band
+    setEscapeLatch(c, model, data, in.degenerate, in.joint, sign, l);
+    if (sign == 0.0) w = 0.0;
+  }
+  return escapeTorque(c, l, sigma_s, w, data.qd[in.joint]);
 }
 
 double jointLimitProfile(double s) {
@@ -85,12 +136,19 @@ void addEscapeParams(ParamSchema& s, const EscapeSchemaDefaults& d) {
               "Needed motion along the degenerate direction from which the drive is full");
   s.addDouble("velocity_gain", 10.0, "1/s", 0.0, 1e4,
               "need = F* part + velocity_gain * desired velocity part (in {0})");
-  s.addDouble("kp", d.kp, "N m", 0.0, 1e4, "Drive gain: joint torque at |drive| = 1");
-  s.addDouble("kv", d.kv, "N m s/rad", 0.0, 1e4, "Joint damping while singular");
+  s.addDouble("kp", d.kp, "N m", 0.0, 1e4,
+              "Drive: joint torque of a full escape, raised to friction_factor x the model's "
+              "friction along the null-space motion when larger (capped at the torque limit)");
+  s.addDouble("kv", d.kv, "N m s/rad", 0.0, 1e4,
+              "Joint damping while singular (scaled with the drive: speed request kp / kv)");
+  s.addDouble("friction_factor", 2.0, "", 0.0, 10.0,
+              "Escape drive >= this x the Coulomb friction along the null-space motion: the "
+              "plant's breakaway up to 1.5 x Coulomb over a model level up to 20 % low is "
+              "1.5 / 0.8 = 1.9 x the model's level (0: kp alone)");
   s.addInt(d.direction_key, d.direction_default, -1, 1, d.direction_text);
-  s.addDouble("tie_break_deg", 10.0, "deg", 0.0, 45.0,
-              "Tie-break beta = direction * tan(tie_break_deg): drive when the need lies exactly "
-              "along the degenerate direction");
+  s.addDouble("tie_break_deg", d.tie_break_deg, "deg", 0.0, 45.0,
+              "Tie band: when the need is within this angle of the degenerate direction at the "
+              "latch, the configured direction is taken");
 }
 
 EscapeConfig escapeConfigFromParams(const Params& p, const EscapeSchemaDefaults& d,
@@ -104,8 +162,9 @@ EscapeConfig escapeConfigFromParams(const Params& p, const EscapeSchemaDefaults&
   c.velocity_gain = p.getDouble("velocity_gain");
   c.kp = p.getDouble("kp");
   c.kv = p.getDouble("kv");
+  c.friction_factor = p.getDouble("friction_factor");
   c.direction = p.getInt(d.direction_key);
-  c.tie_break = std::tan(p.getDouble("tie_break_deg") * kDegToRad);
+  c.tie_band = p.getDouble("tie_break_deg") * kDegToRad;
   if (!(c.measure_full < c.measure_off))
     throw ConfigError("plugin '" + plugin + "': need measure_full < measure_off, got " +
                       std::to_string(c.measure_full) + " and " + std::to_string(c.measure_off));

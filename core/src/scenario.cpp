@@ -105,7 +105,8 @@ WaypointSpec readWaypoint(const YamlNode& n) {
 void readImperfections(const YamlNode& n, Imperfections& im) {
   n.requireOnlyKeys({"plant_friction", "model_mass_error_pct", "model_inertia_error_pct",
                      "q_noise_std_rad", "q_quantum_rad", "qd_noise_std_rad_s",
-                     "control_delay_cycles"});
+                     "control_delay_cycles", "model_friction_error_pct", "plant_stiction",
+                     "qd_estimator", "qd_filter_hz"});
   if (n.has("plant_friction")) im.plant_friction = n.at("plant_friction").asBool();
   if (n.has("model_mass_error_pct"))
     im.model_mass_error_pct = n.at("model_mass_error_pct").asDoubleIn(0.0, 90.0);
@@ -121,10 +122,21 @@ void readImperfections(const YamlNode& n, Imperfections& im) {
     if (v < 0 || v > 100) d.fail("an integer in [0, 100]", d.describe());
     im.control_delay_cycles = static_cast<int>(v);
   }
+  if (n.has("model_friction_error_pct"))
+    im.model_friction_error_pct = n.at("model_friction_error_pct").asDoubleIn(0.0, 90.0);
+  if (n.has("plant_stiction")) im.plant_stiction = n.at("plant_stiction").asBool();
+  if (n.has("qd_estimator")) {
+    const YamlNode e = n.at("qd_estimator");
+    im.qd_estimator = e.asString();
+    if (im.qd_estimator != "noise" && im.qd_estimator != "encoder_difference")
+      e.fail("'noise' or 'encoder_difference'", e.describe());
+  }
+  // Upper bound: the Nyquist frequency of the fastest control rate accepted (100 kHz).
+  if (n.has("qd_filter_hz")) im.qd_filter_hz = positive(n.at("qd_filter_hz"), 5e4);
 }
 
 void readControl(const YamlNode& n, Scenario& s) {
-  n.requireOnlyKeys({"rate_hz", "gains", "null_space_compensation"});
+  n.requireOnlyKeys({"rate_hz", "gains", "null_space_compensation", "friction_compensation"});
   if (n.has("rate_hz")) s.rate_hz = n.at("rate_hz").asDoubleIn(10.0, 100000.0);
   if (n.has("gains")) {
     const YamlNode g = n.at("gains");
@@ -143,6 +155,17 @@ void readControl(const YamlNode& n, Scenario& s) {
       s.compensation = NullSpaceCompensation::kTaskOnly;
     } else {
       c.fail("'full' or 'task_only'", c.describe());
+    }
+  }
+  if (n.has("friction_compensation")) {
+    const YamlNode c = n.at("friction_compensation");
+    const std::string v = c.asString();
+    if (v == "none") {
+      s.friction_compensation = FrictionCompensation::kNone;
+    } else if (v == "model") {
+      s.friction_compensation = FrictionCompensation::kModel;
+    } else {
+      c.fail("'none' or 'model'", c.describe());
     }
   }
 }
@@ -333,8 +356,25 @@ Scenario loadScenario(const std::string& path) {
   return parseScenario(root, boost::filesystem::path(path).parent_path().string());
 }
 
+namespace {
+// Friction error: one factor per joint (viscous and both Coulomb levels scale together, as a
+// mis-identified joint would), a stream of its own (seed, "frict") so the others do not shift.
+void perturbFriction(RobotDescription& d, double ef, unsigned long seed) {
+  if (ef == 0.0) return;
+  std::mt19937_64 rng(seed * 0x9E3779B97F4A7C15ull + 0x6672696374ull);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (auto& j : d.joints) {
+    const double f = 1.0 + ef * u(rng);
+    j.viscous_Nms_per_rad *= f;
+    j.coulomb_pos_Nm *= f;
+    j.coulomb_neg_Nm *= f;
+  }
+}
+}  // namespace
+
 RobotDescription perturbedModel(const Scenario& s, unsigned long seed) {
   RobotDescription d = s.robot;
+  perturbFriction(d, s.imperfections.model_friction_error_pct / 100.0, seed);
   const double em = s.imperfections.model_mass_error_pct / 100.0;
   const double ei = s.imperfections.model_inertia_error_pct / 100.0;
   if (em == 0.0 && ei == 0.0) return d;
@@ -434,6 +474,12 @@ std::string canonicalText(const Scenario& s) {
      << " inertia_err=" << im.model_inertia_error_pct << " q_noise=" << im.q_noise_std_rad
      << " q_quantum=" << im.q_quantum_rad << " qd_noise=" << im.qd_noise_std_rad_s
      << " delay=" << im.control_delay_cycles << "\n";
+  // Printed only when set, so that the hash of a scenario without the keys stays as it was.
+  if (im.model_friction_error_pct != 0.0 || im.plant_stiction || im.qd_estimator != "noise" ||
+      s.friction_compensation != FrictionCompensation::kNone)
+    os << "friction_err=" << im.model_friction_error_pct << " stiction=" << im.plant_stiction
+       << " qd_estimator=" << im.qd_estimator << " qd_filter_hz=" << im.qd_filter_hz
+       << " friction_compensation=" << static_cast<int>(s.friction_compensation) << "\n";
   os << "rotor=" << s.plant.rotor_mount << " accuracy=" << s.plant.integrator_accuracy
      << " kd=" << s.safety.fallback_kd_per_s << " budget=" << s.safety.compute_budget_us << "\n";
   return os.str();

@@ -2,11 +2,14 @@
 // from the rotation the task needs (paper Section 7.2, Fig. 4: "null space torque is used to turn
 // joint 4, so that the YZ plane of Frame{4} is shifted out of the way of the desired trajectory").
 //   n         = w*' + velocity_gain w_d        (F* angular part, desired angular velocity; {0})
+//   path      = w_d' + velocity_gain w_d       (the path's part of n)
 //   sigma_s   = activation(wrist_weight, smoothstep on |S5| from measure_full to measure_off)
-//   Gamma0[3] = sigma_s (kp drive(n; x4, y4) - kv q4'),   other joints 0
-// drive = typeTwoEscapeDrive (potential_util.hpp): gradient descent on (n.x4)^2 / 2, since
-// turning q4 turns x4 about z4, dx4/dq4 = z4 x x4 = y4, plus the tie-break at n || x4.
-// At the lock z6 = z4 and the null-space motion is q4' = -q6'; the strategy applies N^T.
+//   Gamma0[3] = sigma_s (w sign M - kv_w q4'),   other joints 0
+// typeTwoEscapeTorque (potential_util.hpp): the sense latched when the path needs rotation about
+// x4 (the one that turns x4 away from n, dx4/dq4 = z4 x x4 = y4; turn_direction in the tie band),
+// held until the need about x4 or the lock is gone; w ramps with the need. M >= friction_factor x
+// the model's Coulomb friction along the null-space motion, which at the lock (z6 = z4) is
+// q4' = -q6': c4 + c6 (2.1 N m for the robot file's levels).
 #include <cmath>
 
 #include "opspace/plugin/register.hpp"
@@ -16,7 +19,8 @@ namespace {
 
 const opspace::EscapeSchemaDefaults kDefaults{
     "", "S5", 0.10, 0.17, "rad/s^2", 0.05, 0.5, 5.0, 2.0, "turn_direction", 1,
-    "Sign of the q4 turn when the needed rotation lies exactly along x4 (0: no tie-break)"};
+    "Sense of the q4 turn when the needed rotation lies within tie_break_deg of x4 (0: none)",
+    10.0};
 
 class WristEscape final : public opspace::NullSpacePotential {
  public:
@@ -29,22 +33,32 @@ class WristEscape final : public opspace::NullSpacePotential {
   void configure(const opspace::Params& p, const opspace::Model& /*model*/) override {
     c_ = opspace::escapeConfigFromParams(p, kDefaults, "wrist_escape");
   }
+  void reset() override { latch_ = opspace::EscapeLatch{}; }
 
   void compute(const opspace::PotentialInput& in, opspace::Vec6& gamma0) override {
     gamma0.setZero();
     const opspace::Mat3& R_04 = in.data.T_0[4].linear();
-    const opspace::Vec3 n =
-        in.task_accel.tail<3>() + c_.velocity_gain * in.desired.twist.tail<3>();
-    gamma0[3] = opspace::typeTwoEscapeTorque(c_, in.data.measures.wrist, in.singular.wrist_weight,
-                                             n, R_04.col(0), R_04.col(1), in.data.qd[3]);
+    const opspace::Vec3 w_d = in.desired.twist.tail<3>();
+    opspace::TypeTwoEscapeInput e;
+    e.measure = in.data.measures.wrist;
+    e.strategy_weight = in.singular.wrist_weight;
+    e.need = in.task_accel.tail<3>() + c_.velocity_gain * w_d;
+    e.path = in.desired.accel.tail<3>() + c_.velocity_gain * w_d;
+    e.d = R_04.col(0);
+    e.d_q = R_04.col(1);
+    e.degenerate << opspace::Vec3::Zero(), e.d;
+    e.joint = 3;
+    e.sense = 0.0;
+    gamma0[3] = opspace::typeTwoEscapeTorque(c_, latch_, in.model, in.data, e);
   }
 
  private:
   opspace::EscapeConfig c_;
+  opspace::EscapeLatch latch_;
 };
 
 }  // namespace
 
-OPSPACE_REGISTER_POTENTIAL(WristEscape, "wrist_escape", "1.0.0",
+OPSPACE_REGISTER_POTENTIAL(WristEscape, "wrist_escape", "2.0.0",
                            "Wrist lock (type 2): turns joint 4 so that x4 leaves the needed "
                            "rotation axis (paper Section 7.2, Fig. 4)")

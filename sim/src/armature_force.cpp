@@ -11,13 +11,14 @@ namespace opspace::sim {
 ArmatureForce::ArmatureForce(const SimTK::SimbodyMatterSubsystem& matter,
                              const SimTK::Force::Gravity& gravity,
                              const SimTK::Force::DiscreteForces& torques,
-                             const std::array<JointDescription, kDof>& joints, double friction_v,
-                             const Vec6& armature)
+                             const std::array<JointDescription, kDof>& joints, bool friction,
+                             const FrictionLaw& law, const Vec6& armature)
     : matter_(matter),
       gravity_(gravity),
       torques_(torques),
       joints_(joints),
-      friction_v_(friction_v),
+      friction_(friction),
+      law_(law),
       armature_(armature),
       applied_(kDof, 0.0),
       zero_udot_(kDof, 0.0),
@@ -41,10 +42,10 @@ void ArmatureForce::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::Spati
   else
     applied_ = 0.0;
   const SimTK::Vector& u = s.getU();
-  if (friction_v_ > 0.0) {
+  if (friction_) {
     Vec6 qd;
     for (int k = 0; k < kDof; ++k) qd[k] = u[k];
-    const Vec6 tau_f = jointFrictionTorque(joints_, friction_v_, qd);
+    const Vec6 tau_f = jointFrictionTorque(joints_, law_, qd);
     for (int k = 0; k < kDof; ++k) applied_[k] += tau_f[k];
   }
   // r0 = c - g - f, then (M + D) u' = -r0.

@@ -5,6 +5,8 @@
 
 #include <Simbody.h>
 
+#include "joint_friction.hpp"
+
 #include "opspace/robot_description.hpp"
 #include "opspace/types.hpp"
 
@@ -27,12 +29,12 @@ namespace opspace::sim {
 /// the constrained forward dynamics over twelve mobilities of rotor bodies (docs/plant.md).
 class ArmatureForce : public SimTK::Force::Custom::Implementation {
  public:
-  /// friction_v > 0: also include jointFrictionTorque(joints, friction_v, u) (as applied by the
-  /// system's JointFrictionForce); 0: the system has no friction.
+  /// friction: also include jointFrictionTorque(joints, law, u) (as applied by the system's
+  /// JointFrictionForce); false: the system has no friction.
   ArmatureForce(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::Force::Gravity& gravity,
                 const SimTK::Force::DiscreteForces& torques,
-                const std::array<JointDescription, kDof>& joints, double friction_v,
-                const Vec6& armature);
+                const std::array<JointDescription, kDof>& joints, bool friction,
+                const FrictionLaw& law, const Vec6& armature);
 
   void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
                  SimTK::Vector_<SimTK::Vec3>& particle_forces,
@@ -45,7 +47,8 @@ class ArmatureForce : public SimTK::Force::Custom::Implementation {
   SimTK::Force::Gravity gravity_;
   SimTK::Force::DiscreteForces torques_;
   std::array<JointDescription, kDof> joints_;
-  double friction_v_;
+  bool friction_;
+  FrictionLaw law_;
   Vec6 armature_;
   mutable SimTK::Vector applied_, zero_udot_, residual_;  // work space, sized once
   mutable SimTK::Matrix m_;

@@ -56,6 +56,8 @@ Plant::Plant(const RobotDescription& description, const PlantOptions& options)
   if (!(options.control_period_s > 0.0) || !(options.integrator_accuracy > 0.0) ||
       !(options.coulomb_velocity_rad_s > 0.0))
     throw std::invalid_argument("plant: control period, accuracy and Coulomb velocity must be > 0");
+  if (!(options.breakaway_ratio >= 1.0) || !(options.stribeck_velocity_rad_s > 0.0))
+    throw std::invalid_argument("plant: breakaway ratio must be >= 1, Stribeck velocity > 0");
   impl_->description = description;
   impl_->options = options;
   impl_->ps = buildPumaSystem(description, options);
@@ -178,7 +180,7 @@ Vec6 Plant::forwardDynamics(const Vec6& tau) const {
 
 Vec6 Plant::frictionTorque(const Vec6& qd) const {
   if (!impl_->options.friction) return Vec6::Zero();
-  return jointFrictionTorque(impl_->description.joints, impl_->options.coulomb_velocity_rad_s, qd);
+  return jointFrictionTorque(impl_->description.joints, frictionLaw(impl_->options), qd);
 }
 
 Iso3 Plant::linkFrame(int i) const {

@@ -74,7 +74,7 @@ std::unique_ptr<PumaSystem> buildPumaSystem(const RobotDescription& description,
     SimTK::Force::Custom(
         ps->forces,
         new ArmatureForce(ps->matter, ps->gravity, ps->torques, description.joints,
-                          options.friction ? options.coulomb_velocity_rad_s : 0.0, ps->armature));
+                          options.friction, frictionLaw(options), ps->armature));
   }
 
   // Rotor bodies (kParent, kGroundBodies): inertia Jm about the spin axis z, thin-disc transverse
@@ -103,7 +103,7 @@ std::unique_ptr<PumaSystem> buildPumaSystem(const RobotDescription& description,
   if (options.friction)
     SimTK::Force::Custom(
         ps->forces,
-        new JointFrictionForce(description.joints, options.coulomb_velocity_rad_s, ps->links));
+        new JointFrictionForce(description.joints, frictionLaw(options), ps->links));
 
   SimTK::State s = ps->system.realizeTopology();
   ps->system.realizeModel(s);

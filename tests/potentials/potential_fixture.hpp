@@ -13,6 +13,7 @@
 #include "alloc_check.hpp"
 #include "opspace/error.hpp"
 #include "opspace/plugin/host.hpp"
+#include "opspace/potential_util.hpp"
 #include "opspace/robot_model.hpp"
 #include "opspace/yaml_node.hpp"
 #include "puma_fixture.hpp"
@@ -98,11 +99,34 @@ inline void expectNoAllocation(NullSpacePotential& p, const PotScene& s) {
   EXPECT_EQ(allocationCount(), before);
 }
 
+/// compute() allocates nothing, the latch (and its SVD) included: reset before every call.
+inline void expectNoAllocationLatching(NullSpacePotential& p, const PotScene& s) {
+  ASSERT_EQ(allocationCountingEnabled(), test::kCountsAllocations);
+  const PotentialInput in = s.input();
+  Vec6 g;
+  p.compute(in, g);
+  const auto before = allocationCount();
+  for (int k = 0; k < 100; ++k) {
+    p.reset();
+    p.compute(in, g);
+    p.compute(in, g);
+  }
+  EXPECT_EQ(allocationCount(), before);
+}
+
+/// Runs compute n times at the same input (the latch's hold reaches the path's ramp); the last.
+inline Vec6 runCycles(NullSpacePotential& p, const PotScene& s, int n) {
+  Vec6 g = Vec6::Zero();
+  for (int k = 0; k < n; ++k) g = s.run(p);
+  return g;
+}
+
 /// The schema errors every escape potential must report as ConfigError.
 inline void expectEscapeSchemaRejects(const std::string& name, const std::string& direction_key) {
   EXPECT_NO_THROW(resolveFor(name, "kp: 3.0\n" + direction_key + ": -1"));
   const std::vector<std::string> bads{"kp: -1.0",          "kv: -0.5",
                                       "no_such_key: 1",     "tie_break_deg: 60",
+                                      "friction_factor: -1", "friction_factor: 11",
                                       direction_key + ": 2", "activation: sometimes",
                                       "measure_full: 2.0",  "need_min: 0.0",
                                       "kp: [1, 2]"};

@@ -1,5 +1,6 @@
-// head_escape: zero off the head lock or without a need along y1, continuous across the band,
-// turns q1 so that the needed linear motion's component along y1 shrinks (paper Section 7.2).
+// head_escape: outward only (head lock is an inner boundary), a full drive at alignment above the
+// model's friction along the null-space motion, latched sense turning y1 away from the need,
+// continuous in time (paper Section 7.2; issue 12, section 3).
 #include <cstdio>
 #include <random>
 
@@ -9,8 +10,6 @@ namespace opspace {
 namespace {
 
 using test::PotScene;
-
-constexpr double kBeta = 0.17632698070846498;  // tan(10 deg), the default tie-break
 
 // q2 of the head lock for q3: (a2 + a3 C3 + d4 S3) C2 + (d4 C3 - a3 S3) S2 = 0 (eq. 6).
 double headLockQ2(double q3, bool other_branch = false) {
@@ -29,102 +28,105 @@ Vec6 headQ(double dq2) {
 Vec3 y1(const PotScene& s) { return s.data.T_0[1].linear().col(1); }
 Vec3 x1(const PotScene& s) { return s.data.T_0[1].linear().col(0); }
 
-void needMotion(PotScene& s, const Vec3& v) { s.accel.head<3>() = v; }
+// The task's need (F*) and the path's part of it (desired linear acceleration), the same.
+void needMotion(PotScene& s, const Vec3& v) {
+  s.accel.head<3>() = v;
+  s.desired.accel.head<3>() = v;
+}
 
-TEST(HeadEscape, ZeroOffTheLockOrWithoutANeedAlongY1) {
+// Head lock is an inner boundary: the wrist centre is (0, d2 + d3, z) in {1}, so +y1 (d2 + d3 > 0)
+// points away from the z0 axis. Only an outward need is served; toward the axis: nothing.
+TEST(HeadEscape, OutwardOnlyAndZeroOffTheLock) {
   auto p = test::loadPotential("head_escape");
   PotScene s;
   s.setState(headQ(0.0));
   ASSERT_LT(std::abs(s.data.measures.head_m), 1e-12);
+  const Vec3 p1 = s.data.T_0[1].linear().transpose() * s.data.T_0[4].translation();
+  ASSERT_NEAR(p1[1], s.model.d2() + s.model.d3(), 1e-12);
+  ASSERT_GT(p1[1], 0.0);
+  for (const Vec3& v : {Vec3::Zero().eval(), (2.0 * x1(s)).eval(), Vec3(0, 0, 2.0),
+                        (0.01 * y1(s)).eval(), (-1.0 * y1(s)).eval(),
+                        (-1.0 * y1(s) + 0.3 * x1(s)).eval()}) {
+    needMotion(s, v);
+    EXPECT_EQ(test::runCycles(*p, s, 5), Vec6::Zero()) << v.transpose();
+  }
+  needMotion(s, 1.0 * y1(s));
+  EXPECT_GT(test::runCycles(*p, s, 5)[0], 0.0);  // turn_direction 1 in the tie band
+  p->reset();
   s.setState(headQ(0.3));  // |head_m| = 0.25 m > measure_off 0.07 m
   needMotion(s, 2.0 * y1(s));
   EXPECT_EQ(s.run(*p), Vec6::Zero());
+}
+
+// At alignment the drive is full: M = min(max(kp, 2 F), limit), F the model's Coulomb friction
+// along the null-space motion, at least joint 1's own level (u_1 = 1).
+TEST(HeadEscape, FullDriveAtAlignmentAboveJointOneFriction) {
+  const Model& m = test::pumaModel();
+  PotScene s;
   s.setState(headQ(0.0));
-  for (const Vec3& v : {Vec3::Zero().eval(), (2.0 * x1(s)).eval(), Vec3(0, 0, 2.0),
-                        (0.01 * y1(s)).eval()}) {
-    needMotion(s, v);
-    EXPECT_EQ(s.run(*p), Vec6::Zero()) << v.transpose();
+  needMotion(s, 1.0 * y1(s));
+  for (long dir : {1L, -1L}) {
+    auto p = test::loadPotential("head_escape", "turn_direction: " + std::to_string(dir));
+    const double g = test::runCycles(*p, s, 3)[0];
+    const JointDescription& j1 = m.description().joints[0];
+    const double c1 = dir > 0 ? j1.coulomb_pos_Nm : j1.coulomb_neg_Nm;
+    Vec6 e;
+    e << y1(s), Vec3::Zero();
+    const double f = nullMotionFriction(m, s.data, e, 0, static_cast<double>(dir));
+    std::printf("  turn %+ld: friction along the null motion %.2f N m (c1 %.2f), drive %.2f N m\n",
+                dir, f, c1, g);
+    EXPECT_GE(f, c1 - 1e-9);
+    EXPECT_NEAR(g, static_cast<double>(dir) * std::min(2.0 * f, m.torqueLimits()[0]), 1e-9);
   }
 }
 
-TEST(HeadEscape, ContinuousAcrossTheHeadBandAndTheNeed) {
-  auto p = test::loadPotential("head_escape");
-  PotScene s;
-  s.setState(headQ(0.0));
-  const Vec3 v = 1.0 * (std::cos(0.3) * y1(s) - std::sin(0.3) * x1(s));  // y1 depends on q1 only
-  needMotion(s, v);
-  const Vec6 qd = (Vec6() << 0.1, 0, 0, 0, 0, 0).finished();
-  const auto g = test::sweep(*p, s, -0.4, 0.4, 8000, [&](PotScene& sc, double dq2) {
-    sc.setState(headQ(dq2), qd);
-  });
-  std::printf("  q2 sweep: max |Gamma0| %.3f N m, max jump %.2e N m\n", test::maxAbs(g),
-              test::maxJump(g));
-  EXPECT_GT(test::maxAbs(g), 1.0);
-  EXPECT_LT(test::maxJump(g), 0.01 * test::maxAbs(g));
-  EXPECT_EQ(g.front(), Vec6::Zero());
-  EXPECT_EQ(g.back(), Vec6::Zero());
-  for (const auto& t : g) EXPECT_TRUE(t.tail<5>().isZero(0.0));
-
-  s.setState(headQ(0.01));
-  const Vec3 u = v.normalized();
-  const auto gm = test::sweep(*p, s, -0.5, 0.5, 4000, [&](PotScene& sc, double k) {
-    needMotion(sc, k * u);
-  });
-  const auto ga = test::sweep(*p, s, -M_PI, M_PI, 4000, [&](PotScene& sc, double phi) {
-    needMotion(sc, 1.0 * (std::cos(phi) * y1(sc) - std::sin(phi) * x1(sc)));
-  });
-  std::printf("  need sweeps: max jump %.2e (magnitude), %.2e (angle) N m\n", test::maxJump(gm),
-              test::maxJump(ga));
-  EXPECT_LT(test::maxJump(gm), 0.01 * test::maxAbs(gm));
-  EXPECT_LT(test::maxJump(ga), 0.01 * test::maxAbs(ga));
-  EXPECT_EQ(gm[2000], Vec6::Zero());
-}
-
-// After a small q1 step in the sign of Gamma0[0], |v . y1| decreases; outside the tie-break
-// wedge 0 < (v.(-x1))/(v.y1) < beta it does so at first order.
+// The latched sense turns y1 away from an outward need: |v . y1| falls after a small q1 step.
 TEST(HeadEscape, TurnsY1AwayFromTheNeededMotion) {
   auto p = test::loadPotential("head_escape");
   PotScene s, probe;
   std::mt19937 rng(5);
-  int checked = 0, wedge = 0, zero = 0;
-  double worst = -1.0;
-  for (int k = 0; k < 500; ++k) {
+  int checked = 0;
+  for (int k = 0; k < 300; ++k) {
     Vec6 q = test::randomVec6(rng, M_PI);
     q[1] = headLockQ2(q[2], k % 2 == 1);
     s.setState(q);
     const Vec3 v = test::randomVec6(rng, 1.0).head<3>();
     needMotion(s, v);
+    p->reset();
     const double g = s.run(*p)[0];
-    const double a = v.dot(y1(s)), b = -v.dot(x1(s));
-    if (g == 0.0) { ++zero; continue; }
-    if (b / a > 0.0 && b / a < kBeta) {
-      ++wedge;
-      EXPECT_GT(g, 0.0);
+    if (v.dot(y1(s)) <= 0.0) {
+      EXPECT_EQ(g, 0.0);
       continue;
     }
+    const double phi = std::atan(-v.dot(x1(s)) / v.dot(y1(s)));
+    if (g == 0.0 || std::abs(phi) < 10.0 * M_PI / 180.0) continue;  // tie band: configured sense
     Vec6 q2 = q;
     q2[0] += 1e-4 * (g > 0 ? 1.0 : -1.0);
     probe.setState(q2);
-    const double ratio = std::abs(v.dot(y1(probe))) / std::abs(a);
-    worst = std::max(worst, ratio);
-    EXPECT_LT(ratio, 1.0) << "sample " << k;
+    EXPECT_LT(std::abs(v.dot(y1(probe))), std::abs(v.dot(y1(s)))) << "sample " << k;
     ++checked;
   }
-  std::printf("  %d checked (worst |a'|/|a| %.8f), %d in the wedge, %d zero\n", checked, worst,
-              wedge, zero);
-  EXPECT_GT(checked, 400);
+  EXPECT_GT(checked, 100);
+}
 
-  // Exactly along y1: the tie-break turns q1 in the sign of turn_direction.
-  for (long dir : {1L, -1L}) {
-    auto pd = test::loadPotential("head_escape", "turn_direction: " + std::to_string(dir));
-    s.setState(headQ(0.0));
-    const Vec3 v = 0.5 * y1(s);
-    needMotion(s, v);
-    const double g = s.run(*pd)[0];
-    EXPECT_GT(g * static_cast<double>(dir), 0.0);
-    probe.setState(headQ(0.0) + 1e-3 * (g > 0 ? 1.0 : -1.0) * Vec6::Unit(0));
-    EXPECT_LT(std::abs(v.dot(y1(probe))), v.norm());
+// A time sequence through the band with the need ramped: at most 1 % of the peak per cycle.
+TEST(HeadEscape, ContinuousInTime) {
+  auto p = test::loadPotential("head_escape");
+  PotScene s;
+  std::vector<Vec6> g;
+  const Vec6 qd = (Vec6() << 0.1, 0, 0, 0, 0, 0).finished();
+  for (int k = 0; k <= 4000; ++k) {
+    const double t = k / 4000.0;
+    s.setState(headQ(0.4 * (2.0 * t - 1.0)), qd);
+    needMotion(s, std::sin(M_PI * t) * (std::cos(0.3) * y1(s) - std::sin(0.3) * x1(s)));
+    g.push_back(s.run(*p));
   }
+  std::printf("  max |Gamma0| %.3f N m, max jump %.2e N m\n", test::maxAbs(g), test::maxJump(g));
+  EXPECT_GT(test::maxAbs(g), 1.0);
+  EXPECT_LT(test::maxJump(g), 0.01 * test::maxAbs(g));
+  EXPECT_EQ(g.front(), Vec6::Zero());
+  EXPECT_EQ(g.back(), Vec6::Zero());
+  for (const auto& t : g) EXPECT_TRUE(t.tail<5>().isZero(0.0));
 }
 
 TEST(HeadEscape, DampsJoint1WhileSingular) {
@@ -142,8 +144,8 @@ TEST(HeadEscape, ComputeDoesNotAllocate) {
   auto p = test::loadPotential("head_escape");
   PotScene s;
   s.setState(headQ(0.005), Vec6::Constant(0.3));
-  needMotion(s, Vec3(0.3, -1.0, 0.2));
-  test::expectNoAllocation(*p, s);
+  needMotion(s, Vec3(0.3, 1.0, 0.2));
+  test::expectNoAllocationLatching(*p, s);
 }
 
 }  // namespace

@@ -16,8 +16,6 @@ TEST(PotentialUtil, SmoothStepIsC1AndClamped) {
   const double h = 1e-7;  // one-sided slopes vanish at both ends
   EXPECT_LT(smoothStep(h, 0.0, 1.0) / h, 1e-6);
   EXPECT_LT((1.0 - smoothStep(1.0 - h, 0.0, 1.0)) / h, 1e-6);
-  EXPECT_DOUBLE_EQ(rampedSign(-2.0, 0.1, 1.0), -1.0);
-  EXPECT_EQ(rampedSign(0.05, 0.1, 1.0), 0.0);
 }
 
 TEST(PotentialUtil, ActivationSources) {
@@ -28,26 +26,36 @@ TEST(PotentialUtil, ActivationSources) {
   EXPECT_EQ(singularActivation(ActivationSource::kMax, 0.1, 0.2), 0.2);
 }
 
-// drive = cos(phi) (beta cos(phi) - sin(phi)) for a full need in the (d, d_q) plane.
-TEST(PotentialUtil, TypeTwoDriveIsGradientDescentPlusTieBreak) {
-  const Vec3 d = Vec3::UnitX(), dq = Vec3::UnitY();
-  const double beta = 0.2;
-  for (double phi = -3.0; phi <= 3.0; phi += 0.01) {
-    const Vec3 n = 2.0 * (std::cos(phi) * d + std::sin(phi) * dq) + 0.7 * Vec3::UnitZ();
-    const double c = std::cos(phi), s = std::sin(phi);
-    const double expect = std::abs(2.0 * c) >= 0.5 ? c * (beta * c - s) : 0.0;
-    if (std::abs(2.0 * c) >= 0.5 || std::abs(2.0 * c) <= 0.05) {
-      EXPECT_NEAR(typeTwoEscapeDrive(n, d, dq, 0.05, 0.5, beta), expect, 1e-12) << phi;
-    }
-  }
-  EXPECT_DOUBLE_EQ(typeTwoEscapeDrive(Vec3(1, 0, 0), d, dq, 0.05, 0.5, beta), beta);
+// The latch: nothing without the path's need, the hold ramps and never falls while latched,
+// released (and cleared) when the need along d or the singular activation is gone.
+TEST(PotentialUtil, EscapeLatchHoldsAndReleases) {
+  EscapeConfig c;
+  c.need_min = 0.1;
+  c.need_full = 1.0;
+  c.kp = 5.0;
+  c.kv = 2.0;
+  EscapeLatch l;
+  bool now = false;
+  EXPECT_EQ(updateEscapeLatch(c, l, 1.0, 2.0, 0.0, true, now), 0.0);  // no path need
+  EXPECT_FALSE(now);
+  EXPECT_EQ(updateEscapeLatch(c, l, 1.0, 2.0, 2.0, false, now), 0.0);  // infeasible
+  EXPECT_FALSE(now);
+  const double w0 = updateEscapeLatch(c, l, 1.0, 2.0, 0.55, true, now);
+  EXPECT_TRUE(now);
+  EXPECT_DOUBLE_EQ(w0, 0.5);  // smoothStep(0.55; 0.1, 1) = 0.5
+  l.sign = 1.0;
+  l.magnitude = 10.0;
+  l.kv = 4.0;
+  EXPECT_DOUBLE_EQ(updateEscapeLatch(c, l, 1.0, 2.0, 0.0, true, now), 0.5);  // hold kept
+  EXPECT_FALSE(now);
+  // torque = sigma_s (w sign M - (kv + w (kv_M - kv)) qd) = 0.5 (0.5 * 10 - 3 * 0.1)
+  EXPECT_DOUBLE_EQ(escapeTorque(c, l, 0.5, 0.5, 0.1), 0.5 * (5.0 - 0.3));
+  EXPECT_EQ(updateEscapeLatch(c, l, 1.0, 0.05, 2.0, true, now), 0.0);  // need gone
+  EXPECT_EQ(l.sign, 0.0);
+  EXPECT_DOUBLE_EQ(escapeTorque(c, l, 0.5, 0.0, 0.1), -0.5 * 2.0 * 0.1);
 }
 
-TEST(PotentialUtil, ElbowDriveAndJointLimitProfile) {
-  EXPECT_DOUBLE_EQ(elbowEscapeDrive(-1.0, 0.0, 1.0, 0.2), 0.2);   // inward at the stretch
-  EXPECT_DOUBLE_EQ(elbowEscapeDrive(1.0, 0.0, 1.0, 0.2), 0.0);    // outward at the stretch
-  EXPECT_DOUBLE_EQ(elbowEscapeDrive(1.0, 0.0, -1.0, 0.2), 0.2);   // outward at the fold
-  EXPECT_DOUBLE_EQ(elbowEscapeDrive(1.0, 0.1, 1.0, 0.2), -0.1);   // unbend
+TEST(PotentialUtil, JointLimitProfile) {
   EXPECT_EQ(jointLimitProfile(-0.5), 0.0);
   EXPECT_DOUBLE_EQ(jointLimitProfile(0.5), 0.25);
   EXPECT_DOUBLE_EQ(jointLimitProfile(1.0), 1.0);

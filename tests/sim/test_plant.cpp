@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 #include <vector>
 
@@ -140,6 +141,54 @@ TEST(Plant, FrictionTorqueModel) {
     const JointDescription& j = r.joints[i];
     EXPECT_NEAR(f_pos[static_cast<int>(i)], -(j.viscous_Nms_per_rad + j.coulomb_pos_Nm), 1e-9);
     EXPECT_NEAR(f_neg[static_cast<int>(i)], j.viscous_Nms_per_rad + j.coulomb_neg_Nm, 1e-9);
+  }
+}
+
+// Stiction (PlantOptions::stiction): the law of joint_friction.hpp against its closed form, its
+// peak near 3 v at about breakaway_ratio x Coulomb, the Coulomb level back above the Stribeck
+// speed, and a held torque between the Coulomb and breakaway levels that does not break away
+// while one above the peak does.
+TEST(Plant, StictionPeaksAboveCoulombAndHoldsBelowBreakaway) {
+  PlantOptions o;
+  o.friction = true;
+  o.stiction = true;
+  const RobotDescription r = puma();
+  Plant plant(r, o);
+  const JointDescription& j4 = r.joints[3];
+  for (double v : {0.001, 0.03, 0.1, 0.5}) {
+    const double x = v / o.stribeck_velocity_rad_s;
+    const double expect = -(j4.viscous_Nms_per_rad * v +
+                            j4.coulomb_pos_Nm * (1.0 + 0.3 * std::exp(-x * x)) *
+                                std::tanh(v / o.coulomb_velocity_rad_s));
+    EXPECT_NEAR(plant.frictionTorque(Vec6::Constant(v))[3], expect, 1e-12) << v;
+  }
+  double peak = 0.0;
+  for (double v = 1e-4; v < 0.3; v += 1e-4)
+    peak = std::max(peak, -plant.frictionTorque(Vec6::Constant(v))[3] - j4.viscous_Nms_per_rad * v);
+  std::printf("  joint 4 Coulomb %.3f N m, static peak %.3f N m (%.3f x)\n", j4.coulomb_pos_Nm,
+              peak, peak / j4.coulomb_pos_Nm);
+  EXPECT_GT(peak, 1.25 * j4.coulomb_pos_Nm);
+  EXPECT_LT(peak, 1.3 * j4.coulomb_pos_Nm + 1e-12);
+  const double fast = -plant.frictionTorque(Vec6::Constant(0.5))[3] - j4.viscous_Nms_per_rad * 0.5;
+  EXPECT_NEAR(fast, j4.coulomb_pos_Nm, 1e-9);
+
+  // Joint 4 at q5 = pi/2 of the ready pose (gravity-free on joint 4 there: checked), torque held
+  // 1 s: 1.1 c creeps (stays under the peak's speed), 1.4 c breaks away.
+  const Vec6 q0 = (Vec6() << 0, -M_PI / 2, M_PI / 2, 0, 0, 0).finished();
+  plant.setState(q0, Vec6::Zero());
+  ASSERT_LT(std::abs(plant.inverseDynamics(Vec6::Zero())[3]), 1e-9);
+  for (double ratio : {1.1, 1.4}) {
+    plant.setState(q0, Vec6::Zero());
+    Vec6 tau = plant.inverseDynamics(Vec6::Zero());
+    tau[3] = ratio * j4.coulomb_pos_Nm;
+    for (int k = 0; k < 1000; ++k) plant.step(tau);
+    std::printf("  %.1f x Coulomb held 1 s on joint 4: moved %.4f rad, q4' %.4f rad/s\n", ratio,
+                plant.q()[3] - q0[3], plant.qd()[3]);
+    if (ratio < 1.25) {
+      EXPECT_LT(plant.qd()[3], 3.0 * o.coulomb_velocity_rad_s);
+    } else {
+      EXPECT_GT(plant.qd()[3], o.stribeck_velocity_rad_s);
+    }
   }
 }
 

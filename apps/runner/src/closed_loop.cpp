@@ -5,11 +5,11 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <random>
 
 #include "checked_potential.hpp"
 #include "opspace/alloc_counter.hpp"
 #include "opspace/error.hpp"
+#include "opspace/friction_compensation.hpp"
 #include "opspace/osc.hpp"
 #include "opspace/plugin/host.hpp"
 #include "opspace/robot_model.hpp"
@@ -17,33 +17,13 @@
 #include "opspace/runner/validate.hpp"
 #include "opspace/sim/plant.hpp"
 #include "run_files.hpp"
+#include "sensors.hpp"
 
 namespace opspace {
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-/// Sensor model: Gaussian noise (seeded) and encoder quantization on q, noise on q'.
-class Sensors {
- public:
-  Sensors(const Imperfections& im, unsigned long seed)
-      : im_(im), rng_(seed * 0xD1B54A32D192ED03ull + 0x73656e73ull) {}
-  void read(const Vec6& q, const Vec6& qd, Vec6& q_meas, Vec6& qd_meas) {
-    for (int i = 0; i < 6; ++i) {
-      double qi = q[i];
-      if (im_.q_noise_std_rad > 0) qi += im_.q_noise_std_rad * normal_(rng_);
-      if (im_.q_quantum_rad > 0) qi = im_.q_quantum_rad * std::round(qi / im_.q_quantum_rad);
-      q_meas[i] = qi;
-      qd_meas[i] = qd[i] + (im_.qd_noise_std_rad_s > 0 ? im_.qd_noise_std_rad_s * normal_(rng_) : 0.0);
-    }
-  }
-
- private:
-  Imperfections im_;
-  std::mt19937_64 rng_;
-  std::normal_distribution<double> normal_{0.0, 1.0};
-};
 
 double percentile(std::vector<double> v, double p) {
   if (v.empty()) return 0.0;
@@ -113,6 +93,7 @@ RunResult runScenario(const Scenario& s, const RunOptions& o) {
 
   sim::PlantOptions po;
   po.friction = s.imperfections.plant_friction;
+  po.stiction = s.imperfections.plant_stiction;
   po.rotor_mount = s.plant.rotor_mount == "parent" ? sim::RotorMount::kParent : sim::RotorMount::kGround;
   po.control_period_s = s.dt();
   po.integrator_accuracy = s.plant.integrator_accuracy;
@@ -123,7 +104,10 @@ RunResult runScenario(const Scenario& s, const RunOptions& o) {
   Trajectory current = original;
   strategy->reset();
   for (auto& p : potentials) p->reset();
-  Sensors sensors(s.imperfections, s.seed);
+  Sensors sensors(s.imperfections, s.seed, s.dt());
+  const bool compensate = s.friction_compensation == FrictionCompensation::kModel;
+  const FrictionCompensator friction(model.description().joints,
+                                     FrictionCompensator::bandFor(sensors.speedNoiseStd()));
 
   const long n = s.cycles();
   const double dt = s.dt();
@@ -163,6 +147,7 @@ RunResult runScenario(const Scenario& s, const RunOptions& o) {
       } catch (...) {
         fail(m, "failed", strategy.record.name, "compute threw a non-standard exception");
       }
+      if (compensate) out.tau += friction.torque(out.tau, data, qd_meas);
     }
     const auto c1 = Clock::now();
     if (counting) allocs += allocationCount() - a0;

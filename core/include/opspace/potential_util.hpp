@@ -1,11 +1,12 @@
 // Maths shared by the null-space potentials (plugins wrist_escape, head_escape, elbow_escape,
 // posture, joint_limits): smooth activations and the escape drives of paper Section 7.
-// Pure functions of their arguments: no allocation, no state.
+// No allocation; the only state is the EscapeLatch an escape potential owns.
 #pragma once
 
 #include <string>
 
 #include "opspace/plugin/parameters.hpp"
+#include "opspace/robot_model.hpp"
 #include "opspace/types.hpp"
 
 namespace opspace {
@@ -22,34 +23,6 @@ ActivationSource activationSourceFromString(const std::string& name);
 /// Singular activation in [0, 1]; measure_weight = singularityWeight(|m|; full, off).
 double singularActivation(ActivationSource source, double strategy_weight, double measure_weight);
 
-/// Drive of a type-2 escape (paper Section 7.2, Fig. 4), dimensionless, |drive| <= 1 + |beta|.
-/// d: degenerate axis in {0}; d_q = dd/dq_j (the axis turns about z_j: d_q = z_j x d);
-/// need: the motion the task needs (in {0}). With a = need.d, b = need.d_q, the potential
-/// V = a^2 / 2 (need along the degenerate axis) has dV/dq_j = a b, and
-///   drive = sigma_n * a (beta a - b) / (a^2 + b^2),  sigma_n = smoothStep(|a|, need_min, need_full)
-/// = sigma_n cos(phi) (beta cos(phi) - sin(phi)), phi the angle of need in the (d, d_q) plane:
-/// gradient descent on V (stable where need is orthogonal to d) plus the tie-break beta cos^2 phi,
-/// which turns q_j in the sign of beta when need lies exactly along d (there -grad V = 0). Cost:
-/// for 0 < phi < atan(beta) (beta > 0) it turns the long way round; the unstable rest point moves
-/// from phi = 0 to phi = atan(beta). Zero unless |a| > need_min (> 0).
-double typeTwoEscapeDrive(const Vec3& need, const Vec3& d, const Vec3& d_q, double need_min,
-                          double need_full, double beta);
-
-/// Drive of the type-1 (elbow) escape (paper Section 7.1), dimensionless. s = q3 - atan2(d4, a3)
-/// is the elbow bend; the wrist-centre distance rho from the base origin obeys
-///   rho^2 = a2^2 + a3^2 + d4^2 + 2 a2 (a3 C3 + d4 S3) + (d2 + d3)^2,
-///   d rho / d q3 = a2 (d4 C3 - a3 S3) / rho = -a2 R sin(s) / rho,  R = sqrt(a3^2 + d4^2),
-/// so rho is largest stretched (s = 0) and smallest folded (s = pi). With nu in [-1, 1] the
-/// requested radial sense (sign of need.p_hat, ramped in by smoothStep(|.|, need_min, need_full)):
-///   drive = -nu sin(s) + beta max(-nu cos(s), 0)
-/// -nu sin(s) is the gradient of nu rho (up to a positive factor); the tie-break bends the elbow
-/// in the sign of beta when the gradient is zero and the request leaves the extremum (inward at
-/// the stretch, outward at the fold), where either bend moves rho the requested way (2nd order).
-double elbowEscapeDrive(double nu, double sin_s, double cos_s, double beta);
-
-/// Signed, ramped radial request nu = sign(x) smoothStep(|x|, need_min, need_full) in [-1, 1].
-double rampedSign(double x, double need_min, double need_full);
-
 /// Joint-limit barrier profile of the penetration s = depth into the band / band width:
 /// 0 (s <= 0), s^2 (0 < s <= 1, inside the band), 2 s - 1 (s > 1, past the limit). C1.
 double jointLimitProfile(double s);
@@ -65,21 +38,23 @@ struct EscapeSchemaDefaults {
   const char* direction_key;  ///< "turn_direction" or "bend_direction" (int in [-1, 1]).
   long direction_default;
   const char* direction_text;
+  double tie_break_deg;       ///< Default of the tie band.
 };
 
 /// Adds: activation, measure_full, measure_off, need_min, need_full, velocity_gain, kp, kv,
-/// <direction_key>, tie_break_deg.
+/// friction_factor, <direction_key>, tie_break_deg.
 void addEscapeParams(ParamSchema& schema, const EscapeSchemaDefaults& defaults);
 
-/// The shared escape parameters, resolved. beta = direction * tan(tie_break_deg).
+/// The shared escape parameters, resolved.
 struct EscapeConfig {
   ActivationSource source = ActivationSource::kMax;
   double measure_full = 0.0, measure_off = 0.0;
   double need_min = 0.0, need_full = 0.0;
   double velocity_gain = 0.0;  ///< 1/s: need = F*_part + velocity_gain * desired twist part.
   double kp = 0.0, kv = 0.0;
+  double friction_factor = 0.0;  ///< Magnitude >= this x the friction along the null motion.
   long direction = 0;
-  double tie_break = 0.0;      ///< tan(tie_break_deg) >= 0.
+  double tie_band = 0.0;       ///< tie_break_deg in rad: below it the configured sense is taken.
 };
 
 /// Reads them and checks the pairs (measure_full < measure_off, need_min < need_full); throws
@@ -87,12 +62,63 @@ struct EscapeConfig {
 EscapeConfig escapeConfigFromParams(const Params& params, const EscapeSchemaDefaults& defaults,
                                     const std::string& plugin);
 
-/// The torque of a type-2 escape on its joint (wrist_escape on joint 4, head_escape on joint 1):
-///   sigma_s (kp drive(need; d, d_q) - kv q'),
-/// sigma_s = singularActivation(source, strategy_weight, smoothstep on |measure|), drive =
-/// typeTwoEscapeDrive with beta = direction * tie_break. d: degenerate direction, d_q = dd/dq of
-/// the joint (unit vectors in {0}); need: the needed motion (F* part + velocity_gain x_d').
-double typeTwoEscapeTorque(const EscapeConfig& c, double measure, double strategy_weight,
-                           const Vec3& need, const Vec3& d, const Vec3& d_q, double qd);
+/// An escape's state between cycles (reset() of the potential clears it).
+/// Latched when the singular activation sigma_s > 0 and the path needs the lost direction
+/// (|path . d| > need_min); held until sigma_s or sigma_n = smoothStep(|need . d|, need_min,
+/// need_full) is 0, i.e. until the region is left or the need along d is gone.
+struct EscapeLatch {
+  double sign = 0.0;       ///< Turn sense of the driven joint: +-1 while latched, 0 otherwise.
+  double hold = 0.0;       ///< Largest smoothStep(|path . d|, need_min, need_full) since the latch.
+  double magnitude = 0.0;  ///< M (N m), sized at the latch (escapeMagnitude).
+  double kv = 0.0;         ///< kv M / kp: the same speed request kp / kv at the larger force.
+};
+
+/// One cycle of the latch: returns the drive weight w = sigma_n * hold in [0, 1] (0 when not
+/// latched); `latched_now` is set on the cycle it latches (the caller then sets sign and
+/// magnitude, or clears the latch when it has no sense to take). `feasible`: false when the need
+/// points where no null-space motion can go (then nothing latches and a latch is released).
+double updateEscapeLatch(const EscapeConfig& c, EscapeLatch& latch, double sigma_s, double need_d,
+                         double path_d, bool feasible, bool& latched_now);
+
+/// The escape torque on its joint: sigma_s (w sign M - kv_w q'), kv_w = kv + w (kv_M - kv).
+/// Continuous in time: w ramps from 0 at the latch and is 0 when the latch is released.
+double escapeTorque(const EscapeConfig& c, const EscapeLatch& latch, double sigma_s, double w,
+                    double qd);
+
+/// Coulomb friction of the controller's model along the null-space motion of a lock, per unit
+/// speed of `joint` moving in sense `sign`: with u the null vector of (I - e e^T) J_0 (e the
+/// degenerate direction, 6-vector [v; w] in {0}), scaled to u_joint = 1,
+///   F = sum_i |u_i| c_i(sense of sign u_i),  c_i the model's Coulomb level in that sense.
+/// A torque tau on `joint`, projected by N^T, does work tau per unit of that motion (J u = 0 up
+/// to e, and u^T J^T = 0 on the kept rows), so it moves the arm only if tau > F. At the wrist
+/// lock u = e4 - e6: F = c4 + c6. Returns 0 when |u_joint| < 1e-6 |u| (the joint takes no part).
+double nullMotionFriction(const Model& model, const Data& data, const Vec6& degenerate, int joint,
+                          double sign);
+
+/// M = min(max(kp, friction_factor F), torque limit of `joint`) (docs in addEscapeParams).
+double escapeMagnitude(const EscapeConfig& c, const Model& model, int joint, double friction);
+
+/// Sets the latch's sign, magnitude and damping for a latch taken this cycle (sign 0: clears it).
+void setEscapeLatch(const EscapeConfig& c, const Model& model, const Data& data,
+                    const Vec6& degenerate, int joint, double sign, EscapeLatch& latch);
+
+/// A type-2 escape (wrist_escape on joint 4, head_escape on joint 1), one cycle.
+/// d: degenerate axis in {0}; d_q = dd/dq of the joint (the axis turns about z_j: d_q = z_j x d);
+/// need: the motion the task needs (F* part + velocity_gain x_d'); path: the path's part of it
+/// (x_d'' + velocity_gain x_d'). With a = need.d, b = need.d_q, phi = atan(b / a) is the angle of
+/// the need from d in the (d, d_q) plane and turning q_j by dq changes it by -dq; the latched
+/// sense is the one that increases |phi|, -sign(a b), or `direction` when |phi| < tie band
+/// (direction 0: none there). It is held until the latch is released (|phi| has then reached
+/// 90 deg less the need ramp), so the drive is full at phi = 0 where the gradient of (need.d)^2
+/// vanishes. `sense`: 0, or +-1 when only a need with sign(a) = sense can be met (head lock).
+struct TypeTwoEscapeInput {
+  double measure, strategy_weight;
+  Vec3 need, path, d, d_q;
+  Vec6 degenerate;  ///< [d; 0] for a translation, [0; d] for a rotation.
+  int joint;
+  double sense;
+};
+double typeTwoEscapeTorque(const EscapeConfig& c, EscapeLatch& latch, const Model& model,
+                           const Data& data, const TypeTwoEscapeInput& in);
 
 }  // namespace opspace

@@ -41,7 +41,17 @@ struct Imperfections {
   double q_quantum_rad = 0.0;            ///< Encoder resolution (0: none).
   double qd_noise_std_rad_s = 0.0;       ///< Gaussian noise on measured q'.
   int control_delay_cycles = 0;          ///< Torque applied this many cycles late.
+  /// Controller model: each joint's viscous and Coulomb friction x U[1-e, 1+e] (seeded).
+  double model_friction_error_pct = 0.0;
+  bool plant_stiction = false;  ///< Plant: breakaway (Stribeck) term on top of Coulomb.
+  /// "noise": true q' plus Gaussian noise; "encoder_difference": differenced measured q,
+  /// first-order low-pass at qd_filter_hz (docs/scenario-config.md).
+  std::string qd_estimator = "noise";
+  double qd_filter_hz = 50.0;  ///< Cutoff of the encoder_difference low-pass (Hz).
 };
+
+/// Controller-side friction compensation (core/include/opspace/friction_compensation.hpp).
+enum class FrictionCompensation { kNone, kModel };
 
 struct PlantConfig {
   std::string rotor_mount = "ground";  ///< "ground" or "parent" (docs/plant.md).
@@ -67,6 +77,7 @@ struct Scenario {
   unsigned long seed = 1;
   TaskGains gains;
   NullSpaceCompensation compensation = NullSpaceCompensation::kFull;
+  FrictionCompensation friction_compensation = FrictionCompensation::kNone;
   double restart_min_duration_s = 0.5;
   PluginConfig strategy;
   std::vector<PluginConfig> potentials;
@@ -95,8 +106,9 @@ void applyScenarioKeys(const YamlNode& keys, const std::string& dir, Scenario& s
 /// duration_s or control.rate_hz when it has them.
 void checkMergedScenario(const Scenario& s, const YamlNode& root);
 
-/// The robot of the scenario with the controller's inertial error applied: per link, mass and
-/// inertia scaled by factors drawn (seeded) from U[1 - e, 1 + e].
+/// The robot of the scenario with the controller's model errors applied: per link, mass and
+/// inertia scaled by factors drawn (seeded) from U[1 - e, 1 + e]; per joint, viscous and both
+/// Coulomb levels by one factor from U[1 - e_f, 1 + e_f] (a stream of its own).
 RobotDescription perturbedModel(const Scenario& scenario, unsigned long seed);
 
 /// The trajectory of the scenario, from the pose at q0.

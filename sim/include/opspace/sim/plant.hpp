@@ -28,6 +28,11 @@ enum class RotorMount {
 struct PlantOptions {
   bool friction = false;                 ///< Joint friction: viscous plus smooth Coulomb.
   double coulomb_velocity_rad_s = 0.01;  ///< Coulomb smoothing: tau_c * tanh(q' / v).
+  /// With friction: a breakaway (Stribeck) peak, level c (1 + (r - 1) exp(-(q'/v_s)^2)); r and
+  /// v_s are representative values (docs/plant.md, "Stiction").
+  bool stiction = false;
+  double breakaway_ratio = 1.3;
+  double stribeck_velocity_rad_s = 0.1;
   RotorMount rotor_mount = RotorMount::kGround;
   double control_period_s = 1e-3;     ///< Zero-order-hold period of step().
   double integrator_accuracy = 1e-6;  ///< RungeKuttaMerson accuracy (docs/plant.md).
