@@ -64,7 +64,8 @@ class ElbowEscape final : public opspace::NullSpacePotential {
     const double elbow_m = in.data.measures.elbow_m;
     const double measure_w = opspace::singularityWeight(
         elbow_m, opspace::SingularityThresholds{c_.measure_full, c_.measure_off});
-    const double sigma_s = opspace::singularActivation(c_.source, in.singular.elbow_weight, measure_w);
+    const double sigma_s =
+        opspace::singularActivation(c_.source, in.singular.elbow_weight, measure_w);
     const opspace::Vec3 p = in.data.T_0[4].translation();
     const double rho = p.norm();
     if (sigma_s == 0.0 || !(rho > 1e-9)) {

@@ -14,9 +14,9 @@ namespace opspace::sim {
 
 /// The friction law's shape (the levels are the description's, per joint).
 struct FrictionLaw {
-  double coulomb_v = 0.01;      ///< Coulomb smoothing speed v (rad/s), > 0.
-  double breakaway_ratio = 1.0; ///< Static peak / Coulomb level (1: no stiction).
-  double stribeck_v = 0.1;      ///< Stribeck speed v_s (rad/s), > 0.
+  double coulomb_v = 0.01;       ///< Coulomb smoothing speed v (rad/s), > 0.
+  double breakaway_ratio = 1.0;  ///< Static peak / Coulomb level (1: no stiction).
+  double stribeck_v = 0.1;       ///< Stribeck speed v_s (rad/s), > 0.
 };
 
 /// The law of the options: breakaway_ratio 1 unless options.stiction.

@@ -38,8 +38,10 @@ std::string vec(const Vec6& q_deg) {
 // row_collapse with the three escapes, the shipped gains, ideal conditions.
 Scenario scenario(const Vec6& q0_deg, const std::string& waypoint, double duration) {
   const std::string yaml =
-      "scenario: escape_sample\nrobot: " OPSPACE_SOURCE_DIR "/robots/puma560/puma560.yaml\n"
-      "initial: {q_deg: " + vec(q0_deg) + "}\ntrajectory:\n  waypoints:\n    - " + waypoint +
+      "scenario: escape_sample\nrobot: " OPSPACE_SOURCE_DIR
+      "/robots/puma560/puma560.yaml\n"
+      "initial: {q_deg: " +
+      vec(q0_deg) + "}\ntrajectory:\n  waypoints:\n    - " + waypoint +
       "\ncontrol: {rate_hz: 1000, gains: {kp_pos: 400, kv_pos: 40, kp_ori: 400, kv_ori: 40}}\n"
       "strategy: {name: row_collapse}\npotentials: [{name: wrist_escape}, {name: head_escape}, "
       "{name: elbow_escape}]\nplugin_dirs: [" OPSPACE_BINARY_DIR "/plugins]\nduration_s: " +
@@ -77,7 +79,8 @@ SingularityMeasures measuresAt(const Vec6& q_deg) {
 
 void expectConverged(const RunMetrics& m, const std::string& what) {
   std::printf("  %-44s final %.3f mm %.3f deg, restarts %ld, status %s\n", what.c_str(),
-              m.final_pos_err_mm, m.final_ori_err_deg, static_cast<long>(m.restarts), m.status.c_str());
+              m.final_pos_err_mm, m.final_ori_err_deg, static_cast<long>(m.restarts),
+              m.status.c_str());
   EXPECT_NE(m.status, "diverged") << what;
   EXPECT_NE(m.status, "failed") << what;
   EXPECT_LT(m.final_pos_err_mm, kPosFloorMm) << what;
@@ -97,8 +100,7 @@ TEST(Escapes, WristLockBothSenses) {
     for (double sense : {1.0, -1.0}) {
       const std::string wp = "{duration_s: 2.5, frame: \"4\", delta_rotation_deg: [" +
                              std::to_string(30.0 * sense) + ", 0, 0]}";
-      expectConverged(run(scenario(q, wp, 4.0)),
-                      "wrist " + vec(q) + (sense > 0 ? " +" : " -"));
+      expectConverged(run(scenario(q, wp, 3.5)), "wrist " + vec(q) + (sense > 0 ? " +" : " -"));
     }
   }
 }
@@ -115,7 +117,7 @@ TEST(Escapes, HeadLockOutward) {
     if (std::abs(sm.elbow_m) < 0.1 || std::abs(sm.wrist) < 0.3) continue;
     ++k;
     const std::string wp = "{duration_s: 2.5, frame: \"1\", delta_position_m: [0, 0.06, 0]}";
-    expectConverged(run(scenario(q, wp, 4.0)), "head " + vec(q));
+    expectConverged(run(scenario(q, wp, 3.5)), "head " + vec(q));
   }
 }
 
@@ -131,7 +133,7 @@ TEST(Escapes, ElbowLockInward) {
     if (std::abs(sm.head_m) < 0.15 || std::abs(sm.wrist) < 0.3) continue;
     ++k;
     const std::string wp = "{duration_s: 2.5, frame: \"B\", delta_position_m: [-0.10, 0, 0]}";
-    expectConverged(run(scenario(q, wp, 4.0)), "elbow " + vec(q));
+    expectConverged(run(scenario(q, wp, 3.5)), "elbow " + vec(q));
   }
 }
 
@@ -156,8 +158,9 @@ TEST(Escapes, RestInsideTheWristRegionStaysStill) {
     q4_drift = std::max(q4_drift, std::abs(v.q[3] - q4_at) / kDeg);
   };
   const RunResult r = runScenario(s, o);
-  std::printf("  hold at q5 = 5 deg, 1.5-3.5 s: max %.3f mm %.3f deg from the goal, q4 moved %.3f deg\n",
-              max_pos, max_ori, q4_drift);
+  std::printf(
+      "  hold at q5 = 5 deg, 1.5-3.5 s: max %.3f mm %.3f deg from the goal, q4 moved %.3f deg\n",
+      max_pos, max_ori, q4_drift);
   EXPECT_NE(r.metrics.status, "diverged");
   EXPECT_LT(max_pos, kPosFloorMm);
   EXPECT_LT(max_ori, kOriFloorDeg);

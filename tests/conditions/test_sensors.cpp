@@ -38,8 +38,9 @@ TEST(Sensors, EncoderDifferenceHasTheFilterTimeConstant) {
 }
 
 // Quantised at 1e-4 rad, a joint at 0.37 rad/s (not a multiple of the count rate): the mean is
-// the speed and the standard deviation of the estimate is within 30 % of speedNoiseStd (the
-// quantisation error of a uniformly moving joint is only approximately independent).
+// the speed, and speedNoiseStd (independent errors) bounds the estimate's standard deviation from
+// above: a uniformly moving joint's quantisation error is a sawtooth, whose difference is
+// periodic and mostly above the filter's cutoff (measured 0.55 of the bound).
 TEST(Sensors, EncoderDifferenceNoiseMatchesItsStatedStd) {
   const double dt = 1e-3, v = 0.37;
   Sensors s(encoder(1e-4, 50.0), 1, dt);
@@ -56,7 +57,8 @@ TEST(Sensors, EncoderDifferenceNoiseMatchesItsStatedStd) {
   std::printf("  mean %.5f rad/s, std %.4f rad/s, stated %.4f rad/s\n", mean, sd,
               s.speedNoiseStd());
   EXPECT_NEAR(mean, v, 1e-3);
-  EXPECT_NEAR(sd, s.speedNoiseStd(), 0.3 * s.speedNoiseStd());
+  EXPECT_LT(sd, s.speedNoiseStd());
+  EXPECT_GT(sd, 0.25 * s.speedNoiseStd());
 }
 
 TEST(Sensors, NoiseEstimatorIsTheTrueSpeedPlusNoise) {

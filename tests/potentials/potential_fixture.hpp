@@ -25,7 +25,9 @@ inline const Model& pumaModel() {
   return m;
 }
 
-inline PluginHost potentialHost() { return PluginHost({OPSPACE_BINARY_DIR "/plugins"}); }
+inline PluginHost potentialHost() {
+  return PluginHost({OPSPACE_BINARY_DIR "/plugins"});
+}
 
 /// A potential plugin with the parameters of a YAML map ("" for the defaults).
 inline PluginHandle<NullSpacePotential> loadPotential(const std::string& name,
@@ -56,7 +58,9 @@ struct PotScene {
     computeAll(model, data, q, qd);
     computeDegenerateDirections(model, data, singular);
   }
-  PotentialInput input() const { return PotentialInput{model, data, desired, accel, singular, 0.0}; }
+  PotentialInput input() const {
+    return PotentialInput{model, data, desired, accel, singular, 0.0};
+  }
   Vec6 run(NullSpacePotential& p) const {
     Vec6 g = Vec6::Constant(std::numeric_limits<double>::quiet_NaN());
     p.compute(input(), g);
@@ -78,7 +82,8 @@ inline std::vector<Vec6> sweep(NullSpacePotential& p, PotScene& s, double t0, do
 /// Largest |g_k+1 - g_k|_inf of a sweep.
 inline double maxJump(const std::vector<Vec6>& g) {
   double m = 0.0;
-  for (std::size_t k = 1; k < g.size(); ++k) m = std::max(m, (g[k] - g[k - 1]).cwiseAbs().maxCoeff());
+  for (std::size_t k = 1; k < g.size(); ++k)
+    m = std::max(m, (g[k] - g[k - 1]).cwiseAbs().maxCoeff());
   return m;
 }
 
@@ -124,14 +129,18 @@ inline Vec6 runCycles(NullSpacePotential& p, const PotScene& s, int n) {
 /// The schema errors every escape potential must report as ConfigError.
 inline void expectEscapeSchemaRejects(const std::string& name, const std::string& direction_key) {
   EXPECT_NO_THROW(resolveFor(name, "kp: 3.0\n" + direction_key + ": -1"));
-  const std::vector<std::string> bads{"kp: -1.0",          "kv: -0.5",
-                                      "no_such_key: 1",     "tie_break_deg: 60",
-                                      "friction_factor: -1", "friction_factor: 11",
-                                      direction_key + ": 2", "activation: sometimes",
-                                      "measure_full: 2.0",  "need_min: 0.0",
+  const std::vector<std::string> bads{"kp: -1.0",
+                                      "kv: -0.5",
+                                      "no_such_key: 1",
+                                      "tie_break_deg: 60",
+                                      "friction_factor: -1",
+                                      "friction_factor: 11",
+                                      direction_key + ": 2",
+                                      "activation: sometimes",
+                                      "measure_full: 2.0",
+                                      "need_min: 0.0",
                                       "kp: [1, 2]"};
-  for (const std::string& bad : bads)
-    EXPECT_THROW(resolveFor(name, bad), ConfigError) << bad;
+  for (const std::string& bad : bads) EXPECT_THROW(resolveFor(name, bad), ConfigError) << bad;
   // Pairs are checked at configure.
   EXPECT_THROW(loadPotential(name, "need_min: 1.0\nneed_full: 0.5"), ConfigError);
   EXPECT_THROW(loadPotential(name, "measure_full: 0.2\nmeasure_off: 0.1"), ConfigError);

@@ -12,7 +12,9 @@ namespace {
 
 using test::PotScene;
 
-double q3Stretch() { return std::atan2(test::pumaModel().d4(), test::pumaModel().a3()); }
+double q3Stretch() {
+  return std::atan2(test::pumaModel().d4(), test::pumaModel().a3());
+}
 
 Vec6 elbowQ(double s) {  // s: bend from the stretch
   Vec6 q;
@@ -20,8 +22,12 @@ Vec6 elbowQ(double s) {  // s: bend from the stretch
   return q;
 }
 
-Vec3 pHat(const PotScene& s) { return s.data.T_0[4].translation().normalized(); }
-double rho(const Vec6& q) { return computeWristCentre(test::pumaModel(), q).norm(); }
+Vec3 pHat(const PotScene& s) {
+  return s.data.T_0[4].translation().normalized();
+}
+double rho(const Vec6& q) {
+  return computeWristCentre(test::pumaModel(), q).norm();
+}
 // The task's need (F*) and the path's part of it (desired linear acceleration), the same.
 void needMotion(PotScene& s, const Vec3& v) {
   s.accel.head<3>() = v;

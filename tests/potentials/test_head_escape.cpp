@@ -25,8 +25,12 @@ Vec6 headQ(double dq2) {
   return q;
 }
 
-Vec3 y1(const PotScene& s) { return s.data.T_0[1].linear().col(1); }
-Vec3 x1(const PotScene& s) { return s.data.T_0[1].linear().col(0); }
+Vec3 y1(const PotScene& s) {
+  return s.data.T_0[1].linear().col(1);
+}
+Vec3 x1(const PotScene& s) {
+  return s.data.T_0[1].linear().col(0);
+}
 
 // The task's need (F*) and the path's part of it (desired linear acceleration), the same.
 void needMotion(PotScene& s, const Vec3& v) {
@@ -44,9 +48,9 @@ TEST(HeadEscape, OutwardOnlyAndZeroOffTheLock) {
   const Vec3 p1 = s.data.T_0[1].linear().transpose() * s.data.T_0[4].translation();
   ASSERT_NEAR(p1[1], s.model.d2() + s.model.d3(), 1e-12);
   ASSERT_GT(p1[1], 0.0);
-  for (const Vec3& v : {Vec3::Zero().eval(), (2.0 * x1(s)).eval(), Vec3(0, 0, 2.0),
-                        (0.01 * y1(s)).eval(), (-1.0 * y1(s)).eval(),
-                        (-1.0 * y1(s) + 0.3 * x1(s)).eval()}) {
+  for (const Vec3& v :
+       {Vec3::Zero().eval(), (2.0 * x1(s)).eval(), Vec3(0, 0, 2.0), (0.01 * y1(s)).eval(),
+        (-1.0 * y1(s)).eval(), (-1.0 * y1(s) + 0.3 * x1(s)).eval()}) {
     needMotion(s, v);
     EXPECT_EQ(test::runCycles(*p, s, 5), Vec6::Zero()) << v.transpose();
   }

@@ -17,17 +17,25 @@ Vec6 wristQ(double q5) {
   return q;
 }
 
-Vec3 x4(const PotScene& s) { return s.data.T_0[4].linear().col(0); }
-Vec3 y4(const PotScene& s) { return s.data.T_0[4].linear().col(1); }
+Vec3 x4(const PotScene& s) {
+  return s.data.T_0[4].linear().col(0);
+}
+Vec3 y4(const PotScene& s) {
+  return s.data.T_0[4].linear().col(1);
+}
 
 // The task's need (F*) and the path's part of it (desired angular acceleration).
 void need(PotScene& s, const Vec3& w, const Vec3& path) {
   s.accel.tail<3>() = w;
   s.desired.accel.tail<3>() = path;
 }
-void needRotation(PotScene& s, const Vec3& w) { need(s, w, w); }
+void needRotation(PotScene& s, const Vec3& w) {
+  need(s, w, w);
+}
 
-const JointDescription& joint(int i) { return test::pumaModel().description().joints[static_cast<std::size_t>(i)]; }
+const JointDescription& joint(int i) {
+  return test::pumaModel().description().joints[static_cast<std::size_t>(i)];
+}
 
 // At the lock z6 = z4, so the null-space motion is q4' = -q6': the friction along it is
 // c4(sense) + c6(-sense), whatever the arm's pose.
@@ -77,7 +85,8 @@ TEST(WristEscape, FullDriveAtAlignmentSizedAboveFriction) {
   for (long dir : {1L, -1L}) {
     auto p = test::loadPotential("wrist_escape", "turn_direction: " + std::to_string(dir));
     EXPECT_NEAR(test::runCycles(*p, s, 3)[3], 5.0 * static_cast<double>(dir), 1e-12);
-    auto weak = test::loadPotential("wrist_escape", "kp: 1.0\nturn_direction: " + std::to_string(dir));
+    auto weak =
+        test::loadPotential("wrist_escape", "kp: 1.0\nturn_direction: " + std::to_string(dir));
     const double f = dir > 0 ? joint(3).coulomb_pos_Nm + joint(5).coulomb_neg_Nm
                              : joint(3).coulomb_neg_Nm + joint(5).coulomb_pos_Nm;
     EXPECT_NEAR(test::runCycles(*weak, s, 3)[3], 2.0 * f * static_cast<double>(dir), 1e-6);

@@ -20,7 +20,8 @@ void Sensors::read(const Vec6& q, const Vec6& qd, Vec6& q_meas, Vec6& qd_meas) {
     q_meas[i] = qi;
     // The draw order of the noise estimator is kept (q noise, then q' noise, per joint).
     if (!differencing_)
-      qd_meas[i] = qd[i] + (im_.qd_noise_std_rad_s > 0 ? im_.qd_noise_std_rad_s * normal_(rng_) : 0.0);
+      qd_meas[i] =
+          qd[i] + (im_.qd_noise_std_rad_s > 0 ? im_.qd_noise_std_rad_s * normal_(rng_) : 0.0);
   }
   if (!differencing_) return;
   const Vec6 raw = first_ ? Vec6::Zero() : Vec6((q_meas - q_prev_) / dt_);

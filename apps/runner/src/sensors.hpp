@@ -24,7 +24,8 @@ class Sensors {
   /// noise: qd_noise_std; encoder_difference, moving (quantisation errors independent from
   /// sample to sample, variance quantum^2 / 12, plus the q noise): the difference has variance
   /// (quantum^2 / 6 + 2 q_noise^2) / dt^2 and the low-pass passes alpha / (2 - alpha) of white
-  /// noise's variance.
+  /// noise's variance. An upper bound in practice (a uniformly moving joint's error is a
+  /// sawtooth, mostly filtered out: 0.55 of it measured at 0.37 rad/s, test_sensors).
   double speedNoiseStd() const;
 
   /// The low-pass's smoothing factor alpha (1 for the noise estimator).
