@@ -1,7 +1,6 @@
 // `opspace bench [BENCH.yaml] [--out DIR] [--jobs N]`: the comparative benchmark.
 #include <climits>
 #include <cstdio>
-#include <cstdlib>
 #include <string>
 
 #include <unistd.h>
@@ -10,6 +9,8 @@
 #include "data_dir.hpp"
 #include "opspace/error.hpp"
 #include "opspace/runner/bench.hpp"
+#include "opspace/runner/bench_out.hpp"
+#include "opspace/runner/children.hpp"
 #include "view_frames.hpp"
 
 namespace opspace::cli {
@@ -32,6 +33,7 @@ std::string selfExe() {
 }
 
 void runBenchCmd(const BenchCmdOptions& o) {
+  checkBenchOutDir(benchOutDir(o.out));  // before loading: refused folders fail at once
   const BenchConfig bench = loadBench(o.config);  // validates every run first
   const bool want_snapshots = o.snapshots || (!o.no_snapshots && !o.no_report);
   const std::string snapshots_off = want_snapshots ? snapshotProblem() : "";
@@ -40,6 +42,22 @@ void runBenchCmd(const BenchCmdOptions& o) {
   bo.out_dir = o.out;
   bo.jobs = o.jobs;
   bo.self_exe = selfExe();
+  std::string report_failed;
+  // Pictures and report go into the staging folder, so the marker lists them and the swap
+  // brings them in with the tables.
+  bo.finish = [&](const std::string& dir) {
+    if (want_snapshots) {
+      if (snapshots_off.empty())
+        writeBenchSnapshots(bench, dir, o.out, bo.self_exe);
+      else
+        std::printf("snapshots: off (%s)\n", snapshots_off.c_str());
+    }
+    if (o.no_report) return;
+    // Run in the folder itself, so that the paths it prints are not the staging folder's.
+    const std::string script = dataPath("scripts/report.py");
+    if (runChild({"/usr/bin/python3", script, "."}, "", dir) != 0)
+      report_failed = "the report script failed (/usr/bin/python3 " + script + " " + o.out + ")";
+  };
   const std::size_t n = bench.scenarios.size() * bench.controllers.size() *
                         static_cast<std::size_t>(bench.repeats);
   std::printf("bench %s: %zu scenarios x %zu controllers x %d repeats = %zu runs\n",
@@ -48,17 +66,8 @@ void runBenchCmd(const BenchCmdOptions& o) {
   const int crashed = runBench(bench, bo);
   if (crashed > 0) std::printf("%d run(s) crashed; see their log.txt under %s/runs\n", crashed, o.out.c_str());
   std::printf("wrote %s/summary.csv, timing.csv, bench.json, runs/\n", o.out.c_str());
-  if (want_snapshots) {  // pictures of the arm for the report
-    if (snapshots_off.empty())
-      writeBenchSnapshots(bench, o.out, bo.self_exe);
-    else
-      std::printf("snapshots: off (%s)\n", snapshots_off.c_str());
-  }
-  if (o.no_report) return;
-  const std::string cmd = "/usr/bin/python3 '" + dataPath("scripts/report.py") + "' '" + o.out + "'";
-  const int rc = std::system(cmd.c_str());
-  if (rc != 0) throw ConfigError("the report script failed (" + cmd + ")");
-  std::printf("report: %s/report.md\n", o.out.c_str());
+  if (!report_failed.empty()) throw ConfigError(report_failed + "; the tables are in " + o.out);
+  if (!o.no_report) std::printf("report: %s/report.md\n", o.out.c_str());
 }
 }  // namespace
 
@@ -66,7 +75,10 @@ void registerBenchCommand(CLI::App& app) {
   auto o = std::make_shared<BenchCmdOptions>();
   CLI::App* cmd = app.add_subcommand("bench", "Run every scenario x controller and report");
   cmd->add_option("bench", o->config, "Bench file (YAML)")->capture_default_str();
-  cmd->add_option("--out", o->out, "Output folder")->capture_default_str();
+  cmd->add_option("--out", o->out,
+                 "Output folder: new, empty or a bench's (it holds a marker listing what the "
+                 "bench wrote); replaced whole when the bench is complete")
+      ->capture_default_str();
   cmd->add_option("-j,--jobs", o->jobs, "Runs at a time (default: all cores)")->check(CLI::Range(0, 256));
   cmd->add_flag("--no-report", o->no_report, "Write the tables only, not report.md and figures");
   cmd->add_flag("--snapshots", o->snapshots,

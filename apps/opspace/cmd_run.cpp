@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "opspace/error.hpp"
 #include "opspace/runner/closed_loop.hpp"
 #include "opspace/sim/viewer.hpp"
 #include "view_frames.hpp"
@@ -61,7 +62,7 @@ void registerRunCommand(CLI::App& app) {
   auto o = std::make_shared<RunCmdOptions>();
   CLI::App* cmd = app.add_subcommand("run", "Simulate one scenario under its controller");
   cmd->add_option("config", o->config, "Scenario file (YAML)")->required();
-  cmd->add_option("--out", o->out, "Output folder (default results/run/<scenario>)");
+  CLI::Option* out = cmd->add_option("--out", o->out, "Output folder (default results/run/<scenario>)");
   cmd->add_flag("--no-trace", o->no_trace, "Do not write trace.csv");
   cmd->add_flag("-q,--quiet", o->quiet, "Print nothing on success");
   CLI::Option* vis = cmd->add_flag(
@@ -71,7 +72,11 @@ void registerRunCommand(CLI::App& app) {
       ->check(CLI::PositiveNumber)
       ->needs(vis)
       ->capture_default_str();
-  cmd->callback([o] { runRun(*o); });
+  cmd->callback([o, out] {
+    if (out->count() > 0 && o->out.empty())
+      throw ConfigError("option --out: expected a folder, got an empty string");
+    runRun(*o);
+  });
 }
 
 }  // namespace opspace::cli

@@ -3,7 +3,6 @@
 // a config and seed) up to the last time, then each frame is drawn by Simbody's visualizer and
 // captured with ImageMagick. Without DISPLAY (or with --xvfb) it starts its own Xvfb.
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -15,16 +14,13 @@
 #include <filesystem>
 #include <fstream>
 
-#include <spawn.h>
-#include <sys/wait.h>
 
 #include "commands.hpp"
 #include "opspace/error.hpp"
+#include "opspace/runner/children.hpp"
 #include "opspace/runner/closed_loop.hpp"
 #include "opspace/sim/viewer.hpp"
 #include "view_frames.hpp"
-
-extern char** environ;
 
 namespace opspace::cli {
 
@@ -179,19 +175,6 @@ double firstHostSingular(const std::string& trace_csv) {
   return -1.0;
 }
 
-int runChild(const std::vector<std::string>& args) {
-  std::fflush(stdout);
-  std::vector<char*> argv;
-  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  pid_t pid = -1;
-  if (posix_spawn(&pid, args[0].c_str(), nullptr, nullptr, argv.data(), environ) != 0) return -1;
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0)
-    if (errno != EINTR) return -1;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
 }  // namespace
 
 std::string snapshotProblem() {
@@ -202,7 +185,7 @@ std::string snapshotProblem() {
 }
 
 void writeBenchSnapshots(const BenchConfig& bench, const std::string& out_dir,
-                         const std::string& self_exe) {
+                         const std::string& shown_dir, const std::string& self_exe) {
   const std::string figures = out_dir + "/figures";
   int written = 0, failed = 0;
   for (const BenchScenario& bs : bench.scenarios) {
@@ -215,7 +198,8 @@ void writeBenchSnapshots(const BenchConfig& bench, const std::string& out_dir,
       }
     const std::string run = out_dir + "/runs/" + bs.name + "/" + c->label + "/0";
     if (!std::filesystem::exists(run + "/config.yaml")) {
-      std::printf("snapshots: %s: no run folder %s\n", bs.name.c_str(), run.c_str());
+      std::printf("snapshots: %s: no run folder %s/runs/%s/%s/0\n", bs.name.c_str(),
+                  shown_dir.c_str(), bs.name.c_str(), c->label.c_str());
       ++failed;
       continue;
     }
@@ -233,7 +217,7 @@ void writeBenchSnapshots(const BenchConfig& bench, const std::string& out_dir,
     }
   }
   std::printf("snapshots: %d picture(s) in %s (start and first host-singular moment, or mid-run, per scenario)%s\n",
-              written, figures.c_str(), failed > 0 ? ", some failed" : "");
+              written, (shown_dir + "/figures").c_str(), failed > 0 ? ", some failed" : "");
   std::fflush(stdout);
 }
 
@@ -246,7 +230,18 @@ void registerSnapshotCommand(CLI::App& app) {
   cmd->add_option("--size", o->size, "Image size WIDTHxHEIGHT (pixels)")->capture_default_str();
   cmd->add_flag("--xvfb", o->xvfb, "Render on an Xvfb of its own even when DISPLAY is set");
   cmd->add_flag("-q,--quiet", o->quiet, "Print nothing on success");
-  cmd->callback([o] { runSnapshot(*o); });
+  cmd->callback([o] {
+    if (o->out.empty()) throw ConfigError("option --out: expected a folder, got an empty string");
+    try {
+      runSnapshot(*o);
+    } catch (const ConfigError&) {
+      throw;
+    } catch (const PluginError&) {
+      throw;
+    } catch (const std::exception& e) {  // e.g. a tool's message: one line, as every error
+      throw std::runtime_error(detail::oneLine(e.what()));
+    }
+  });
 }
 
 }  // namespace opspace::cli

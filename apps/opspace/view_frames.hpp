@@ -43,7 +43,8 @@ std::string snapshotProblem();
 /// 0, at the start and at the first cycle the host detector flags (from its trace.csv; the
 /// middle of the run if it never does), into out_dir/figures/<scenario>_t<T>.png. Each is its
 /// own process (self_exe); a failure costs that scenario's pictures only, with one line.
+/// Messages name shown_dir (the output folder out_dir, a staging folder, is swapped in for).
 void writeBenchSnapshots(const BenchConfig& bench, const std::string& out_dir,
-                         const std::string& self_exe);
+                         const std::string& shown_dir, const std::string& self_exe);
 
 }  // namespace opspace::cli

@@ -13,20 +13,55 @@ std::string JsonWriter::number(double v, int precision) {
   return buf;
 }
 
+namespace {
+/// Length of the well-formed UTF-8 sequence at s[i] (Unicode 15, table 3-7), or 0 if it is not.
+std::size_t utf8Length(const std::string& s, std::size_t i) {
+  const auto b = [&](std::size_t k) { return static_cast<unsigned char>(s[i + k]); };
+  const unsigned c = b(0);
+  if (c < 0x80) return 1;
+  std::size_t n = 4;
+  unsigned lo = 0x80, hi = 0xbf;  // the range of the second byte
+  if (c >= 0xc2 && c <= 0xdf) {
+    n = 2;
+  } else if (c >= 0xe0 && c <= 0xef) {
+    n = 3;
+    if (c == 0xe0) lo = 0xa0;  // no overlong form
+    if (c == 0xed) hi = 0x9f;  // no surrogate
+  } else if (c >= 0xf0 && c <= 0xf4) {
+    if (c == 0xf0) lo = 0x90;  // no overlong form
+    if (c == 0xf4) hi = 0x8f;  // at most U+10FFFF
+  } else {
+    return 0;
+  }
+  if (i + n > s.size() || b(1) < lo || b(1) > hi) return 0;
+  for (std::size_t k = 2; k < n; ++k)
+    if (b(k) < 0x80 || b(k) > 0xbf) return 0;
+  return n;
+}
+}  // namespace
+
+// JSON text is UTF-8 (RFC 8259): each byte not part of a well-formed sequence becomes U+FFFD.
 std::string JsonWriter::escape(const std::string& s) {
   std::string o = "\"";
-  for (const char ch : s) {
-    const auto c = static_cast<unsigned char>(ch);
+  for (std::size_t i = 0; i < s.size();) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    const std::size_t n = utf8Length(s, i);
+    if (n == 0) {
+      o += "\\ufffd";
+      ++i;
+      continue;
+    }
     if (c == '"' || c == '\\') {
       o += '\\';
-      o += ch;
+      o += s[i];
     } else if (c < 0x20) {
       char buf[8];
       std::snprintf(buf, sizeof buf, "\\u%04x", c);
       o += buf;
     } else {
-      o += ch;
+      o.append(s, i, n);
     }
+    i += n;
   }
   return o + "\"";
 }

@@ -8,6 +8,7 @@
 #include <boost/filesystem.hpp>
 
 #include "opspace/error.hpp"
+#include "opspace/names.hpp"
 #include "opspace/robot_model.hpp"
 
 namespace opspace {
@@ -165,7 +166,7 @@ constexpr double kMaxCycles = 1e6;
 
 void applyScenarioKeys(const YamlNode& root, const std::string& dir, Scenario& s) {
   root.requireOnlyKeys(kScenarioKeys);
-  if (root.has("scenario")) s.name = root.at("scenario").asString();
+  if (root.has("scenario")) s.name = checkedName(root.at("scenario"));  // a path component
   if (root.has("description")) s.description = root.at("description").asString();
   if (root.has("robot")) {
     const YamlNode robot = root.at("robot");

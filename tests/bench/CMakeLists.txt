@@ -36,3 +36,14 @@ foreach(pair IN ITEMS jobs_determinism:JobsDeterminism crash:CrashingPlugin bad_
     TIMEOUT 120
     ENVIRONMENT "OPSPACE_EXE=$<TARGET_FILE:opspace>;BENCHTEST_DIR=${CMAKE_CURRENT_SOURCE_DIR};BENCHTEST_CRASH_BENCH=${BENCHTEST_CRASH_BENCH};BENCHTEST_CRASH_PLUGIN=${BENCHTEST_CRASH_PLUGIN};BENCHTEST_COUNTS_ALLOCS=${BENCHTEST_COUNTS_ALLOCS}")
 endforeach()
+
+# Output safety (test_output_safety.py): the bench's marker and swap, --out paths, safe names,
+# UTF-8 in JSON, signals and stale staging folders.
+foreach(class IN ITEMS Marker OutPaths Names Utf8 Signals)
+  string(TOLOWER ${class} name)
+  add_test(NAME bench_out_${name}
+           COMMAND ${BENCHTEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_output_safety.py -v ${class})
+  set_tests_properties(bench_out_${name} PROPERTIES
+    TIMEOUT 240
+    ENVIRONMENT "OPSPACE_EXE=$<TARGET_FILE:opspace>;BENCHTEST_DIR=${CMAKE_CURRENT_SOURCE_DIR}")
+endforeach()

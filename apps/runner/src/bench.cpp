@@ -1,6 +1,5 @@
 #include "opspace/runner/bench.hpp"
 
-#include <cctype>
 #include <sstream>
 #include <stdexcept>
 
@@ -8,6 +7,7 @@
 
 #include "opspace/error.hpp"
 #include "opspace/json_writer.hpp"
+#include "opspace/names.hpp"
 #include "opspace/plugin/host.hpp"
 #include "opspace/robot_model.hpp"
 #include "opspace/runner/validate.hpp"
@@ -101,7 +101,7 @@ BenchConfig loadBench(const std::string& path) {
                         "controllers", "overrides"});
   BenchConfig b;
   b.file = path;
-  b.name = root.at("bench").asString();
+  b.name = checkedName(root.at("bench"));
   if (root.has("conditions")) b.conditions = root.at("conditions").asString();
   if (root.has("repeats")) {
     const YamlNode r = root.at("repeats");
@@ -146,10 +146,8 @@ BenchConfig loadBench(const std::string& path) {
   for (std::size_t i = 0; i < controllers.size(); ++i) {
     const YamlNode n = controllers.at(i);
     n.requireOnlyKeys({"label", "description", "strategy", "potentials", "control"});
-    BenchController c{n.at("label").asString(), "", n.at("strategy"), std::nullopt, std::nullopt};
-    for (const char ch : c.label)
-      if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-'))
-        n.at("label").fail("a label of letters, digits, '_' and '-'", n.at("label").describe());
+    BenchController c{checkedName(n.at("label")), "", n.at("strategy"), std::nullopt,
+                      std::nullopt};
     for (const auto& other : b.controllers)
       if (other.label == c.label) n.at("label").failMessage("duplicate controller label");
     if (n.has("description")) c.description = n.at("description").asString();

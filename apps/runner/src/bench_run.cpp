@@ -7,10 +7,7 @@
 #include <fstream>
 #include <sstream>
 
-#include <fcntl.h>
-#include <spawn.h>
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <boost/filesystem.hpp>
 
@@ -19,9 +16,9 @@
 #include "opspace/robot_description.hpp"
 #include "opspace/runner/bench.hpp"
 #include "opspace/scenario.hpp"
+#include "opspace/runner/bench_out.hpp"
+#include "opspace/runner/children.hpp"
 #include "run_files.hpp"
-
-extern char** environ;
 
 namespace opspace {
 
@@ -46,20 +43,8 @@ const char* const kMetrics[] = {
 const char* const kTiming[] = {"cycle_us_median", "cycle_us_p99", "heap_allocs_per_cycle", "wall_s"};
 
 pid_t spawnRun(const std::string& exe, const RunSlot& r) {
-  const std::string config = r.dir + "/config.yaml", log = r.dir + "/log.txt";
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&fa, 1, 2);
-  std::vector<std::string> args = {exe, "run", config, "--out", r.dir, "--quiet"};
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_t pid = -1;
-  const int rc = posix_spawn(&pid, exe.c_str(), &fa, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  if (rc != 0) throw ConfigError(exe + ": cannot start a benchmark run: " + std::strerror(rc));
-  return pid;
+  return spawnChild({exe, "run", r.dir + "/config.yaml", "--out", r.dir, "--quiet"},
+                    r.dir + "/log.txt");
 }
 
 std::string exitText(int status) {
@@ -149,26 +134,9 @@ std::string benchJson(const BenchConfig& b, double wall_s) {
   return w.str();
 }
 
-}  // namespace
-
-int runBench(const BenchConfig& b, const BenchOptions& o) {
+/// Runs every slot, `jobs` at a time; throws Interrupted (children reaped) after a signal.
+void runPool(std::vector<RunSlot>& runs, int jobs, const BenchConfig& b, const BenchOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
-  const std::string out = fs::absolute(o.out_dir).lexically_normal().string();
-  const std::string staging = out + ".partial-" + std::to_string(::getpid());
-  fs::remove_all(staging);
-  fs::create_directories(staging + "/runs");
-
-  std::vector<RunSlot> runs;
-  for (const auto& s : b.scenarios)
-    for (const auto& c : b.controllers)
-      for (int r = 0; r < b.repeats; ++r) {
-        RunSlot slot{&s, &c, r, staging + "/runs/" + s.name + "/" + c.label + "/" + std::to_string(r), -1, ""};
-        fs::create_directories(slot.dir);
-        std::ofstream(slot.dir + "/config.yaml") << runConfigText(b, s, c, r);
-        runs.push_back(slot);
-      }
-
-  const int jobs = o.jobs > 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
   std::size_t next = 0, done = 0, running = 0;
   while (done < runs.size()) {
     while (running < static_cast<std::size_t>(jobs) && next < runs.size()) {
@@ -177,8 +145,8 @@ int runBench(const BenchConfig& b, const BenchOptions& o) {
       ++running;
     }
     int status = 0;
-    const pid_t pid = ::waitpid(-1, &status, 0);
-    if (pid < 0) break;
+    const pid_t pid = waitChild(-1, status);
+    if (pid < 0) throw std::logic_error("bench: no child process to wait for");
     for (auto& r : runs)
       if (r.pid == pid && r.outcome.empty()) {
         r.outcome = exitText(status);
@@ -194,7 +162,10 @@ int runBench(const BenchConfig& b, const BenchOptions& o) {
     }
   }
   if (o.progress) std::fprintf(stderr, "\n");
+}
 
+/// summary.csv and timing.csv in `dir`; returns the number of crashed runs.
+int writeTables(const BenchConfig& b, const std::vector<RunSlot>& runs, const std::string& dir) {
   int crashed = 0;
   std::string summary = "scenario,controller,strategy,potentials,repeat,seed";
   for (const char* m : kMetrics) summary += std::string(",") + m;
@@ -223,18 +194,46 @@ int runBench(const BenchConfig& b, const BenchOptions& o) {
     for (const char* m : kTiming) timing += "," + (tj.IsDefined() ? scalar(tj, m) : std::string());
     timing += "\n";
   }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  writeFileAtomically(staging + "/summary.csv", summary);
-  writeFileAtomically(staging + "/timing.csv", timing);
-  writeFileAtomically(staging + "/bench.json", benchJson(b, wall));
-
-  // Swap the finished folder in: the previous results survive until this one is complete.
-  const std::string old = out + ".old-" + std::to_string(::getpid());
-  if (fs::exists(out)) fs::rename(out, old);
-  fs::create_directories(fs::path(out).parent_path());
-  fs::rename(staging, out);
-  fs::remove_all(old);
+  writeFileAtomically(dir + "/summary.csv", summary);
+  writeFileAtomically(dir + "/timing.csv", timing);
   return crashed;
+}
+
+int benchInto(const BenchConfig& b, const BenchOptions& o, const std::string& out) {
+  const auto t0 = std::chrono::steady_clock::now();
+  BenchStaging staging(out);  // removed on any exception: the old results stay as they are
+  const std::string& dir = staging.dir();
+  std::vector<RunSlot> runs;
+  for (const auto& s : b.scenarios)
+    for (const auto& c : b.controllers)
+      for (int r = 0; r < b.repeats; ++r) {
+        // Names are safe path components (checked at load: opspace/names.hpp).
+        RunSlot slot{&s, &c, r, dir + "/runs/" + s.name + "/" + c.label + "/" + std::to_string(r), -1, ""};
+        fs::create_directories(slot.dir);
+        std::ofstream(slot.dir + "/config.yaml") << runConfigText(b, s, c, r);
+        runs.push_back(slot);
+      }
+  const int jobs = o.jobs > 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
+  runPool(runs, jobs, b, o);
+  const int crashed = writeTables(b, runs, dir);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  writeFileAtomically(dir + "/bench.json", benchJson(b, wall));
+  if (o.finish) o.finish(dir);
+  staging.commit();
+  return crashed;
+}
+
+}  // namespace
+
+int runBench(const BenchConfig& b, const BenchOptions& o) {
+  const std::string out = benchOutDir(o.out_dir);
+  checkBenchOutDir(out);
+  SignalForwarding forwarding;
+  try {
+    return benchInto(b, o, out);
+  } catch (const Interrupted& i) {
+    reraise(i.signal);  // children reaped, staging folder removed
+  }
 }
 
 }  // namespace opspace

@@ -2,6 +2,7 @@
 // process (a crashing plugin loses one row, never the benchmark), then the tables and the report.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -44,6 +45,9 @@ struct BenchOptions {
   bool report = true;    ///< Run scripts/report.py at the end.
   bool progress = true;
   std::string self_exe;  ///< The opspace program to run each child with.
+  /// Called with the staging folder once the tables are in it, before the swap: what it writes
+  /// there (figures, report) is part of the output.
+  std::function<void(const std::string& dir)> finish;
 };
 
 /// Loads and validates a bench file, and every run it defines (scenario keys and plugin
@@ -56,8 +60,10 @@ std::string runConfigText(const BenchConfig& bench, const BenchScenario& s,
 /// The seed of (scenario, repeat): the same for every controller (common random numbers).
 unsigned long runSeed(const BenchConfig& bench, const BenchScenario& s, int repeat);
 
-/// Runs everything into options.out_dir (built in a staging folder, swapped in at the end).
-/// Returns the number of runs that did not produce a summary (crashed).
+/// Runs everything into options.out_dir (opspace/runner/bench_out.hpp: refused unless empty or
+/// a bench's; built in a staging folder, swapped in at the end). After SIGINT, SIGTERM or SIGHUP
+/// it stops the runs, removes the staging folder and ends by that signal. Returns the number of
+/// runs that did not produce a summary (crashed).
 int runBench(const BenchConfig& bench, const BenchOptions& options);
 
 }  // namespace opspace

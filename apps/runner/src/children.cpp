@@ -1,0 +1,176 @@
+#include "opspace/runner/children.hpp"
+
+#include <atomic>
+#include <cerrno>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+
+#include <fcntl.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "opspace/error.hpp"
+
+namespace opspace {
+
+namespace {
+
+constexpr int kSignals[] = {SIGINT, SIGTERM, SIGHUP};
+constexpr std::size_t kNumSignals = sizeof kSignals / sizeof kSignals[0];
+// The live children, read by the handler: lock-free atomics, 0 for a free slot. A bench runs at
+// most 256 jobs at a time (cmd_bench's --jobs range) plus one snapshot or report child.
+constexpr std::size_t kMaxChildren = 1024;
+std::atomic<pid_t> g_children[kMaxChildren];
+volatile std::sig_atomic_t g_signal = 0;
+struct sigaction g_previous[kNumSignals];
+bool g_installed[kNumSignals] = {};
+
+extern "C" void forwardSignal(int sig) {
+  g_signal = sig;
+  for (auto& c : g_children) {
+    const pid_t p = c.load();
+    if (p > 0) ::kill(p, sig);
+  }
+}
+
+sigset_t forwardedSet() {
+  sigset_t set;
+  sigemptyset(&set);
+  for (const int s : kSignals) sigaddset(&set, s);
+  return set;
+}
+
+bool addChild(pid_t pid) {
+  for (auto& c : g_children) {
+    pid_t expected = 0;
+    if (c.compare_exchange_strong(expected, pid)) return true;
+  }
+  return false;
+}
+
+void removeChild(pid_t pid) {
+  for (auto& c : g_children)
+    if (c.load() == pid) c.store(0);
+}
+
+[[noreturn]] void reapAllAndThrow() {
+  for (auto& c : g_children) {
+    const pid_t p = c.load();
+    if (p <= 0) continue;
+    int status = 0;
+    while (::waitpid(p, &status, 0) < 0 && errno == EINTR) {
+    }
+    c.store(0);
+  }
+  throw Interrupted{g_signal};
+}
+
+// In the child, between fork and exec: async-signal-safe calls only.
+[[noreturn]] void execChild(char* const* argv, const char* out, const char* cwd, pid_t parent,
+                            const sigset_t& mask) {
+  ::prctl(PR_SET_PDEATHSIG, SIGTERM);
+  if (::getppid() != parent) ::_exit(127);  // the bench died before the prctl
+  for (std::size_t i = 0; i < kNumSignals; ++i)
+    if (g_installed[i]) ::signal(kSignals[i], SIG_DFL);
+  ::sigprocmask(SIG_SETMASK, &mask, nullptr);
+  if (cwd && ::chdir(cwd) != 0) ::_exit(127);
+  if (out) {
+    const int fd = ::open(out, O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    if (fd < 0 || ::dup2(fd, 1) < 0 || ::dup2(fd, 2) < 0) ::_exit(127);
+  }
+  ::execv(argv[0], argv);
+  ::_exit(127);
+}
+
+}  // namespace
+
+SignalForwarding::SignalForwarding() {
+  g_signal = 0;
+  for (std::size_t i = 0; i < kNumSignals; ++i) {
+    ::sigaction(kSignals[i], nullptr, &g_previous[i]);
+    g_installed[i] = g_previous[i].sa_handler != SIG_IGN;  // e.g. nohup: keep ignoring
+    if (!g_installed[i]) continue;
+    struct sigaction sa {};
+    sa.sa_handler = forwardSignal;
+    sigemptyset(&sa.sa_mask);
+    sa.sa_flags = 0;  // no SA_RESTART: waitpid returns EINTR
+    ::sigaction(kSignals[i], &sa, nullptr);
+  }
+}
+
+SignalForwarding::~SignalForwarding() {
+  for (std::size_t i = 0; i < kNumSignals; ++i)
+    if (g_installed[i]) ::sigaction(kSignals[i], &g_previous[i], nullptr);
+  for (bool& b : g_installed) b = false;
+}
+
+int pendingSignal() { return g_signal; }
+
+void reraise(int signal) {
+  std::fflush(nullptr);
+  ::signal(signal, SIG_DFL);
+  sigset_t set;
+  sigemptyset(&set);
+  sigaddset(&set, signal);
+  ::sigprocmask(SIG_UNBLOCK, &set, nullptr);
+  ::raise(signal);
+  ::_exit(128 + signal);
+}
+
+pid_t spawnChild(const std::vector<std::string>& args, const std::string& output_file,
+                 const std::string& cwd) {
+  std::fflush(nullptr);  // what the bench printed comes before what the child prints
+  std::vector<char*> argv;
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  // Signals blocked from the check to the registration: a child is either never started or
+  // registered before the handler can run, so it is always sent the signal.
+  const sigset_t set = forwardedSet();
+  sigset_t old;
+  ::sigprocmask(SIG_BLOCK, &set, &old);
+  if (g_signal) {
+    ::sigprocmask(SIG_SETMASK, &old, nullptr);
+    reapAllAndThrow();
+  }
+  const pid_t parent = ::getpid();
+  const pid_t pid = ::fork();
+  if (pid == 0)
+    execChild(argv.data(), output_file.empty() ? nullptr : output_file.c_str(),
+              cwd.empty() ? nullptr : cwd.c_str(), parent, old);
+  const int err = errno;
+  const bool registered = pid > 0 && addChild(pid);
+  ::sigprocmask(SIG_SETMASK, &old, nullptr);
+  if (pid < 0) throw ConfigError(args[0] + ": cannot start a child process: " + std::strerror(err));
+  if (!registered) {
+    ::kill(pid, SIGKILL);
+    int status = 0;
+    while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    }
+    throw ConfigError(args[0] + ": too many child processes at once");
+  }
+  return pid;
+}
+
+pid_t waitChild(pid_t pid, int& status) {
+  for (;;) {
+    if (g_signal) reapAllAndThrow();
+    const pid_t r = ::waitpid(pid, &status, 0);
+    if (r > 0) {
+      removeChild(r);
+      return r;
+    }
+    if (errno != EINTR) return -1;
+  }
+}
+
+int runChild(const std::vector<std::string>& args, const std::string& output_file,
+             const std::string& cwd) {
+  const pid_t pid = spawnChild(args, output_file, cwd);
+  int status = 0;
+  if (waitChild(pid, status) != pid) return -1;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+}  // namespace opspace
