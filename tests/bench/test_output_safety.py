@@ -138,7 +138,9 @@ class Marker(OutputTest):
     def test_refuses_additions_to_a_bench_folder(self):
         out = os.path.join(self.tmp, "X")
         self.assert_ok(self.bench(self.bench_file(), out))
-        for extra in ("runs/mine.txt", "notes/", "figures/mine.png"):
+        # The first entry not in the marker is named (a new folder before what it holds).
+        for extra, shown in (("runs/mine.txt", "runs/mine.txt"), ("notes/", "notes/"),
+                             ("figures/mine.png", "figures/")):
             path = os.path.join(out, extra)
             os.makedirs(os.path.dirname(path) if not extra.endswith("/") else path,
                         exist_ok=True)
@@ -146,7 +148,7 @@ class Marker(OutputTest):
                 with open(path, "w") as f:
                     f.write("mine")
             before = tree(out)
-            self.assert_refused(self.bench(self.bench_file(), out), "'" + extra + "'",
+            self.assert_refused(self.bench(self.bench_file(), out), "'" + shown + "'",
                                 "not in its marker")
             self.assertEqual(tree(out), before)
             (os.remove if not extra.endswith("/") else os.rmdir)(path.rstrip("/"))

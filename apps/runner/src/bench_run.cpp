@@ -219,6 +219,7 @@ int benchInto(const BenchConfig& b, const BenchOptions& o, const std::string& ou
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   writeFileAtomically(dir + "/bench.json", benchJson(b, wall));
   if (o.finish) o.finish(dir);
+  if (const int sig = pendingSignal()) throw Interrupted{sig};  // came when no child ran
   staging.commit();
   return crashed;
 }
