@@ -33,7 +33,7 @@ std::string selfExe() {
 }
 
 void runBenchCmd(const BenchCmdOptions& o) {
-  checkBenchOutDir(benchOutDir(o.out));  // before loading: refused folders fail at once
+  checkBenchOutDir(benchOutDir(o.out));           // before loading: refused folders fail at once
   const BenchConfig bench = loadBench(o.config);  // validates every run first
   const bool want_snapshots = o.snapshots || (!o.no_snapshots && !o.no_report);
   const std::string snapshots_off = want_snapshots ? snapshotProblem() : "";
@@ -76,8 +76,8 @@ void registerBenchCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("bench", "Run every scenario x controller and report");
   cmd->add_option("bench", o->config, "Bench file (YAML)")->capture_default_str();
   cmd->add_option("--out", o->out,
-                 "Output folder: new, empty or a bench's (it holds a marker listing what the "
-                 "bench wrote); replaced whole when the bench is complete")
+                  "Output folder: new, empty or a bench's (it holds a marker listing what the "
+                  "bench wrote); replaced whole when the bench is complete")
       ->capture_default_str();
   cmd->add_option("-j,--jobs", o->jobs, "Runs at a time (default: all cores)")->check(CLI::Range(0, 256));
   cmd->add_flag("--no-report", o->no_report, "Write the tables only, not report.md and figures");

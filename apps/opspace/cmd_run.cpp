@@ -62,7 +62,8 @@ void registerRunCommand(CLI::App& app) {
   auto o = std::make_shared<RunCmdOptions>();
   CLI::App* cmd = app.add_subcommand("run", "Simulate one scenario under its controller");
   cmd->add_option("config", o->config, "Scenario file (YAML)")->required();
-  CLI::Option* out = cmd->add_option("--out", o->out, "Output folder (default results/run/<scenario>)");
+  CLI::Option* out =
+      cmd->add_option("--out", o->out, "Output folder (default results/run/<scenario>)");
   cmd->add_flag("--no-trace", o->no_trace, "Do not write trace.csv");
   cmd->add_flag("-q,--quiet", o->quiet, "Print nothing on success");
   CLI::Option* vis = cmd->add_flag(

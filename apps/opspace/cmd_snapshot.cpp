@@ -14,7 +14,6 @@
 #include <filesystem>
 #include <fstream>
 
-
 #include "commands.hpp"
 #include "opspace/error.hpp"
 #include "opspace/runner/children.hpp"
@@ -216,8 +215,10 @@ void writeBenchSnapshots(const BenchConfig& bench, const std::string& out_dir,
       ++failed;
     }
   }
-  std::printf("snapshots: %d picture(s) in %s (start and first host-singular moment, or mid-run, per scenario)%s\n",
-              written, (shown_dir + "/figures").c_str(), failed > 0 ? ", some failed" : "");
+  std::printf(
+      "snapshots: %d picture(s) in %s (start and first host-singular moment, or mid-run, per "
+      "scenario)%s\n",
+      written, (shown_dir + "/figures").c_str(), failed > 0 ? ", some failed" : "");
   std::fflush(stdout);
 }
 

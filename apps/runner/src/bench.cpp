@@ -146,8 +146,7 @@ BenchConfig loadBench(const std::string& path) {
   for (std::size_t i = 0; i < controllers.size(); ++i) {
     const YamlNode n = controllers.at(i);
     n.requireOnlyKeys({"label", "description", "strategy", "potentials", "control"});
-    BenchController c{checkedName(n.at("label")), "", n.at("strategy"), std::nullopt,
-                      std::nullopt};
+    BenchController c{checkedName(n.at("label")), "", n.at("strategy"), std::nullopt, std::nullopt};
     for (const auto& other : b.controllers)
       if (other.label == c.label) n.at("label").failMessage("duplicate controller label");
     if (n.has("description")) c.description = n.at("description").asString();

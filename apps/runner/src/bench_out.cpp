@@ -150,9 +150,10 @@ std::string benchOutDir(const std::string& out) {
   if (!p.has_filename()) p = p.parent_path();  // "T2/" is T2
   const fs::path rel = cwd.lexically_relative(p);
   if (!rel.empty() && *rel.begin() != "..")
-    throw ConfigError("option --out: expected a folder that does not hold the working directory "
-                      "(a bench replaces its whole output folder), got '" + out + "' (" +
-                      p.string() + ")");
+    throw ConfigError(
+        "option --out: expected a folder that does not hold the working directory "
+        "(a bench replaces its whole output folder), got '" +
+        out + "' (" + p.string() + ")");
   return p.string();
 }
 

@@ -15,9 +15,9 @@
 #include "opspace/json_writer.hpp"
 #include "opspace/robot_description.hpp"
 #include "opspace/runner/bench.hpp"
-#include "opspace/scenario.hpp"
 #include "opspace/runner/bench_out.hpp"
 #include "opspace/runner/children.hpp"
+#include "opspace/scenario.hpp"
 #include "run_files.hpp"
 
 namespace opspace {
@@ -208,7 +208,8 @@ int benchInto(const BenchConfig& b, const BenchOptions& o, const std::string& ou
     for (const auto& c : b.controllers)
       for (int r = 0; r < b.repeats; ++r) {
         // Names are safe path components (checked at load: opspace/names.hpp).
-        RunSlot slot{&s, &c, r, dir + "/runs/" + s.name + "/" + c.label + "/" + std::to_string(r), -1, ""};
+        RunSlot slot{&s, &c, r, dir + "/runs/" + s.name + "/" + c.label + "/" + std::to_string(r),
+                     -1, ""};
         fs::create_directories(slot.dir);
         std::ofstream(slot.dir + "/config.yaml") << runConfigText(b, s, c, r);
         runs.push_back(slot);

@@ -106,7 +106,9 @@ SignalForwarding::~SignalForwarding() {
   for (bool& b : g_installed) b = false;
 }
 
-int pendingSignal() { return g_signal; }
+int pendingSignal() {
+  return g_signal;
+}
 
 void reraise(int signal) {
   std::fflush(nullptr);
