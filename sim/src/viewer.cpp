@@ -16,6 +16,7 @@
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <fstream>
 #include <iterator>
 #include <sstream>
@@ -574,6 +575,47 @@ void Viewer::finish(double hold_s) {
 
 bool Viewer::alive() const { return impl_->alive; }
 
+namespace {
+
+/// The visualizer draws asynchronously and, on a loaded machine, seconds after the frame was
+/// sent: take pictures (cmd + "png:" + tmp) until two in a row are the same and the scene is
+/// drawn. An empty scene (only the window's "View" menu on white: identify's standard deviation
+/// 0.017) is steady too, so a picture counts only when its standard deviation is above
+/// kMinSpread (a drawn arm, floor and sky: about 0.3); while it is empty the frame is sent
+/// again (`redraw`). Up to 60 s, then a one-line error saying what was seen.
+void captureSteadyPicture(const std::vector<std::string>& cmd, const std::string& tmp,
+                          const std::function<void()>& redraw) {
+  constexpr double kMinSpread = 0.05;
+  const auto until = Clock::now() + std::chrono::seconds(60);
+  std::string previous, why = "no picture taken";
+  std::this_thread::sleep_for(std::chrono::milliseconds(250));
+  while (Clock::now() < until) {
+    std::vector<std::string> c = cmd;
+    c.push_back("png:" + tmp);
+    const ProgramResult r = runProgram(c, 30.0);
+    if (r.exit_code != 0) {
+      why = "import failed: " + r.output;
+    } else {
+      std::string now = readFile(tmp);
+      const bool same = !now.empty() && now == previous;
+      previous = std::move(now);
+      if (same) {
+        const double spread = imageStats(tmp).standard_deviation;
+        if (spread > kMinSpread) return;
+        why = "the scene stayed empty (pixel standard deviation " + std::to_string(spread) + ")";
+        redraw();
+      }
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  }
+  std::remove(tmp.c_str());
+  for (char& ch : why)
+    if (ch == '\n') ch = ' ';
+  throw std::runtime_error(why);
+}
+
+}  // namespace
+
 void Viewer::saveImage(const std::string& png_path) {
   Impl& d = *impl_;
   if (!d.alive) throw std::runtime_error("the visualizer is not running");
@@ -598,29 +640,11 @@ void Viewer::saveImage(const std::string& png_path) {
     cmd.insert(cmd.end(), {"-resize", g + "^", "-gravity", "center", "-extent", g});
   }
   cmd.insert(cmd.end(), {"-strip", "-define", "png:exclude-chunks=date,time"});
-  // The visualizer draws asynchronously: take pictures until two in a row are the same.
   const std::string tmp = png_path + ".tmp.png";
-  std::string previous, why = "no picture taken";
-  bool steady = false;
-  std::this_thread::sleep_for(std::chrono::milliseconds(250));
-  for (int attempt = 0; attempt < 25 && !steady; ++attempt) {
-    std::vector<std::string> c = cmd;
-    c.push_back("png:" + tmp);
-    const ProgramResult r = runProgram(c, 30.0);
-    if (r.exit_code != 0) {
-      why = "import failed: " + r.output;
-    } else {
-      std::string now = readFile(tmp);
-      steady = !now.empty() && now == previous;
-      previous = std::move(now);
-    }
-    if (!steady) std::this_thread::sleep_for(std::chrono::milliseconds(200));
-  }
-  if (previous.empty()) {
-    std::remove(tmp.c_str());
-    for (char& c : why)
-      if (c == '\n') c = ' ';
-    throw std::runtime_error(png_path + ": " + why);
+  try {
+    captureSteadyPicture(cmd, tmp, [&d] { d.viz->drawFrameNow(d.state); });
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(png_path + ": " + e.what());
   }
   if (std::rename(tmp.c_str(), png_path.c_str()) != 0)
     throw std::runtime_error(png_path + ": cannot write the picture");

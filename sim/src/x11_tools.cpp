@@ -261,8 +261,11 @@ ImageStats imageStats(const std::string& png_path) {
       runProgram({"identify", "-format", "%w %h %[fx:standard_deviation]", png_path}, 60.0);
   ImageStats s;
   std::istringstream in(r.output);
-  if (r.exit_code != 0 || !(in >> s.width >> s.height >> s.standard_deviation))
+  std::string sd;
+  if (r.exit_code != 0 || !(in >> s.width >> s.height >> sd))
     throw std::runtime_error("cannot read " + png_path + " (identify: " + r.output + ")");
+  // ImageMagick 6 prints nan (or -nan) for the deviation of a uniform image: it is 0.
+  s.standard_deviation = sd.find("nan") != std::string::npos ? 0.0 : std::stod(sd);
   return s;
 }
 
