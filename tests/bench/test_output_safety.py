@@ -157,6 +157,23 @@ class Marker(OutputTest):
         self.assert_ok(self.bench(self.bench_file(), out))  # back to a bench's folder
         self.assert_only("X")
 
+    def test_report_in_marker(self):
+        """The report's files are written before the swap, so the marker lists them."""
+        if subprocess.run(["/usr/bin/python3", "-c", "import matplotlib"]).returncode != 0:
+            self.skipTest("no matplotlib for /usr/bin/python3: the report cannot run")
+        out = os.path.join(self.tmp, "X")
+        p = run(["bench", self.bench_file(), "--out", out, "--jobs", "1", "--no-snapshots"])
+        self.assert_ok(p)
+        self.assertIn("report: %s/report.md" % out, p.stdout)
+        self.assertNotIn(".partial-", p.stdout)  # the report ran in the staging folder as "."
+        with open(os.path.join(out, MARKER), "rb") as f:
+            listed = set(json.loads(f.read())["files"])
+        self.assertEqual(listed, set(tree(out)) - {MARKER})
+        self.assertIn("report.md", listed)
+        self.assertIn("figures/", listed)
+        self.assertTrue(any(f.startswith("figures/") and f.endswith(".png") for f in listed))
+        self.assert_only("X")
+
     def test_refuses_a_file(self):
         out = self.write("notafolder", "x")
         self.assert_refused(self.bench(self.bench_file(), out), "expected a folder")
