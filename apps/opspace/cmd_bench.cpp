@@ -38,6 +38,8 @@ void runBenchCmd(const BenchCmdOptions& o) {
   const bool want_snapshots = o.snapshots || (!o.no_snapshots && !o.no_report);
   const std::string snapshots_off = want_snapshots ? snapshotProblem() : "";
   if (o.snapshots && !snapshots_off.empty()) throw ConfigError("--snapshots: " + snapshots_off);
+  std::string shown = o.out;  // as given, without trailing '/' ("T2/" is T2)
+  while (shown.size() > 1 && shown.back() == '/') shown.pop_back();
   BenchOptions bo;
   bo.out_dir = o.out;
   bo.jobs = o.jobs;
@@ -48,7 +50,7 @@ void runBenchCmd(const BenchCmdOptions& o) {
   bo.finish = [&](const std::string& dir) {
     if (want_snapshots) {
       if (snapshots_off.empty())
-        writeBenchSnapshots(bench, dir, o.out, bo.self_exe);
+        writeBenchSnapshots(bench, dir, shown, bo.self_exe);
       else
         std::printf("snapshots: off (%s)\n", snapshots_off.c_str());
     }
@@ -56,7 +58,7 @@ void runBenchCmd(const BenchCmdOptions& o) {
     // Run in the folder itself, so that the paths it prints are not the staging folder's.
     const std::string script = dataPath("scripts/report.py");
     if (runChild({"/usr/bin/python3", script, "."}, "", dir) != 0)
-      report_failed = "the report script failed (/usr/bin/python3 " + script + " " + o.out + ")";
+      report_failed = "the report script failed (/usr/bin/python3 " + script + " " + shown + ")";
   };
   const std::size_t n = bench.scenarios.size() * bench.controllers.size() *
                         static_cast<std::size_t>(bench.repeats);
@@ -64,10 +66,11 @@ void runBenchCmd(const BenchCmdOptions& o) {
               bench.name.c_str(), bench.scenarios.size(), bench.controllers.size(),
               bench.repeats, n);
   const int crashed = runBench(bench, bo);
-  if (crashed > 0) std::printf("%d run(s) crashed; see their log.txt under %s/runs\n", crashed, o.out.c_str());
-  std::printf("wrote %s/summary.csv, timing.csv, bench.json, runs/\n", o.out.c_str());
-  if (!report_failed.empty()) throw ConfigError(report_failed + "; the tables are in " + o.out);
-  if (!o.no_report) std::printf("report: %s/report.md\n", o.out.c_str());
+  if (crashed > 0)
+    std::printf("%d run(s) crashed; see their log.txt under %s/runs\n", crashed, shown.c_str());
+  std::printf("wrote %s/summary.csv, timing.csv, bench.json, runs/\n", shown.c_str());
+  if (!report_failed.empty()) throw ConfigError(report_failed + "; the tables are in " + shown);
+  if (!o.no_report) std::printf("report: %s/report.md\n", shown.c_str());
 }
 }  // namespace
 

@@ -198,7 +198,9 @@ class OutPaths(OutputTest):
         cwd = os.path.join(self.tmp, "w")
         os.mkdir(cwd)
         for _ in range(2):  # a new folder, then the bench's own
-            self.assert_ok(self.bench(self.bench_file(), "T2/", cwd=cwd))
+            p = self.bench(self.bench_file(), "T2/", cwd=cwd)
+            self.assert_ok(p)
+            self.assertIn("wrote T2/summary.csv", p.stdout)
             self.assertTrue(os.path.isfile(os.path.join(cwd, "T2", "summary.csv")))
             self.assertEqual(os.listdir(cwd), ["T2"])  # no staging folder left
 
