@@ -14,10 +14,12 @@ std::string JsonWriter::number(double v, int precision) {
 }
 
 namespace {
-/// Length of the well-formed UTF-8 sequence at s[i] (Unicode 15, table 3-7), or 0 if it is not.
-std::size_t utf8Length(const std::string& s, std::size_t i) {
+/// The UTF-8 sequence at s[i] (Unicode 15, table 3-7): its length if well-formed (valid = true),
+/// else the length of its longest well-formed prefix, at least 1 (valid = false).
+std::size_t utf8Length(const std::string& s, std::size_t i, bool& valid) {
   const auto b = [&](std::size_t k) { return static_cast<unsigned char>(s[i + k]); };
   const unsigned c = b(0);
+  valid = true;
   if (c < 0x80) return 1;
   std::size_t n = 4;
   unsigned lo = 0x80, hi = 0xbf;  // the range of the second byte
@@ -31,27 +33,27 @@ std::size_t utf8Length(const std::string& s, std::size_t i) {
     if (c == 0xf0) lo = 0x90;  // no overlong form
     if (c == 0xf4) hi = 0x8f;  // at most U+10FFFF
   } else {
-    return 0;
+    n = 1;  // 80..c1 (continuation or overlong), f5..ff
   }
-  if (i + n > s.size() || b(1) < lo || b(1) > hi) return 0;
-  for (std::size_t k = 2; k < n; ++k)
-    if (b(k) < 0x80 || b(k) > 0xbf) return 0;
-  return n;
+  std::size_t k = 1;
+  for (; k < n && i + k < s.size(); ++k)
+    if (b(k) < (k == 1 ? lo : 0x80) || b(k) > (k == 1 ? hi : 0xbf)) break;
+  valid = n > 1 && k == n;  // n = 1: a byte that starts no sequence
+  return k;
 }
 }  // namespace
 
-// JSON text is UTF-8 (RFC 8259): each byte not part of a well-formed sequence becomes U+FFFD.
+// JSON text is UTF-8 (RFC 8259): each ill-formed part of a string becomes one U+FFFD (Unicode's
+// "substitution of maximal subparts", as Python's decode(errors="replace")).
 std::string JsonWriter::escape(const std::string& s) {
   std::string o = "\"";
   for (std::size_t i = 0; i < s.size();) {
     const auto c = static_cast<unsigned char>(s[i]);
-    const std::size_t n = utf8Length(s, i);
-    if (n == 0) {
+    bool valid = true;
+    const std::size_t n = utf8Length(s, i, valid);
+    if (!valid) {
       o += "\\ufffd";
-      ++i;
-      continue;
-    }
-    if (c == '"' || c == '\\') {
+    } else if (c == '"' || c == '\\') {
       o += '\\';
       o += s[i];
     } else if (c < 0x20) {

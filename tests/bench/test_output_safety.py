@@ -252,9 +252,14 @@ class Names(OutputTest):
 class Utf8(OutputTest):
     """Free text that is not UTF-8 still gives valid JSON (U+FFFD for each bad byte)."""
 
+    # Ill-formed: a lone lead, continuation bytes, overlong, surrogate, above U+10FFFF, a
+    # truncated 3-byte sequence; well-formed: 2-, 3- and 4-byte characters.
+    TEXT = (b"caf\xe9 \xff\xfe \x80 \xc0\xaf \xed\xa0\x80 \xf4\x90\x80\x80 \xe2\x82 "
+            b"ok \xc3\xa9 \xe2\x82\xac \xf0\x9f\x98\x80")
+
     def test_bench_json(self):
         scen = self.write("latin1.yaml", b"base: " + json.dumps(SCENARIO).encode() +
-                          b"\ndescription: caf\xe9 \xff\xfe ok \xc3\xa9\n", "wb")
+                          b"\ndescription: " + self.TEXT + b"\n", "wb")
         out = os.path.join(self.tmp, "X")
         self.assert_ok(self.bench(self.bench_file(scenario=scen), out))
         for path in ("bench.json", MARKER, "runs/nonsingular/osc_plain/0/summary.json"):
@@ -262,8 +267,10 @@ class Utf8(OutputTest):
                 doc = json.loads(f.read().decode("utf-8"))  # strict: raises on a bad byte
         with open(os.path.join(out, "bench.json"), "rb") as f:
             doc = json.loads(f.read().decode("utf-8"))
+        # The independent truth: Python's decoder, one U+FFFD per maximal ill-formed subpart.
         self.assertEqual(doc["scenarios"][0]["description"],
-                         "caf\ufffd \ufffd\ufffd ok \u00e9")
+                         self.TEXT.decode("utf-8", errors="replace"))
+        self.assertIn("\ufffd", doc["scenarios"][0]["description"])
 
 
 class Signals(OutputTest):
