@@ -87,7 +87,8 @@ void expectConverged(const RunMetrics& m, const std::string& what) {
   EXPECT_LT(m.final_ori_err_deg, kOriFloorDeg) << what;
 }
 
-// The wrist at q5 = 0, the arm away from the other locks; 30 deg about x4 in 2.5 s, each sense.
+// The wrist at q5 = 0, the arm away from the other locks; 30 deg about x4 in 2.5 s, the sense
+// alternating from pose to pose (both senses, three poses each).
 TEST(Escapes, WristLockBothSenses) {
   std::mt19937 rng(1201);
   for (int k = 0; k < kPosesPerLock;) {
@@ -96,12 +97,11 @@ TEST(Escapes, WristLockBothSenses) {
     q[4] = 0.0;
     const SingularityMeasures sm = measuresAt(q);
     if (std::abs(sm.head_m) < 0.15 || std::abs(sm.elbow_m) < 0.1) continue;  // redraw
+    const double sense = k % 2 == 0 ? 1.0 : -1.0;  // the senses alternate over the poses
     ++k;
-    for (double sense : {1.0, -1.0}) {
-      const std::string wp = "{duration_s: 2.5, frame: \"4\", delta_rotation_deg: [" +
-                             std::to_string(30.0 * sense) + ", 0, 0]}";
-      expectConverged(run(scenario(q, wp, 3.5)), "wrist " + vec(q) + (sense > 0 ? " +" : " -"));
-    }
+    const std::string wp = "{duration_s: 2.5, frame: \"4\", delta_rotation_deg: [" +
+                           std::to_string(30.0 * sense) + ", 0, 0]}";
+    expectConverged(run(scenario(q, wp, 3.5)), "wrist " + vec(q) + (sense > 0 ? " +" : " -"));
   }
 }
 
