@@ -1,6 +1,7 @@
 find_package(CLI11 REQUIRED)
 add_executable(opspace
   main.cpp
+  option_checks.cpp
   cmd_model.cpp
   cmd_plugins.cpp
   cmd_run.cpp

@@ -10,6 +10,7 @@
 #include "data_dir.hpp"
 #include "opspace/error.hpp"
 #include "opspace/runner/bench.hpp"
+#include "option_checks.hpp"
 #include "view_frames.hpp"
 
 namespace opspace::cli {
@@ -67,7 +68,8 @@ void registerBenchCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("bench", "Run every scenario x controller and report");
   cmd->add_option("bench", o->config, "Bench file (YAML)")->capture_default_str();
   cmd->add_option("--out", o->out, "Output folder")->capture_default_str();
-  cmd->add_option("-j,--jobs", o->jobs, "Runs at a time (default: all cores)")->check(CLI::Range(0, 256));
+  cmd->add_option("-j,--jobs", o->jobs, "Runs at a time (default: all cores)")
+      ->check(integerIn(0, 256));
   cmd->add_flag("--no-report", o->no_report, "Write the tables only, not report.md and figures");
   cmd->add_flag("--snapshots", o->snapshots,
                 "Render each scenario's start and singular moment into OUT/figures (default: on "

@@ -6,6 +6,7 @@
 #include "commands.hpp"
 #include "opspace/runner/closed_loop.hpp"
 #include "opspace/sim/viewer.hpp"
+#include "option_checks.hpp"
 #include "view_frames.hpp"
 
 namespace opspace::cli {
@@ -68,7 +69,7 @@ void registerRunCommand(CLI::App& app) {
       "--visualize", o->visualize,
       "Show the arm in Simbody's visualizer as it runs (without a display: says so, runs anyway)");
   cmd->add_option("--rate", o->rate, "With --visualize: playback speed, 1 = real time")
-      ->check(CLI::PositiveNumber)
+      ->check(numberAbove(0.0))
       ->needs(vis)
       ->capture_default_str();
   cmd->callback([o] { runRun(*o); });

@@ -6,6 +6,7 @@
 
 #include "commands.hpp"
 #include "opspace/error.hpp"
+#include "option_checks.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"opspace: operational-space control of robot arms through kinematic singularities"};
@@ -17,10 +18,14 @@ int main(int argc, char** argv) {
   opspace::cli::registerNewPluginCommand(app);
   opspace::cli::registerValidateCommand(app);
   opspace::cli::registerSnapshotCommand(app);
+  opspace::cli::checkNumericOptions(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help
+    // One line, as for a bad config, and the same exit code.
+    std::fprintf(stderr, "opspace: error: %s\n", opspace::cli::parseErrorMessage(app, e).c_str());
+    return 2;
   } catch (const opspace::ConfigError& e) {
     std::fprintf(stderr, "opspace: error: %s\n", e.what());
     return 2;

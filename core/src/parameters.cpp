@@ -192,7 +192,14 @@ std::string forParam(const ParamSpec& s, const std::string& plugin) {
   return " for parameter '" + s.name + "' of plugin '" + plugin + "'";
 }
 
+// A number, integer or boolean is written plain: "0.1" (quoted) is a string, as in the scenario.
+void refuseQuoted(const YamlNode& n, const std::string& expected) {
+  if (n.isQuoted())
+    n.fail(expected, "a quoted string " + n.describe() + " (write it without quotes)");
+}
+
 double readNumber(const YamlNode& n, const ParamSpec& s, const std::string& plugin) {
+  refuseQuoted(n, "a number" + forParam(s, plugin));
   double v = 0.0;
   bool ok = n.isScalar();
   if (ok) {
@@ -213,6 +220,7 @@ ParamValue readValue(const YamlNode& n, const ParamSpec& s, const std::string& p
     case ParamType::kDouble:
       return readNumber(n, s, plugin);
     case ParamType::kInt: {
+      refuseQuoted(n, "an integer" + forParam(s, plugin));
       long v = 0;
       bool ok = n.isScalar();
       if (ok) {
@@ -228,6 +236,7 @@ ParamValue readValue(const YamlNode& n, const ParamSpec& s, const std::string& p
       return v;
     }
     case ParamType::kBool: {
+      refuseQuoted(n, "true or false" + forParam(s, plugin));
       if (n.isScalar()) {
         try {
           return n.raw().as<bool>();

@@ -21,6 +21,12 @@ constexpr double kMaxLength_m = 100.0;
 constexpr double kMaxMass_kg = 1e6;
 constexpr double kMaxInertia_kgm2 = 1e6;
 constexpr double kMaxGearRatio = 1e5;
+// ... and tiny magnitudes that underflow: |G| at least 1 / kMaxGearRatio (the transmission
+// symmetric to the largest one; G = 1e-300 gave a reflected inertia G^2 Jm of 0 and a rotor
+// coupling of 1e-300). Torque limits from 1 mNm (a hobby servo) to 1e6 Nm.
+constexpr double kMinGearRatio = 1.0 / kMaxGearRatio;
+constexpr double kMinTorqueLimit_Nm = 1e-3;
+constexpr double kMaxTorqueLimit_Nm = 1e6;
 constexpr double kMaxGravity_mps2 = 1e3;
 
 std::string where(const RobotDescription& d, const std::string& key) {
@@ -49,12 +55,19 @@ JointDescription readJoint(const YamlNode& n) {
   const YamlNode tau = n.at("torque_limit_Nm");
   j.torque_limit_Nm = tau.asDouble();
   if (!(j.torque_limit_Nm > 0.0)) tau.fail("a number > 0", tau.describe());
+  if (j.torque_limit_Nm < kMinTorqueLimit_Nm || j.torque_limit_Nm > kMaxTorqueLimit_Nm)
+    tau.fail(
+        "a torque limit in [" + num(kMinTorqueLimit_Nm) + ", " + num(kMaxTorqueLimit_Nm) + "] Nm",
+        tau.describe());
   const YamlNode motor = n.at("motor");
   motor.requireOnlyKeys({"inertia_kgm2", "gear_ratio"});
   j.motor_inertia_kgm2 = motor.at("inertia_kgm2").asDoubleIn(0.0, 1e3);
   const YamlNode g = motor.at("gear_ratio");
   j.gear_ratio = g.asDoubleIn(-kMaxGearRatio, kMaxGearRatio);
-  if (j.gear_ratio == 0.0) g.fail("a non-zero gear ratio", g.describe());
+  if (!(std::abs(j.gear_ratio) >= kMinGearRatio))
+    g.fail("a gear ratio of magnitude " + num(kMinGearRatio) + " to " + num(kMaxGearRatio) +
+               " (either sign)",
+           g.describe());
   const YamlNode f = n.at("friction");
   f.requireOnlyKeys({"viscous_Nms_per_rad", "coulomb_pos_Nm", "coulomb_neg_Nm"});
   j.viscous_Nms_per_rad = f.at("viscous_Nms_per_rad").asDoubleIn(0.0, 1e6);
@@ -141,14 +154,17 @@ void checkRobot(const RobotDescription& d, const CheckFailure& fail) {
   for (std::size_t i = 0; i < d.joints.size(); ++i) {
     const JointDescription& j = d.joints[i];
     const std::string key = "joints[" + std::to_string(i) + "]";
-    if (!(j.torque_limit_Nm > 0.0) || !std::isfinite(j.torque_limit_Nm))
-      fail(key + ".torque_limit_Nm", "expected a number > 0, got " + num(j.torque_limit_Nm));
+    if (!(j.torque_limit_Nm >= kMinTorqueLimit_Nm && j.torque_limit_Nm <= kMaxTorqueLimit_Nm))
+      fail(key + ".torque_limit_Nm", "expected a torque limit in [" + num(kMinTorqueLimit_Nm) +
+                                         ", " + num(kMaxTorqueLimit_Nm) + "] Nm, got " +
+                                         num(j.torque_limit_Nm));
     if (!(j.q_min_rad < j.q_max_rad) || !std::isfinite(j.q_min_rad) || !std::isfinite(j.q_max_rad))
       fail(key + ".range_deg", "expected [min, max] with min < max, got [" +
                                    num(j.q_min_rad / kDeg) + ", " + num(j.q_max_rad / kDeg) + "]");
-    if (j.gear_ratio == 0.0 || !std::isfinite(j.gear_ratio) || !(j.motor_inertia_kgm2 >= 0.0) ||
-        !std::isfinite(j.motor_inertia_kgm2))
-      fail(key + ".motor", "expected a non-zero gear ratio and an inertia >= 0, got gear ratio " +
+    if (!(std::abs(j.gear_ratio) >= kMinGearRatio) || !(std::abs(j.gear_ratio) <= kMaxGearRatio) ||
+        !(j.motor_inertia_kgm2 >= 0.0) || !std::isfinite(j.motor_inertia_kgm2))
+      fail(key + ".motor", "expected a gear ratio of magnitude " + num(kMinGearRatio) + " to " +
+                               num(kMaxGearRatio) + " and an inertia >= 0, got gear ratio " +
                                num(j.gear_ratio) + ", inertia " + num(j.motor_inertia_kgm2));
     if (!std::isfinite(j.alpha_rad) || !std::isfinite(j.a_m) || !std::isfinite(j.d_m))
       fail(key, "expected finite alpha_deg, a_m and d_m, got " + num(j.alpha_rad / kDeg) + ", " +

@@ -1,5 +1,6 @@
 #include "opspace/scenario.hpp"
 
+#include <climits>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -23,6 +24,9 @@ constexpr double kMaxSpeed_deg_s = 1e4;
 // Shortest segment of a trajectory (a waypoint's or a restart's): the targets' accelerations go
 // as 1 / T^2, which is 0 / 0 at t = 0 once T^2 underflows (duration_s: 1e-300).
 constexpr double kMinSegment_s = 1e-3;
+// Finest encoder resolution: q / quantum must stay finite (5e-324 made it infinite); 1e-9 rad is
+// finer than a 32-bit absolute encoder (2 pi / 2^32 = 1.5e-9 rad).
+constexpr double kMinQuantum_rad = 1e-9;
 
 std::string resolvePath(const std::string& dir, const std::string& p) {
   if (p.empty() || p[0] == '/') return p;
@@ -112,15 +116,19 @@ void readImperfections(const YamlNode& n, Imperfections& im) {
   if (n.has("model_inertia_error_pct"))
     im.model_inertia_error_pct = n.at("model_inertia_error_pct").asDoubleIn(0.0, 90.0);
   if (n.has("q_noise_std_rad")) im.q_noise_std_rad = n.at("q_noise_std_rad").asDoubleIn(0.0, 0.1);
-  if (n.has("q_quantum_rad")) im.q_quantum_rad = n.at("q_quantum_rad").asDoubleIn(0.0, 0.1);
+  if (n.has("q_quantum_rad")) {
+    const YamlNode q = n.at("q_quantum_rad");
+    im.q_quantum_rad = q.asDoubleIn(0.0, 0.1);
+    if (im.q_quantum_rad != 0.0 && im.q_quantum_rad < kMinQuantum_rad) {
+      std::ostringstream os;
+      os << "0 (no quantisation) or a resolution in [" << kMinQuantum_rad << ", 0.1]";
+      q.fail(os.str(), q.describe());
+    }
+  }
   if (n.has("qd_noise_std_rad_s"))
     im.qd_noise_std_rad_s = n.at("qd_noise_std_rad_s").asDoubleIn(0.0, 10.0);
-  if (n.has("control_delay_cycles")) {
-    const YamlNode d = n.at("control_delay_cycles");
-    const long v = d.asInt();
-    if (v < 0 || v > 100) d.fail("an integer in [0, 100]", d.describe());
-    im.control_delay_cycles = static_cast<int>(v);
-  }
+  if (n.has("control_delay_cycles"))
+    im.control_delay_cycles = static_cast<int>(n.at("control_delay_cycles").asIntIn(0, 100));
 }
 
 void readControl(const YamlNode& n, Scenario& s) {
@@ -231,12 +239,7 @@ void applyScenarioKeys(const YamlNode& root, const std::string& dir, Scenario& s
       s.plugin_dirs.push_back(resolvePath(dir, dirs.at(i).asString()));
   }
   if (root.has("duration_s")) s.duration_s = positive(root.at("duration_s"), 1e4);
-  if (root.has("seed")) {
-    const YamlNode seed = root.at("seed");
-    const long v = seed.asInt();
-    if (v < 0) seed.fail("an integer >= 0", seed.describe());
-    s.seed = static_cast<unsigned long>(v);
-  }
+  if (root.has("seed")) s.seed = static_cast<unsigned long>(root.at("seed").asIntIn(0, LONG_MAX));
   if (root.has("imperfections")) {
     s.imperfections = Imperfections{};  // a block replaces the base's block whole
     readImperfections(root.at("imperfections"), s.imperfections);

@@ -1,13 +1,11 @@
+#include <climits>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <sstream>
 
-#include <yaml-cpp/eventhandler.h>
-#include <yaml-cpp/parser.h>
-
 #include "opspace/error.hpp"
+#include "opspace/input_file.hpp"
 #include "opspace/yaml_node.hpp"
+#include "yaml_guard.hpp"
 
 namespace opspace {
 
@@ -16,100 +14,18 @@ YamlNode::YamlNode(YAML::Node node, std::string file, std::string path)
 
 namespace {
 
-// Nodes of a document once its aliases are expanded: above this, a file is refused (an alias
-// "bomb" of a few lines can stand for billions of nodes; a real config has a few hundred).
-constexpr std::size_t kMaxExpandedNodes = 1000000;
-
-std::string lineText(const YAML::Mark& m) {
-  return m.line >= 0 ? ":" + std::to_string(m.line + 1) : std::string();
-}
-
-/// A first pass over the parser's events, before the node tree is built: refuses an alias to a
-/// node that contains it (a cycle, which would make every later walk of the tree recurse
-/// forever) and documents that expand to too many nodes through aliases.
-class AliasGuard final : public YAML::EventHandler {
- public:
-  explicit AliasGuard(std::string file) : file_(std::move(file)) {}
-  void OnDocumentStart(const YAML::Mark&) override {}
-  void OnDocumentEnd() override {}
-  void OnNull(const YAML::Mark& m, YAML::anchor_t a) override { leaf(m, a); }
-  void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t a,
-                const std::string&) override {
-    leaf(m, a);
-  }
-  void OnAlias(const YAML::Mark& m, YAML::anchor_t a) override {
-    for (const Frame& f : open_)
-      if (f.anchor == a && a != YAML::NullAnchor)
-        throw ConfigError(file_ + lineText(m) +
-                          ": expected an alias to a node defined before it, got an alias (*) "
-                          "inside the node it refers to (a cycle)");
-    add(m, a < sizes_.size() ? sizes_[a] : 1);
-  }
-  void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t a,
-                       YAML::EmitterStyle::value) override {
-    start(m, a);
-  }
-  void OnSequenceEnd() override { end(); }
-  void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t a,
-                  YAML::EmitterStyle::value) override {
-    start(m, a);
-  }
-  void OnMapEnd() override { end(); }
-
- private:
-  struct Frame {
-    YAML::anchor_t anchor;
-    std::size_t count;  ///< Nodes inside this collection, aliases expanded.
-  };
-  void add(const YAML::Mark& m, std::size_t n) {
-    total_ += n;
-    if (total_ > kMaxExpandedNodes)
-      throw ConfigError(file_ + lineText(m) + ": expected at most " +
-                        std::to_string(kMaxExpandedNodes) +
-                        " nodes with aliases expanded, got more (an alias bomb?)");
-    if (!open_.empty()) open_.back().count += n;
-  }
-  void setSize(YAML::anchor_t a, std::size_t n) {
-    if (a == YAML::NullAnchor) return;
-    if (sizes_.size() <= a) sizes_.resize(a + 1, 1);
-    sizes_[a] = n;
-  }
-  void leaf(const YAML::Mark& m, YAML::anchor_t a) {
-    setSize(a, 1);
-    add(m, 1);
-  }
-  void start(const YAML::Mark& m, YAML::anchor_t a) {
-    add(m, 1);
-    open_.push_back({a, 0});  // the 1 above is the collection itself, counted in its parent
-  }
-  void end() {
-    if (open_.empty()) return;
-    const Frame f = open_.back();
-    open_.pop_back();
-    setSize(f.anchor, f.count + 1);
-    if (!open_.empty()) open_.back().count += f.count;  // its contents (total_ has them)
-  }
-
-  std::string file_;
-  std::vector<Frame> open_;
-  std::vector<std::size_t> sizes_;
-  std::size_t total_ = 0;
-};
-
 YamlNode parse(const std::string& text, const std::string& file) {
   if (text.find('\0') != std::string::npos)
     throw ConfigError(file + ": expected a YAML text file, got binary data (NUL byte)");
+  if (text.size() > kMaxInputBytes)
+    throw ConfigError(file + ": expected an input of at most 16 MiB, got " +
+                      std::to_string(text.size()) + " bytes");
+  yaml_guard::checkEvents(text, file);  // bounded, before the tree is built
   YAML::Node root;
   try {
-    {
-      std::istringstream in(text);
-      YAML::Parser parser(in);
-      AliasGuard guard(file);
-      parser.HandleNextDocument(guard);
-    }
     root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw ConfigError(file + lineText(e.mark) + ": YAML syntax error: " + e.msg);
+    throw ConfigError(yaml_guard::syntaxMessage(e, text, file));
   }
   if (!root || root.IsNull()) throw ConfigError(file + ": empty document, expected a YAML map");
   if (!root.IsMap()) {
@@ -122,15 +38,7 @@ YamlNode parse(const std::string& text, const std::string& file) {
 }  // namespace
 
 YamlNode YamlNode::loadFile(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw ConfigError(path + ": cannot open file: expected a YAML file, got a directory");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError(path + ": cannot open file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw ConfigError(path + ": cannot read file");
-  return parse(text.str(), path);
+  return parse(readInputFile(path), inputName(path));
 }
 
 YamlNode YamlNode::loadString(const std::string& text, const std::string& file) {
@@ -166,7 +74,9 @@ void YamlNode::fail(const std::string& expected, const std::string& got) const {
   failMessage("expected " + expected + ", got " + got);
 }
 
-bool YamlNode::has(const std::string& key) const { return node_.IsMap() && node_[key]; }
+bool YamlNode::has(const std::string& key) const {
+  return node_.IsMap() && node_[key];
+}
 
 static std::string join(const std::string& path, const std::string& key) {
   return path.empty() ? key : path + "." + key;
@@ -189,14 +99,17 @@ YamlNode YamlNode::at(std::size_t i) const {
   return YamlNode(node_[i], file_, path_ + "[" + std::to_string(i) + "]");
 }
 
-std::size_t YamlNode::size() const { return node_.IsSequence() || node_.IsMap() ? node_.size() : 0; }
+std::size_t YamlNode::size() const {
+  return node_.IsSequence() || node_.IsMap() ? node_.size() : 0;
+}
 
 std::vector<std::string> YamlNode::keys() const {
   std::vector<std::string> out;
   if (!node_.IsMap()) return out;
   for (const auto& kv : node_) {
     if (!kv.first.IsScalar())
-      YamlNode(kv.first, file_, path_).fail("a name as key", YamlNode(kv.first, file_, "").describe());
+      YamlNode(kv.first, file_, path_)
+          .fail("a name as key", YamlNode(kv.first, file_, "").describe());
     out.push_back(kv.first.Scalar());
   }
   return out;
@@ -221,8 +134,28 @@ void YamlNode::requireOnlyKeys(std::initializer_list<const char*> allowed) const
   requireOnlyKeys(std::vector<std::string>(allowed.begin(), allowed.end()));
 }
 
+bool YamlNode::isQuoted() const {
+  // yaml-cpp tags a quoted or block scalar "!" and a plain one "?".
+  return node_.IsScalar() && (node_.Tag() == "!" || node_.Tag() == "tag:yaml.org,2002:str");
+}
+
+namespace {
+/// "'0.1'" of a quoted scalar: the message says it is a string and how to write the number.
+std::string quotedGot(const YamlNode& n) {
+  return "a quoted string " + n.describe() + " (write it without quotes)";
+}
+bool looksInteger(const std::string& s) {
+  std::size_t i = !s.empty() && (s[0] == '-' || s[0] == '+') ? 1 : 0;
+  if (i == s.size()) return false;
+  for (; i < s.size(); ++i)
+    if (s[i] < '0' || s[i] > '9') return false;
+  return true;
+}
+}  // namespace
+
 double YamlNode::asDouble() const {
   if (!node_.IsScalar()) fail("a number", describe());
+  if (isQuoted()) fail("a number", quotedGot(*this));
   double v = 0.0;
   try {
     v = node_.as<double>();
@@ -245,15 +178,36 @@ double YamlNode::asDoubleIn(double lo, double hi) const {
 
 long YamlNode::asInt() const {
   if (!node_.IsScalar()) fail("an integer", describe());
+  if (isQuoted()) fail("an integer", quotedGot(*this));
   try {
     return node_.as<long>();
   } catch (const YAML::Exception&) {
+    // Digits that do not fit: say which integers do.
+    if (looksInteger(node_.Scalar()))
+      fail("an integer in [" + std::to_string(LONG_MIN) + ", " + std::to_string(LONG_MAX) + "]",
+           describe());
     fail("an integer", describe());
   }
 }
 
+long YamlNode::asIntIn(long lo, long hi) const {
+  const std::string range =
+      "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+  if (!node_.IsScalar()) fail(range, describe());
+  if (isQuoted()) fail(range, quotedGot(*this));
+  long v = 0;
+  try {
+    v = node_.as<long>();
+  } catch (const YAML::Exception&) {
+    fail(range, describe());
+  }
+  if (v < lo || v > hi) fail(range, describe());
+  return v;
+}
+
 bool YamlNode::asBool() const {
   if (!node_.IsScalar()) fail("true or false", describe());
+  if (isQuoted()) fail("true or false", quotedGot(*this));
   try {
     return node_.as<bool>();
   } catch (const YAML::Exception&) {

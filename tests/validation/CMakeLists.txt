@@ -26,6 +26,7 @@ foreach(dir IN LISTS plugin_dirs)
 endforeach()
 
 opspace_add_test(test_validation SOURCES test_malformed.cpp test_shipped_configs.cpp
+                 test_command_line.cpp
                  LIBS Boost::filesystem)
 target_compile_definitions(test_validation PRIVATE OPSPACE_EXE="$<TARGET_FILE:opspace>"
                            OPSPACE_VALIDATION_PLUGIN_DIR="${VALIDATION_PLUGIN_DIR}")

@@ -39,10 +39,16 @@ inline std::string readAll(const std::string& path) {
 }
 
 /// Runs `args` (args[0] the program) with stdout and stderr to files in `scratch`, and waits.
-inline ProcessResult runProcess(const std::vector<std::string>& args, const std::string& scratch) {
+/// `stdin_path`: the file standard input reads (default: /dev/null); `cwd`: the working folder
+/// (default: this process's).
+inline ProcessResult runProcess(const std::vector<std::string>& args, const std::string& scratch,
+                                const std::string& stdin_path = "/dev/null",
+                                const std::string& cwd = "") {
   const std::string out = scratch + "/stdout.txt", err = scratch + "/stderr.txt";
   posix_spawn_file_actions_t fa;
   posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 0, stdin_path.c_str(), O_RDONLY, 0);
+  if (!cwd.empty()) posix_spawn_file_actions_addchdir_np(&fa, cwd.c_str());
   posix_spawn_file_actions_addopen(&fa, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_addopen(&fa, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   std::vector<std::string> a = args;

@@ -1,6 +1,7 @@
 #include "opspace/runner/bench.hpp"
 
 #include <cctype>
+#include <climits>
 #include <sstream>
 #include <stdexcept>
 
@@ -109,11 +110,7 @@ BenchConfig loadBench(const std::string& path) {
     if (v < 1 || v > 1000) r.fail("an integer in [1, 1000]", r.describe());
     b.repeats = static_cast<int>(v);
   }
-  if (root.has("seed")) {
-    const YamlNode s = root.at("seed");
-    if (s.asInt() < 0) s.fail("an integer >= 0", s.describe());
-    b.seed = static_cast<unsigned long>(s.asInt());
-  }
+  if (root.has("seed")) b.seed = static_cast<unsigned long>(root.at("seed").asIntIn(0, LONG_MAX));
   if (root.has("overrides")) {
     const YamlNode o = root.at("overrides");
     o.requireOnlyKeys({"duration_s", "imperfections", "control", "plant", "safety",

@@ -16,8 +16,10 @@ class YamlNode {
  public:
   YamlNode(YAML::Node node, std::string file, std::string path);
 
-  /// Parses a whole file. Throws ConfigError for a missing or unreadable file, a syntax error
-  /// (with its line) or an empty document.
+  /// Parses a whole file ("-": standard input), read through readInputFile (at most 16 MiB,
+  /// opspace/input_file.hpp). Throws ConfigError for a missing or unreadable file, a syntax
+  /// error (with its line), an empty document, a key given twice in one map, or a structure
+  /// beyond the limits of core/src/yaml_guard.hpp (nesting, entries, nodes, key length).
   static YamlNode loadFile(const std::string& path);
   /// Parses text (for tests and embedded defaults); `file` names it in messages.
   static YamlNode loadString(const std::string& text, const std::string& file);
@@ -31,6 +33,9 @@ class YamlNode {
   bool isMap() const { return node_.IsMap(); }
   bool isSequence() const { return node_.IsSequence(); }
   bool isScalar() const { return node_.IsScalar(); }
+  /// A scalar written as a string: quoted ('0.1', "0.1"), a block scalar or tagged !!str. Never a
+  /// number, an integer or a boolean (asDouble, asInt and asBool refuse it).
+  bool isQuoted() const;
   /// The keys of a map, in file order.
   std::vector<std::string> keys() const;
 
@@ -38,12 +43,13 @@ class YamlNode {
   void requireOnlyKeys(std::initializer_list<const char*> allowed) const;
   void requireOnlyKeys(const std::vector<std::string>& allowed) const;
 
-  double asDouble() const;  ///< A finite number.
+  double asDouble() const;                        ///< A finite number (unquoted).
   double asDoubleIn(double lo, double hi) const;  ///< A finite number in [lo, hi].
-  long asInt() const;
-  bool asBool() const;
+  long asInt() const;                             ///< An integer (unquoted) that fits a long.
+  long asIntIn(long lo, long hi) const;           ///< An integer in [lo, hi].
+  bool asBool() const;                            ///< true or false (unquoted).
   std::string asString() const;
-  std::vector<double> asDoubles() const;           ///< A sequence of finite numbers.
+  std::vector<double> asDoubles() const;               ///< A sequence of finite numbers.
   std::vector<double> asDoubles(std::size_t n) const;  ///< ... of exactly n.
   Vec3 asVec3() const;
   Vec6 asVec6() const;
