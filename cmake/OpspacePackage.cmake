@@ -4,7 +4,8 @@
 #   P/lib/opspace/plugins/opspace_*.so    the bundled plugins (install rule in opspace_add_plugin)
 #   P/include/opspace/...                 the public headers
 #   P/share/opspace/{robots,configs,scripts/report.py}
-#   P/share/doc/opspace/                  writing-plugins.md, notation.md, scenario-config.md
+#   P/share/doc/opspace/                  writing-plugins.md, notation.md, scenario-config.md,
+#                                         robot-description.md
 #   P/lib/cmake/opspace/                  opspaceConfig.cmake, version, targets, OpspacePlugin.cmake,
 #                                         opspaceBuildInfo.cmake (compiler, Eigen, flags) and
 #                                         opspaceAbi.cmake (interface version, ABI tag)
@@ -29,7 +30,7 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/robots ${PROJECT_SOURCE_DIR}/configs
         DESTINATION share/opspace)
 install(PROGRAMS ${PROJECT_SOURCE_DIR}/scripts/report.py DESTINATION share/opspace/scripts)
 install(FILES ${PROJECT_SOURCE_DIR}/docs/writing-plugins.md ${PROJECT_SOURCE_DIR}/docs/notation.md
-              ${PROJECT_SOURCE_DIR}/docs/scenario-config.md
+              ${PROJECT_SOURCE_DIR}/docs/scenario-config.md ${PROJECT_SOURCE_DIR}/docs/robot-description.md
         DESTINATION share/doc/opspace)
 
 # --- what plugins must match: recorded at configure time --------------------------------------

@@ -10,8 +10,7 @@ target_link_libraries(opspace_core PUBLIC Eigen3::Eigen yaml-cpp Boost::filesyst
                                    PRIVATE opspace_warnings)
 target_compile_definitions(opspace_core PRIVATE
   OPSPACE_BUILD_PLUGIN_DIR="${OPSPACE_PLUGIN_DIR}"
-  OPSPACE_BUILD_CORE_DIR="$<TARGET_FILE_DIR:opspace_core>"
-  OPSPACE_INSTALL_PLUGIN_DIR="${CMAKE_INSTALL_PREFIX}/lib/opspace/plugins")
+  OPSPACE_BUILD_CORE_DIR="$<TARGET_FILE_DIR:opspace_core>")
 
 # Counting operator new for programs that report heap allocations per cycle (not under ASan,
 # which must keep its own allocator). PUBLIC: the tests' allocation checks know it is off.

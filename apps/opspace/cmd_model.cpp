@@ -36,6 +36,7 @@ namespace {
 struct ModelOptions {
   std::string robot = dataPath("robots/puma560/puma560.yaml");
   std::string q, qd;
+  double length_m = 1.0;  // as trace.csv's sigma_min (closed_loop.cpp)
   bool json = false;
   bool degrees = false;
 };
@@ -64,6 +65,7 @@ void runModel(const ModelOptions& o) {
   Data data(model);
   computeAll(model, data, q, qd);
   const SingularityMeasures& s = data.measures;
+  const double sigma_min = computeJacobianSigmaMin(data, o.length_m);
   if (o.json) {
     JsonWriter w(12);
     w.beginObject();
@@ -82,6 +84,8 @@ void runModel(const ModelOptions& o) {
     w.key("head").value(s.head_m);
     w.key("elbow").value(s.elbow_m);
     w.key("wrist").value(s.wrist);
+    w.key("sigma_min").value(sigma_min);
+    w.key("sigma_min_length_m").value(o.length_m);
     w.endObject();
     w.key("units").value("SI: m, rad, kg m^2, N m; T: pose of the wrist centre (R_06, p_04) in {0}");
     w.endObject();
@@ -97,16 +101,22 @@ void runModel(const ModelOptions& o) {
   if (have_qd) printMatrix("b (N m)", data.b.transpose());
   std::printf("singularity measures (eq. 6): head %.6f m, elbow %.6f m, wrist (S5) %.6f\n",
               s.head_m, s.elbow_m, s.wrist);
+  std::printf("sigma_min of diag(I/L, I) J, L = %g m: %.6g\n", o.length_m, sigma_min);
 }
 
 }  // namespace
 
 void registerModelCommand(CLI::App& app) {
   auto opts = std::make_shared<ModelOptions>();
-  CLI::App* cmd = app.add_subcommand("model", "Print the controller model's T, J, A(q), g, b");
+  CLI::App* cmd =
+      app.add_subcommand("model", "Print the controller model's T, J, A(q), g, b, sigma_min");
   cmd->add_option("--robot", opts->robot, "Robot description (YAML)")->capture_default_str();
   cmd->add_option("--q", opts->q, "Six joint angles, \"q1 ... q6\" (rad)")->required();
   cmd->add_option("--qd", opts->qd, "Six joint speeds (rad/s); adds b and J'q'");
+  cmd->add_option("--length-m", opts->length_m,
+                  "L of sigma_min: the linear rows of J divided by L (m), as trace.csv's")
+      ->check(CLI::Range(1e-3, 1e3))
+      ->capture_default_str();
   cmd->add_flag("--deg", opts->degrees, "--q and --qd are in degrees (and deg/s)");
   cmd->add_flag("--json", opts->json, "Print one JSON object");
   cmd->callback([opts] { runModel(*opts); });

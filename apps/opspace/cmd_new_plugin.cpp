@@ -1,6 +1,7 @@
 // `opspace new-plugin [--kind strategy|potential] NAME [--out DIR] [--force]`: writes a buildable
-// plugin folder (CMakeLists.txt on find_package(opspace), NAME.cpp, README.md and a CTest smoke
-// test) outside the opspace source tree (docs/writing-plugins.md).
+// plugin folder DIR/NAME/ (CMakeLists.txt on find_package(opspace), NAME.cpp, README.md and a
+// CTest smoke test) outside the opspace source tree (docs/writing-plugins.md). DIR is the parent,
+// the working directory by default: --out . and no --out write the same ./NAME/.
 #include <cctype>
 #include <climits>
 #include <cstdio>
@@ -212,14 +213,18 @@ build/plugins/opspace_@NAME@.so` prints its schema.
 
 ## Use it
 
-In a scenario, by path or, with `OPSPACE_PLUGIN_PATH=$PWD/build/plugins`, by name:
+In a scenario, say `my_run.yaml` in this folder, by path or, with
+`OPSPACE_PLUGIN_PATH=$PWD/build/plugins` (or `plugin_dirs: [build/plugins]`), by name. Every
+path in a scenario, the plugin's in `name:` included, is relative to the scenario file, not to
+the working directory:
 
 ```yaml
 base: @DATA@/configs/scenarios/wrist_feasible.yaml
 @USE@
 ```
 
-In a bench file (the format of configs/bench/paper.yaml), a controller entry:
+In a bench file (the format of configs/bench/paper.yaml), a controller entry (paths in it are
+relative to the bench file):
 
 ```yaml
 @BENCH@
@@ -284,7 +289,7 @@ void runNewPlugin(const NewPluginOptions& o) {
       throw ConfigError("new-plugin: a plugin named '" + o.name + "' exists already (" +
                         f.string() + "); choose another name");
   }
-  const fs::path dir = o.out.empty() ? fs::path(o.name) : fs::path(o.out);
+  const fs::path dir = o.out.empty() ? fs::path(o.name) : fs::path(o.out) / o.name;
   const std::vector<fs::path> files{dir / "CMakeLists.txt", dir / (o.name + ".cpp"),
                                     dir / "README.md", dir / "test" / "smoke.yaml.in"};
   std::error_code ec;
@@ -340,7 +345,8 @@ void registerNewPluginCommand(CLI::App& app) {
       ->check(CLI::IsMember({"strategy", "potential"}))
       ->capture_default_str();
   cmd->add_option("name", o->name, "Plugin name (lower case, digits, '_')")->required();
-  cmd->add_option("--out", o->out, "Folder to write (default ./NAME)");
+  cmd->add_option("--out", o->out,
+                  "Parent folder: writes DIR/NAME/ (default: the working directory, ./NAME/)");
   cmd->add_flag("--force", o->force, "Overwrite the files if they exist");
   cmd->callback([o] { runNewPlugin(*o); });
 }

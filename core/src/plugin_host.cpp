@@ -1,4 +1,5 @@
-// PluginHost: search path, loading through Boost.DLL, info-record checks, instance creation.
+// PluginHost: search path, the file checks (ELF entry points, file name), loading through
+// Boost.DLL, info-record checks, instance creation.
 #include "opspace/plugin/host.hpp"
 
 #include <algorithm>
@@ -10,6 +11,7 @@
 
 #include <boost/dll/shared_library.hpp>
 
+#include "elf_symbols.hpp"
 #include "opspace/error.hpp"
 #include "opspace/yaml_node.hpp"
 
@@ -75,19 +77,56 @@ std::string ownPluginDir() {
   return (self_dir / "opspace" / "plugins").string();
 }
 
+/// ../lib/opspace/plugins beside the running program (/proc/self/exe), or "" when it does not
+/// exist (a test program, a build tree's bin/).
+std::string programPluginDir() {
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) return "";
+  const fs::path d = exe.parent_path().parent_path() / "lib" / "opspace" / "plugins";
+  return fs::is_directory(d, ec) ? d.string() : "";
+}
+
 std::optional<PluginKind> kindFromText(const std::string& k) {
   if (k == "strategy") return PluginKind::kStrategy;
   if (k == "potential") return PluginKind::kPotential;
   return std::nullopt;
 }
 
-/// Loads `file` (absolute) and checks its info record, in the order the checks become
-/// meaningful; the kind too when `kind` is given.
-Loaded loadChecked(const std::string& file, const PluginKind* kind) {
+std::string nameMismatch(const PluginRecord& r) {
+  return r.file + ": declares plugin name '" + r.name + "', expected '" + nameFromFile(r.file) +
+         "' (from its file name)";
+}
+
+const char* const kEntryPoints[] = {"opspace_plugin_info", "opspace_plugin_schema"};
+const char* const kFactories[] = {"opspace_create_strategy", "opspace_create_potential"};
+
+/// The checks made on the file alone, before dlopen runs any of its code: a regular file, an
+/// ELF shared object with the registration line's entry points, named opspace_<name>.so.
+void checkFile(const std::string& file) {
   std::error_code ec;
   if (fs::is_directory(file, ec))
     throw PluginError(file + ": is a directory, expected a plugin library");
   if (!fs::exists(file, ec)) throw PluginError(file + ": no such plugin library");
+  if (!fs::is_regular_file(file, ec))
+    throw PluginError(file + ": not a regular file, expected a plugin library");
+  const std::vector<std::string> syms = definedDynamicSymbols(file);
+  auto has = [&](const char* s) { return std::find(syms.begin(), syms.end(), s) != syms.end(); };
+  for (const char* s : kEntryPoints)
+    if (!has(s)) throw PluginError(file + ": not an opspace plugin (no " + s + ")");
+  if (!has(kFactories[0]) && !has(kFactories[1]))
+    throw PluginError(file + ": not an opspace plugin (no " + kFactories[0] + " or " +
+                      kFactories[1] + ")");
+  if (nameFromFile(file).empty())
+    throw PluginError(file + ": expected a plugin file named opspace_<name>.so, got '" +
+                      fs::path(file).filename().string() + "'");
+}
+
+/// Loads `file` (absolute) and checks it, in the order the checks become meaningful: the file
+/// (checkFile), its info record, the kind when `kind` is given, the declared name against the
+/// file name.
+Loaded loadChecked(const std::string& file, const PluginKind* kind) {
+  checkFile(file);
   Loaded out;
   try {
     // rtld_now: an unresolved symbol fails here rather than in the middle of a run.
@@ -120,13 +159,15 @@ Loaded loadChecked(const std::string& file, const PluginKind* kind) {
     throw PluginError(who + ": expected a " + pluginKindName(*kind) + ", got a " +
                       pluginKindName(*k));
   if (r.name.empty()) throw PluginError(file + ": plugin with an empty name");
+  if (r.name != nameFromFile(file)) throw PluginError(nameMismatch(r));
   r.kind = *k;
   r.version = str(info->version);
   r.description = str(info->description);
   return out;
 }
 
-/// The first regular file of each name opspace_*.so across `dirs`, in search order (like PATH).
+/// The first entry of each name opspace_*.so across `dirs`, in search order (like PATH): what a
+/// lookup by name opens (a directory or FIFO so named included, to be refused).
 std::vector<std::string> candidates(const std::vector<std::string>& dirs) {
   std::vector<std::string> out, seen;
   for (const auto& d : dirs) {
@@ -134,8 +175,7 @@ std::vector<std::string> candidates(const std::vector<std::string>& dirs) {
     if (!fs::is_directory(d, ec)) continue;
     std::vector<std::string> here;
     for (const auto& e : fs::directory_iterator(d, ec))
-      if (!nameFromFile(e.path()).empty() && e.is_regular_file(ec))
-        here.push_back(e.path().string());
+      if (!nameFromFile(e.path()).empty()) here.push_back(e.path().string());
     std::sort(here.begin(), here.end());
     for (const auto& f : here) {
       const std::string base = fs::path(f).filename().string();
@@ -147,53 +187,18 @@ std::vector<std::string> candidates(const std::vector<std::string>& dirs) {
   return out;
 }
 
-std::string nameMismatch(const PluginRecord& r, const std::string& expected) {
-  return r.file + ": declares plugin name '" + r.name + "', expected '" + expected +
-         "' (from its file name)";
-}
-
-std::string duplicate(const std::string& name, const std::string& a, const std::string& b) {
-  return "duplicate plugin name '" + name + "': " + a + " and " + b;
-}
-
-bool isPath(const std::string& s) {
-  return s.find('/') != std::string::npos ||
-         (s.size() >= 3 && s.compare(s.size() - 3, 3, ".so") == 0);
-}
-
 Loaded findLoaded(const std::vector<std::string>& dirs, const std::string& name_or_path,
-                  PluginKind kind) {
-  if (isPath(name_or_path))
-    return loadChecked(fs::absolute(name_or_path).lexically_normal().string(), &kind);
-
-  std::string file;
+                  const PluginKind* kind) {
+  if (isPluginPath(name_or_path))
+    return loadChecked(fs::absolute(name_or_path).lexically_normal().string(), kind);
   for (const auto& d : dirs) {
     std::error_code ec;
     const fs::path f = fs::path(d) / ("opspace_" + name_or_path + ".so");
-    if (fs::is_regular_file(f, ec)) {
-      file = f.string();
-      break;
-    }
+    if (fs::exists(f, ec)) return loadChecked(f.string(), kind);  // first folder wins, like PATH
   }
-  if (file.empty()) {
-    std::string where;
-    for (const auto& d : dirs) where += (where.empty() ? "" : ", ") + d;
-    throw PluginError("plugin '" + name_or_path + "' not found in: " + where);
-  }
-  Loaded l = loadChecked(file, &kind);
-  if (l.record.name != name_or_path) throw PluginError(nameMismatch(l.record, name_or_path));
-  // Another library in the search path claiming the same name makes the choice ambiguous.
-  for (const auto& other : candidates(dirs)) {
-    if (other == file) continue;
-    std::string other_name;
-    try {
-      other_name = loadChecked(other, nullptr).record.name;
-    } catch (const PluginError&) {
-      continue;  // a bad library elsewhere is list()'s to report, not this plugin's
-    }
-    if (other_name == name_or_path) throw PluginError(duplicate(name_or_path, file, other));
-  }
-  return l;
+  std::string where;
+  for (const auto& d : dirs) where += (where.empty() ? "" : ", ") + d;
+  throw PluginError("plugin '" + name_or_path + "' not found in: " + where);
 }
 
 ParamSchema loadSchema(const Loaded& l) {
@@ -213,7 +218,7 @@ template <class T>
 PluginHandle<T> create(const std::vector<std::string>& dirs, const std::string& name_or_path,
                        PluginKind kind, const char* factory, const YamlNode* params,
                        const Model& model) {
-  Loaded l = findLoaded(dirs, name_or_path, kind);
+  Loaded l = findLoaded(dirs, name_or_path, &kind);
   const std::string& name = l.record.name;
   PluginHandle<T> h;
   h.library = l.lib;  // shared_ptr<void> keeps the typed deleter: dlclose when the last goes
@@ -246,6 +251,16 @@ PluginHandle<T> create(const std::vector<std::string>& dirs, const std::string& 
 
 }  // namespace
 
+bool isPluginPath(const std::string& s) {
+  return s.find('/') != std::string::npos ||
+         (s.size() >= 3 && s.compare(s.size() - 3, 3, ".so") == 0);
+}
+
+std::string resolvePluginName(const std::string& name_or_path, const std::string& dir) {
+  if (!isPluginPath(name_or_path)) return name_or_path;
+  return fs::absolute(fs::path(dir) / name_or_path).lexically_normal().string();
+}
+
 const char* pluginKindName(PluginKind kind) {
   return kind == PluginKind::kStrategy ? "strategy" : "potential";
 }
@@ -262,7 +277,7 @@ PluginHost::PluginHost(std::vector<std::string> extra_dirs) {
     }
   }
   all.push_back(ownPluginDir());
-  all.push_back(OPSPACE_INSTALL_PLUGIN_DIR);
+  all.push_back(programPluginDir());
   for (const auto& d : all) {
     if (d.empty()) continue;
     const std::string n = normalDir(d);
@@ -270,36 +285,30 @@ PluginHost::PluginHost(std::vector<std::string> extra_dirs) {
   }
 }
 
-std::vector<PluginRecord> PluginHost::list(bool skip_bad) const {
-  std::vector<PluginRecord> all;
+PluginIndex PluginHost::index() const {
+  PluginIndex out;
   for (const auto& f : candidates(dirs_)) {
     try {
-      all.push_back(loadChecked(f, nullptr).record);
-    } catch (const PluginError&) {
-      if (!skip_bad) throw;
+      out.plugins.push_back(loadChecked(f, nullptr).record);
+    } catch (const PluginError& e) {
+      out.refused.push_back({f, e.what()});
     }
-  }
-  // Only what find() accepts by name: a unique name that matches its file name.
-  std::vector<PluginRecord> out;
-  for (std::size_t i = 0; i < all.size(); ++i) {
-    bool ok = true;
-    for (std::size_t j = 0; j < all.size(); ++j) {
-      if (j == i || all[j].name != all[i].name) continue;
-      if (!skip_bad) throw PluginError(duplicate(all[i].name, all[i].file, all[j].file));
-      ok = false;
-    }
-    const std::string expected = nameFromFile(all[i].file);
-    if (ok && all[i].name != expected) {
-      if (!skip_bad) throw PluginError(nameMismatch(all[i], expected));
-      ok = false;
-    }
-    if (ok) out.push_back(all[i]);
   }
   return out;
 }
 
+std::vector<PluginRecord> PluginHost::list(bool skip_bad) const {
+  PluginIndex i = index();
+  if (!skip_bad && !i.refused.empty()) throw PluginError(i.refused.front().reason);
+  return std::move(i.plugins);
+}
+
 PluginRecord PluginHost::find(const std::string& name_or_path, PluginKind kind) const {
-  return findLoaded(dirs_, name_or_path, kind).record;
+  return findLoaded(dirs_, name_or_path, &kind).record;
+}
+
+PluginRecord PluginHost::find(const std::string& name_or_path) const {
+  return findLoaded(dirs_, name_or_path, nullptr).record;
 }
 
 ParamSchema PluginHost::schema(const PluginRecord& record) const {

@@ -8,6 +8,7 @@
 #include <boost/filesystem.hpp>
 
 #include "opspace/error.hpp"
+#include "opspace/plugin/host.hpp"
 #include "opspace/robot_model.hpp"
 
 namespace opspace {
@@ -49,12 +50,14 @@ double segmentDuration(const YamlNode& n, double max) {
   return v;
 }
 
-PluginConfig readPlugin(const YamlNode& n) {
+// A path in `name:` is relative to the file's folder `dir`, as every other path of the file.
+PluginConfig readPlugin(const YamlNode& n, const std::string& dir) {
   n.requireOnlyKeys({"name", "params"});
   PluginConfig p;
   p.node = n;
   p.name = n.at("name").asString();
   if (p.name.empty()) n.at("name").fail("a plugin name or path", "an empty string");
+  p.name = resolvePluginName(p.name, dir);
   if (n.has("params")) {
     const YamlNode params = n.at("params");
     if (!params.isMap() && !params.raw().IsNull()) params.fail("a map of parameters", params.describe());
@@ -216,19 +219,29 @@ void applyScenarioKeys(const YamlNode& root, const std::string& dir, Scenario& s
     for (std::size_t i = 0; i < wps.size(); ++i) s.waypoints.push_back(readWaypoint(wps.at(i)));
   }
   if (root.has("control")) readControl(root.at("control"), s);
-  if (root.has("strategy")) s.strategy = readPlugin(root.at("strategy"));
+  if (root.has("strategy")) s.strategy = readPlugin(root.at("strategy"), dir);
   if (root.has("potentials")) {
     const YamlNode pots = root.at("potentials");
     if (!pots.isSequence()) pots.fail("a sequence of plugins", pots.describe());
     s.potentials.clear();
-    for (std::size_t i = 0; i < pots.size(); ++i) s.potentials.push_back(readPlugin(pots.at(i)));
+    for (std::size_t i = 0; i < pots.size(); ++i)
+      s.potentials.push_back(readPlugin(pots.at(i), dir));
   }
   if (root.has("plugin_dirs")) {
     const YamlNode dirs = root.at("plugin_dirs");
     if (!dirs.isSequence()) dirs.fail("a sequence of folders", dirs.describe());
     s.plugin_dirs.clear();
-    for (std::size_t i = 0; i < dirs.size(); ++i)
+    for (std::size_t i = 0; i < dirs.size(); ++i) {
       s.plugin_dirs.push_back(resolvePath(dir, dirs.at(i).asString()));
+      // Refused, not skipped: a misspelt folder would otherwise surface as "plugin not found".
+      boost::system::error_code ec;
+      if (!boost::filesystem::is_directory(s.plugin_dirs.back(), ec))
+        dirs.at(i).fail(
+            "an existing folder",
+            "'" + s.plugin_dirs.back() +
+                (boost::filesystem::exists(s.plugin_dirs.back(), ec) ? "', which is not a folder"
+                                                                     : "', which does not exist"));
+    }
   }
   if (root.has("duration_s")) s.duration_s = positive(root.at("duration_s"), 1e4);
   if (root.has("seed")) {

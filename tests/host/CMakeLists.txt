@@ -4,7 +4,7 @@
 #   shadow/  a second opspace_test_good.so (version 2.0.0): first in the search path wins
 #   bad/     refused: other interface version, other ABI tag, no info record, a text file, a
 #            directory named like a plugin, a name that does not match the file name
-#   dup/     two files declaring the same plugin name
+#   dup/     opspace_dup.so and a misnamed copy, opspace_dup_copy.so, declaring 'dup' too
 include(${PROJECT_SOURCE_DIR}/cmake/OpspacePlugin.cmake)
 set(TEST_PLUGIN_DIR ${CMAKE_BINARY_DIR}/test_plugins)
 set(TEST_PLUGIN_SRC ${CMAKE_CURRENT_SOURCE_DIR}/plugins)
@@ -42,6 +42,20 @@ list(APPEND TEST_PLUGIN_TARGETS hosttest_bad_noinfo)
 file(WRITE ${TEST_PLUGIN_DIR}/bad/opspace_garbage.so "not a shared library\n")
 file(MAKE_DIRECTORY ${TEST_PLUGIN_DIR}/bad/opspace_test_dir.so)
 
-opspace_add_test(test_host SOURCES test_parameters.cpp test_plugin_host.cpp LIBS opspace_core)
-target_compile_definitions(test_host PRIVATE OPSPACE_TEST_PLUGIN_DIR="${TEST_PLUGIN_DIR}")
+# A real shared library without the plugin entry points: the compiler's libasan (the issue's case;
+# the test skips it when the compiler has none) besides libopspace_core.
+execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
+                OUTPUT_VARIABLE HOSTTEST_LIBASAN OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+opspace_add_test(test_host SOURCES test_parameters.cpp test_plugin_host.cpp test_plugin_files.cpp
+                 LIBS opspace_core)
+target_compile_definitions(test_host PRIVATE OPSPACE_TEST_PLUGIN_DIR="${TEST_PLUGIN_DIR}"
+                           OPSPACE_CORE_LIBRARY="$<TARGET_FILE:opspace_core>"
+                           OPSPACE_LIBASAN="${HOSTTEST_LIBASAN}")
 add_dependencies(test_host ${TEST_PLUGIN_TARGETS})
+
+# The same through the real program (run, bench, validate, plugins, new-plugin, model).
+opspace_add_test(test_host_cli SOURCES test_host_cli.cpp LIBS opspace_core)
+target_compile_definitions(test_host_cli PRIVATE OPSPACE_EXE="$<TARGET_FILE:opspace>"
+                           OPSPACE_TEST_PLUGIN_DIR="${TEST_PLUGIN_DIR}"
+                           OPSPACE_LIBASAN="${HOSTTEST_LIBASAN}")
+add_dependencies(test_host_cli opspace hosttest_good_test_good opspace_osc_plain)

@@ -1,7 +1,9 @@
 // The plugin host against the test plugins of tests/host/plugins: lookup, every refusal with
-// its message, parameter resolution at creation, and library lifetime.
+// its message (the file checks before dlopen included), parameter resolution at creation, and
+// library lifetime.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -94,6 +96,9 @@ TEST_F(Host, SearchPathOrderAndPluginPathVariable) {
   EXPECT_EQ(path[1], dir("shadow"));
   EXPECT_EQ(path[2], dir("good"));
   EXPECT_EQ(path[3], OPSPACE_BINARY_DIR "/plugins");
+  // Nothing fixed at configure time (no <install prefix>/lib/opspace/plugins), and this test
+  // program has no ../lib/opspace/plugins: the path ends there.
+  EXPECT_EQ(path.size(), 4u);
   EXPECT_EQ(host.find("test_good", PluginKind::kStrategy).version, "2.0.0");
   EXPECT_EQ(host.find("test_nan", PluginKind::kStrategy).file, lib("good", "test_nan"));
 }
@@ -152,17 +157,48 @@ TEST_F(Host, OtherAbiTagNamesBoth) {
                                                         hostAbiTag() + "'");
 }
 
-TEST_F(Host, DuplicateNameNamesBothFiles) {
-  const std::string dup =
-      "duplicate plugin name 'dup': " + lib("dup", "dup") + " and " + lib("dup", "dup_copy");
-  EXPECT_HAS(findError({dir("dup")}, "dup"), dup);
-  EXPECT_HAS(errorOf<PluginError>([&] { PluginHost({dir("dup")}).list(); }), dup);
-  for (const auto& r : PluginHost({dir("dup")}).list(true)) EXPECT_NE(r.name, "dup");
+// dup/ holds opspace_dup.so and a misnamed copy, opspace_dup_copy.so, that declares 'dup' too
+// (the opspace_foo.so declaring sr_inverse). One rule everywhere: a file's declared name
+// must be its file name's. The right one is found; the copy is refused by name, by path and in
+// the index, with the same reason.
+TEST_F(Host, MisnamedCopyIsRefusedEverywhereAndDoesNotBreakTheRightOne) {
+  const PluginHost host({dir("dup")});
+  EXPECT_EQ(host.find("dup", PluginKind::kStrategy).file, lib("dup", "dup"));
+  const std::string why = lib("dup", "dup_copy") +
+                          ": declares plugin name 'dup', expected 'dup_copy' (from its file name)";
+  EXPECT_HAS(findError({dir("dup")}, "dup_copy"), why);
+  EXPECT_HAS(findError({}, lib("dup", "dup_copy")), why);  // by path: the same refusal
+  EXPECT_HAS(errorOf<PluginError>(
+                 [&] { PluginHost({}).createStrategy(lib("dup", "dup_copy"), nullptr, model); }),
+             why);
+  const PluginIndex index = host.index();
+  ASSERT_EQ(index.refused.size(), 1u);
+  EXPECT_EQ(index.refused[0].file, lib("dup", "dup_copy"));
+  EXPECT_EQ(index.refused[0].reason, why);
+  bool listed = false;
+  for (const auto& r : index.plugins) listed |= r.file == lib("dup", "dup");
+  EXPECT_TRUE(listed);
+  EXPECT_HAS(errorOf<PluginError>([&] { host.list(); }), why);
 }
 
 TEST_F(Host, NameMustMatchFileName) {
-  EXPECT_HAS(findError({dir("bad")}, "test_misnamed"),
-             "declares plugin name 'test_other_name', expected 'test_misnamed'");
+  const std::string why = "declares plugin name 'test_other_name', expected 'test_misnamed'";
+  EXPECT_HAS(findError({dir("bad")}, "test_misnamed"), why);
+  EXPECT_HAS(findError({}, lib("bad", "test_misnamed")), why);
+}
+
+// Every library file of bad/ is in the index's refused list, with the reason find() gives.
+TEST_F(Host, IndexListsEveryRefusedFileWithItsReason) {
+  const PluginIndex index = PluginHost({dir("bad")}).index();
+  std::vector<std::string> files;
+  for (const auto& r : index.refused) {
+    files.push_back(r.file);
+    EXPECT_EQ(r.reason, findError({}, r.file));
+  }
+  for (const char* name :
+       {"garbage", "test_abi", "test_dir", "test_iface", "test_misnamed", "test_noinfo"})
+    EXPECT_NE(std::find(files.begin(), files.end(), lib("bad", name)), files.end()) << name;
+  for (const auto& r : index.plugins) EXPECT_EQ(r.file.find(dir("bad")), std::string::npos);
 }
 
 TEST_F(Host, WrongKind) {

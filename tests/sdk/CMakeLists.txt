@@ -3,7 +3,9 @@
 # a separate CMake project and run by the INSTALLED opspace, by path, by OPSPACE_PLUGIN_PATH and
 # in a bench (sdk_examples), `opspace new-plugin` skeletons built and tested the same way
 # (sdk_new_plugin), docs/writing-plugins.md's code blocks as a new user follows them (sdk_doc),
-# and the package's compiler / Eigen / flag checks (sdk_mismatch).
+# its helper declarations against the installed headers and docs/robot-description.md against
+# the robot loader's keys (sdk_doc_reference), and the package's compiler / Eigen / flag checks
+# (sdk_mismatch).
 # The refusal of plugins of another interface version or ABI tag at load is test_host's
 # (tests/host: Host.OtherInterfaceVersionNamesBoth, Host.OtherAbiTagNamesBoth).
 # ctest runs after the whole build (scripts/test), which the install needs.
@@ -24,7 +26,7 @@ set(SDKTEST_ENV
   "SDKTEST_ROOT=${SDKTEST_ROOT}")
 
 foreach(pair IN ITEMS install:Install examples:Examples new_plugin:NewPlugin doc:DocWalkthrough
-                      mismatch:Mismatch)
+                      doc_reference:DocReference mismatch:Mismatch)
   string(REPLACE ":" ";" pair ${pair})
   list(GET pair 0 name)
   list(GET pair 1 class)

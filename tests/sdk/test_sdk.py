@@ -2,13 +2,16 @@
 """The plugin SDK end to end, run by CTest (tests/sdk/CMakeLists.txt), one class per test.
 
 Install      `cmake --install` of this build into SDKTEST_ROOT/prefix; the layout, and that the
-             installed opspace uses its own plugins and data, not the build or source tree.
+             installed opspace uses its own plugins and data, not the build or source tree nor
+             the configured install prefix, also once the prefix is copied elsewhere.
 Examples     examples/plugins built against the prefix as a separate CMake project; the
              INSTALLED opspace runs the example strategy by path, then both example plugins by
              OPSPACE_PLUGIN_PATH (summary.json names them), describes them, and benches them.
 NewPlugin    `opspace new-plugin` strategy and potential skeletons, built and ctest-ed the same way.
 DocWalkthrough  docs/writing-plugins.md's code blocks, as written: a strategy and a potential
              built, run, refused a bad parameter, and benched next to the bundled controllers.
+DocReference writing-plugins.md's helper declarations against the installed headers;
+             docs/robot-description.md against every key of the robot loader and the shipped file.
 Mismatch     the package's checks: another compiler major version or Eigen version (a copy of
              the package with another record) stops find_package with both values named;
              another minor version warns; -mavx2 gives another ABI tag, refused at configure.
@@ -47,6 +50,12 @@ def env(**extra):
 def run(cmd, timeout=240, **kw):
     return subprocess.run(cmd, capture_output=True, text=True, timeout=timeout,
                           env=kw.pop("env", env()), **kw)
+
+
+def search_path(plugins_stdout):
+    """The folders of `opspace plugins`' "search path:" block."""
+    block = plugins_stdout.split("search path:\n", 1)[1].split("plugins:\n", 1)[0]
+    return [line.strip() for line in block.splitlines() if line.strip()]
 
 
 def fresh(name):
@@ -106,12 +115,24 @@ class Install(SdkTest):
         with open(os.path.join(PREFIX, "lib/cmake/opspace/opspaceAbi.cmake")) as f:
             self.assertRegex(f.read(), r'OPSPACE_HOST_ABI_TAG "[^"]+/eigen-[0-9.]+/')
 
-        # The installed program: its own plugin folder first, never the build's.
+        # The installed program: its own plugin folder only, never the build's nor one fixed at
+        # configure time (CMAKE_INSTALL_PREFIX, /usr/local by default).
         p = self.ok(run([OPSPACE, "plugins"]), "opspace plugins")
-        path = p.stdout.split("plugins:")[0]
-        self.assertEqual(path.split("\n")[1].strip(), INSTALLED_PLUGINS, p.stdout)
-        self.assertNotIn(os.path.join(BUILD, "plugins"), path)
+        self.assertEqual(search_path(p.stdout), [INSTALLED_PLUGINS], p.stdout)
         self.assertIn(os.path.join(INSTALLED_PLUGINS, "opspace_row_collapse.so"), p.stdout)
+        self.assertNotIn("refused:", p.stdout)
+        # Moved elsewhere as a whole, it searches relative to itself: the new place, not the old.
+        moved = os.path.join(ROOT, "moved_prefix")
+        shutil.rmtree(moved, ignore_errors=True)
+        shutil.copytree(PREFIX, moved, symlinks=True)
+        moved_plugins = os.path.join(moved, "lib", "opspace", "plugins")
+        p = self.ok(run([os.path.join(moved, "bin", "opspace"), "plugins"]), "moved opspace plugins")
+        self.assertEqual(search_path(p.stdout), [moved_plugins], p.stdout)
+        self.assertIn(os.path.join(moved_plugins, "opspace_osc_plain.so"), p.stdout)
+        p = self.ok(run([os.path.join(moved, "bin", "opspace"), "plugins", "--describe",
+                         "osc_plain"]), "moved describe")
+        self.assertIn("file: " + os.path.join(moved_plugins, "opspace_osc_plain.so"), p.stdout)
+        shutil.rmtree(moved)
         # Its data: share/opspace, not the source tree.
         p = self.ok(run([OPSPACE, "bench", "--help"]), "opspace bench --help")
         self.assertIn(os.path.join(DATA, "configs/bench/paper.yaml"), p.stdout)
@@ -154,7 +175,8 @@ class Examples(SdkTest):
         # Without the variable the name is not found, and the error says where it looked.
         p = run([OPSPACE, "run", by_name, "--out", os.path.join(work, "run_none")])
         self.assertNotEqual(p.returncode, 0)
-        self.assertIn("plugin 'task_priority' not found in: " + INSTALLED_PLUGINS, p.stderr)
+        self.assertRegex(p.stderr, "plugin 'task_priority' not found in: " +
+                         re.escape(INSTALLED_PLUGINS) + "$")
 
         p = self.ok(run([OPSPACE, "plugins", "--describe", "manipulability"],
                         env=env(OPSPACE_PLUGIN_PATH=plugins)), "describe")
@@ -183,8 +205,8 @@ class Examples(SdkTest):
 class NewPlugin(SdkTest):
     def check_skeleton(self, kind, name):
         work = fresh("new_plugin_" + kind)
-        src = os.path.join(work, name)
-        p = self.ok(run([OPSPACE, "new-plugin", "--kind", kind, name, "--out", src]),
+        src = os.path.join(work, name)  # --out names the parent folder
+        p = self.ok(run([OPSPACE, "new-plugin", "--kind", kind, name, "--out", work]),
                     "new-plugin")
         self.assertIn(f"-DCMAKE_PREFIX_PATH={PREFIX}", p.stdout)
         for rel in ["CMakeLists.txt", name + ".cpp", "README.md", "test/smoke.yaml.in"]:
@@ -192,7 +214,7 @@ class NewPlugin(SdkTest):
         with open(os.path.join(src, name + ".cpp")) as f:
             self.assertIn(f'OPSPACE_REGISTER_{kind.upper()}(', f.read())
         # Not over an existing folder, unless --force.
-        p = run([OPSPACE, "new-plugin", "--kind", kind, name, "--out", src])
+        p = run([OPSPACE, "new-plugin", "--kind", kind, name, "--out", work])
         self.assertNotEqual(p.returncode, 0)
         self.assertIn("exists (--force overwrites)", p.stderr)
         build = os.path.join(src, "build")
@@ -282,6 +304,56 @@ class DocWalkthrough(SdkTest):
                           for c in ["osc_plain", "my_strategy", "row_collapse_mine"]])
         for r in rows:
             self.assertIn(r[2], {"ok", "saturated", "singular"}, r)
+
+
+class DocReference(SdkTest):
+    """The reference parts of the docs against what they describe: the helper declarations of
+    writing-plugins.md against the INSTALLED headers (what a plugin author compiles against), and
+    docs/robot-description.md against every key the robot loader reads and the shipped file has."""
+
+    @staticmethod
+    def flat(text):
+        text = re.sub(r"//[^\n]*", "", text)
+        return re.sub(r"\s+", " ", text).replace("( ", "(").replace(" )", ")")
+
+    def test_helper_declarations_are_the_installed_headers(self):
+        with open(os.path.join(SOURCE, "docs", "writing-plugins.md")) as f:
+            blocks = [b for b in re.findall(r"```cpp\n(.*?)```", f.read(), re.S)
+                      if "double smoothStep(" in b]
+        self.assertEqual(len(blocks), 1, "one cpp block of helper declarations")
+        headers = ""
+        for d, _, files in os.walk(os.path.join(PREFIX, "include", "opspace")):
+            for name in files:
+                with open(os.path.join(d, name)) as f:
+                    headers += f.read() + "\n"
+        headers = self.flat(headers)
+        decls = [d.strip() for d in self.flat(blocks[0]).split(";")]
+        decls = [d for d in decls if d]
+        self.assertGreaterEqual(len(decls), 20)
+        for d in decls:
+            self.assertIn(d + ";", headers, "not in the installed headers")
+        for name in ["computeJacobianSigmaMin", "finishOscCycle", "addOscFallbackParams",
+                     "oscFallbackFromParams", "smoothStep", "computeTaskInertia"]:
+            self.assertTrue(any(name + "(" in d for d in decls), name)
+
+    def test_robot_description_doc_has_every_key(self):
+        with open(os.path.join(SOURCE, "docs", "robot-description.md")) as f:
+            doc = f.read()
+        with open(os.path.join(SOURCE, "core", "src", "robot_description.cpp")) as f:
+            src = f.read()
+        keys = set()
+        for group in re.findall(r"requireOnlyKeys\(\{(.*?)\}\)", src, re.S):
+            keys.update(re.findall(r'"(\w+)"', group))
+        with open(os.path.join(SOURCE, "robots", "puma560", "puma560.yaml")) as f:
+            keys.update(re.findall(r"^\s*-?\s*(\w+):", f.read(), re.M))
+            f.seek(0)
+            keys.update(re.findall(r"[{,]\s*(\w+):", f.read()))
+        keys -= {"qz", "qr", "qstretch"}  # pose names (values of poses_deg)
+        self.assertGreaterEqual(len(keys), 20, keys)
+        for k in sorted(keys):  # in a code span of the doc: `k`, `motor.k`, `{k: ...}`
+            self.assertRegex(doc, r"`[^`\n]*\b" + k + r"\b", k)
+        for cited in ["modified", "Rx(alpha_{i-1}) Tx(a_{i-1}) Rz(q_i) Tz(d_i)", "erratum"]:
+            self.assertIn(cited, doc.lower() if cited == "erratum" else doc)
 
 
 class Mismatch(SdkTest):

@@ -58,6 +58,21 @@ YamlNode overridesFor(const YamlNode& overrides, const BenchController& c) {
   return YamlNode(m, overrides.file(), overrides.path());
 }
 
+/// A plugin block, or a sequence of them, with a path in `name:` made absolute against the bench
+/// file's folder `dir` (as the validation reads it): the run's config.yaml lives elsewhere.
+std::string emitPlugins(const YAML::Node& n, const std::string& dir) {
+  YAML::Node out = YAML::Clone(n);
+  auto resolve = [&](YAML::Node p) {
+    if (p.IsMap() && p["name"] && p["name"].IsScalar())
+      p["name"] = resolvePluginName(p["name"].as<std::string>(), dir);
+  };
+  if (out.IsSequence())
+    for (YAML::Node p : out) resolve(p);
+  else
+    resolve(out);
+  return emit(out);
+}
+
 }  // namespace
 
 unsigned long runSeed(const BenchConfig& bench, const BenchScenario& s, int repeat) {
@@ -87,8 +102,10 @@ std::string runConfigText(const BenchConfig& bench, const BenchScenario& s,
       }
       os << key << ": " << emit(bench.overrides->at(key).raw()) << "\n";
     }
-  os << "strategy: " << emit(c.strategy.raw()) << "\n";
-  os << "potentials: " << (c.potentials ? emit(c.potentials->raw()) : std::string("[]")) << "\n";
+  const std::string dir = fs::path(bench.file).parent_path().string();
+  os << "strategy: " << emitPlugins(c.strategy.raw(), dir) << "\n";
+  os << "potentials: " << (c.potentials ? emitPlugins(c.potentials->raw(), dir) : std::string("[]"))
+     << "\n";
   if (c.control) os << "control: " << emit(c.control->raw()) << "\n";
   os << "seed: " << runSeed(bench, s, repeat) << "\n";
   return os.str();

@@ -17,7 +17,7 @@ namespace opspace {
 /// A plugin named in a config: by name (looked up in the search path) or by path, and its
 /// parameters (a YAML map, validated against the plugin's schema when the plugin is created).
 struct PluginConfig {
-  std::string name;                 ///< Name or path, as written.
+  std::string name;  ///< A name as written, or a path made absolute against the file's folder.
   std::optional<YamlNode> params;   ///< Absent: all defaults.
   std::optional<YamlNode> node;     ///< The block that names it (file, line, key for messages).
 };

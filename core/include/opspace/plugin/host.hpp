@@ -47,25 +47,53 @@ struct PluginHandle {
   T& operator*() const { return *object; }
 };
 
+/// A library file of the search path that the host refuses, and why (one line).
+struct RefusedPlugin {
+  std::string file, reason;
+};
+
+/// What the search path holds: the plugins found, and the library files refused.
+struct PluginIndex {
+  std::vector<PluginRecord> plugins;
+  std::vector<RefusedPlugin> refused;
+};
+
+/// True when a config's plugin `name:` is a path (contains '/' or ends in .so), not a name.
+bool isPluginPath(const std::string& name_or_path);
+
+/// A config's plugin `name:` as the host should see it: a name unchanged, a path made absolute
+/// against `dir` (the folder of the file that names it), lexically normalised.
+std::string resolvePluginName(const std::string& name_or_path, const std::string& dir);
+
+/// One rule for a plugin file, by name or by path: it is a regular ELF shared object named
+/// opspace_<name>.so whose dynamic symbols hold the entry points of the registration line
+/// (read from the file, before anything of it is loaded), and its info record declares <name>.
 class PluginHost {
  public:
   /// Search folders, in order: `extra_dirs`, then OPSPACE_PLUGIN_PATH (':'-separated), then this
   /// copy's own plugin folder (the build's plugin folder for the build tree's libopspace_core,
-  /// lib/opspace/plugins beside an installed one), then the configured install prefix's
-  /// lib/opspace/plugins.
+  /// lib/opspace/plugins beside an installed one), then the running program's
+  /// ../lib/opspace/plugins (from /proc/self/exe) when that folder exists. Never a folder fixed
+  /// at configure time: an installed prefix may be moved.
   explicit PluginHost(std::vector<std::string> extra_dirs = {});
 
   const std::vector<std::string>& searchPath() const { return dirs_; }
 
-  /// Every plugin in the search path (files named opspace_<name>.so). A library that fails its
-  /// checks throws PluginError, unless skip_bad, when it is left out of the list.
+  /// Every library file opspace_<name>.so of the search path, the first of each file name (like
+  /// PATH), loaded and checked: the plugins, and the files refused with why.
+  PluginIndex index() const;
+
+  /// index().plugins; with !skip_bad, the first refusal throws its PluginError instead.
   std::vector<PluginRecord> list(bool skip_bad = false) const;
 
-  /// Finds `name_or_path`: a path (contains '/' or ends in .so) is loaded as it is; a name is
-  /// looked up as opspace_<name>.so in the search path. Throws PluginError naming the plugin
-  /// and file: not found, not a shared library, not a plugin (no info record), other interface
-  /// version or ABI tag (both values named), wrong kind, duplicate name in two files.
+  /// Finds `name_or_path`: a path (isPluginPath) is loaded as it is; a name is looked up as
+  /// opspace_<name>.so in the search path, the first folder holding it wins and no other file
+  /// is opened. Throws PluginError naming the plugin and file: not found, not a regular file,
+  /// not an ELF shared library, no plugin entry points, file name not opspace_<declared>.so,
+  /// other interface version or ABI tag (both values named), wrong kind.
   PluginRecord find(const std::string& name_or_path, PluginKind kind) const;
+  /// The same, whatever the plugin's kind.
+  PluginRecord find(const std::string& name_or_path) const;
 
   /// The schema a plugin declares.
   ParamSchema schema(const PluginRecord& record) const;

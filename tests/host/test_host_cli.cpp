@@ -1,0 +1,205 @@
+// The plugin author's path through the real `opspace` program: plugin paths relative to the
+// scenario or bench file, one name rule for a misnamed copy (search path, by path and in
+// `opspace plugins`), libasan as a strategy, plugin_dirs that are not folders, `new-plugin --out`
+// as the parent folder, and `opspace model`'s sigma_min against an SVD of J.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+
+#include <Eigen/SVD>
+
+#include "../validation/process.hpp"
+#include "opspace/robot_model.hpp"
+#include "puma_fixture.hpp"
+
+namespace opspace {
+namespace {
+
+namespace fs = std::filesystem;
+using test::ProcessResult;
+
+#define EXPECT_HAS(text, fragment) EXPECT_NE((text).find(fragment), std::string::npos) << (text)
+
+const std::string kExe = OPSPACE_EXE;
+const std::string kGood = OPSPACE_TEST_PLUGIN_DIR "/good/opspace_test_good.so";
+
+/// A valid standalone scenario with strategy `strategy` and the extra top-level `more` lines.
+std::string scenario(const std::string& strategy, const std::string& more = "") {
+  return "scenario: cli_t\nrobot: " OPSPACE_SOURCE_DIR
+         "/robots/puma560/puma560.yaml\n"
+         "initial: {q_deg: [0, -30, 120, 0, 20, 0]}\n"
+         "trajectory: {waypoints: [{duration_s: 0.5, q_deg: [0, -30, 120, 0, -20, 0]}]}\n"
+         "strategy: " +
+         strategy + "\npotentials: []\nduration_s: 0.05\n" + more;
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    unsetenv("OPSPACE_PLUGIN_PATH");
+    root_ = fs::temp_directory_path() / ("opspace_host_cli_" + std::to_string(::getpid()));
+    fs::remove_all(root_);
+    fs::create_directories(root_ / "cfg" / "lib");
+    fs::create_directories(root_ / "cfg" / "mixed");
+    fs::copy_file(kGood, root_ / "cfg" / "lib" / "opspace_test_good.so");
+    // The misnamed copy: opspace_foo.so declaring another plugin's name, beside it.
+    fs::copy_file(kGood, root_ / "cfg" / "mixed" / "opspace_test_good.so");
+    fs::copy_file(kGood, root_ / "cfg" / "mixed" / "opspace_foo.so");
+  }
+  void TearDown() override { fs::remove_all(root_); }
+
+  std::string write(const std::string& rel, const std::string& text) const {
+    const fs::path f = root_ / rel;
+    fs::create_directories(f.parent_path());
+    std::ofstream(f) << text;
+    return f.string();
+  }
+  ProcessResult opspace(std::vector<std::string> args) const {
+    args.insert(args.begin(), kExe);
+    return test::runProcess(args, root_.string());
+  }
+  /// `opspace validate` of a scenario with this strategy: "" when valid, else the one line.
+  std::string validateError(const std::string& strategy, const std::string& more = "") const {
+    const std::string f = write("cfg/run.yaml", scenario(strategy, more));
+    const ProcessResult r = opspace({"validate", f});
+    EXPECT_FALSE(r.signaled()) << r.how();
+    if (r.exitCode() == 0) return "";
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    return r.err;
+  }
+
+  fs::path root_;
+};
+
+// cwd is not the file's folder: the relative path resolves against the scenario file only.
+TEST_F(Cli, PluginPathIsRelativeToTheScenarioFile) {
+  EXPECT_EQ(validateError("{name: lib/opspace_test_good.so}"), "");
+  EXPECT_HAS(validateError("{name: nolib/opspace_test_good.so}"),
+             "run.yaml:5: key 'strategy.name': " +
+                 (root_ / "cfg/nolib/opspace_test_good.so").string() + ": no such plugin library");
+}
+
+// The bench's runs read their config.yaml from their own folders: a relative plugin path of the
+// bench file must reach them absolute.
+TEST_F(Cli, PluginPathIsRelativeToTheBenchFile) {
+  const std::string base = write("cfg/s.yaml", scenario("{name: lib/opspace_test_good.so}"));
+  const std::string bench =
+      write("cfg/bench.yaml",
+            "bench: cli\nrepeats: 1\nseed: 1\nscenarios: [s.yaml]\ncontrollers:\n"
+            "  - {label: good, strategy: {name: lib/opspace_test_good.so}}\n");
+  const std::string out = (root_ / "bench_out").string();
+  const ProcessResult r = opspace({"bench", bench, "--out", out, "--jobs", "1", "--no-report"});
+  ASSERT_EQ(r.exitCode(), 0) << r.out << r.err;
+  std::ifstream csv(out + "/summary.csv");
+  std::string header, row;
+  std::getline(csv, header);
+  std::getline(csv, row);
+  EXPECT_HAS(row, "test_good");
+  (void)base;
+}
+
+TEST_F(Cli, MisnamedCopyOnTheSearchPathAndByPath) {
+  const std::string dirs = "plugin_dirs: [mixed]\n";
+  EXPECT_EQ(validateError("{name: test_good}", dirs), "");  // the right one is unaffected
+  const std::string why = (root_ / "cfg/mixed/opspace_foo.so").string() +
+                          ": declares plugin name 'test_good', expected 'foo' (from its file name)";
+  EXPECT_HAS(validateError("{name: foo}", dirs), "key 'strategy.name': " + why);
+  EXPECT_HAS(validateError("{name: mixed/opspace_foo.so}"), "key 'strategy.name': " + why);
+  const ProcessResult r = opspace({"plugins", "--dir", (root_ / "cfg/mixed").string()});
+  ASSERT_EQ(r.exitCode(), 0) << r.err;
+  const std::string listed = r.out.substr(0, r.out.find("refused:"));
+  EXPECT_HAS(listed, (root_ / "cfg/mixed/opspace_test_good.so").string());
+  EXPECT_EQ(listed.find("opspace_foo.so"), std::string::npos) << r.out;
+  EXPECT_HAS(r.out, "refused:\n  " + why + "\n");
+}
+
+TEST_F(Cli, LibasanAsAStrategyIsAOneLineError) {
+  if (!fs::is_regular_file(OPSPACE_LIBASAN)) GTEST_SKIP() << "no libasan";
+  const std::string lib = fs::path(OPSPACE_LIBASAN).lexically_normal().string();
+  EXPECT_HAS(validateError("{name: " + lib + "}"),
+             "run.yaml:5: key 'strategy.name': " + lib +
+                 ": not an opspace plugin (no opspace_plugin_info)");
+  const ProcessResult r =
+      opspace({"run", (root_ / "cfg/run.yaml").string(), "--out", (root_ / "asan_out").string()});
+  EXPECT_NE(r.exitCode(), 0);
+  EXPECT_FALSE(r.signaled());
+  EXPECT_HAS(r.err, lib + ": not an opspace plugin (no opspace_plugin_info)");
+  EXPECT_FALSE(fs::exists(root_ / "asan_out"));
+}
+
+TEST_F(Cli, PluginDirsThatAreNotFoldersAreRefused) {
+  write("cfg/a_file", "x\n");
+  EXPECT_HAS(validateError("{name: osc_plain}", "plugin_dirs: [lib, nope]\n"),
+             "run.yaml:8: key 'plugin_dirs[1]': expected an existing folder, got '" +
+                 (root_ / "cfg/nope").string() + "', which does not exist");
+  EXPECT_HAS(validateError("{name: osc_plain}", "plugin_dirs: [a_file]\n"),
+             "run.yaml:8: key 'plugin_dirs[0]': expected an existing folder, got '" +
+                 (root_ / "cfg/a_file").string() + "', which is not a folder");
+  // In a bench file's overrides: relative to the bench file, at its line.
+  write("cfg/s.yaml", scenario("{name: osc_plain}"));
+  const std::string bench = write(
+      "cfg/bench.yaml",
+      "bench: cli\nscenarios: [s.yaml]\ncontrollers: [{label: a, strategy: {name: osc_plain}}]\n"
+      "overrides: {plugin_dirs: [nope]}\n");
+  const ProcessResult r = opspace({"validate", bench});
+  EXPECT_NE(r.exitCode(), 0);
+  EXPECT_HAS(r.err,
+             "bench.yaml:4: key 'overrides.plugin_dirs[0]': expected an existing folder, got '" +
+                 (root_ / "cfg/nope").string() + "', which does not exist");
+}
+
+TEST_F(Cli, NewPluginOutIsTheParentFolder) {
+  const fs::path parent = root_ / "np";
+  const ProcessResult r =
+      opspace({"new-plugin", "--kind", "strategy", "cli_thing", "--out", parent.string()});
+  ASSERT_EQ(r.exitCode(), 0) << r.err;
+  EXPECT_HAS(r.out, "wrote " + (parent / "cli_thing").string() + "/:");
+  for (const char* rel : {"CMakeLists.txt", "cli_thing.cpp", "README.md", "test/smoke.yaml.in"})
+    EXPECT_TRUE(fs::is_regular_file(parent / "cli_thing" / rel)) << rel;
+  EXPECT_FALSE(fs::exists(parent / "CMakeLists.txt"));
+  std::ifstream readme(parent / "cli_thing" / "README.md");
+  const std::string text((std::istreambuf_iterator<char>(readme)), {});
+  EXPECT_HAS(text, "is relative to the scenario file, not to\nthe working directory");
+  const ProcessResult again = opspace({"new-plugin", "cli_thing", "--out", parent.string()});
+  EXPECT_NE(again.exitCode(), 0);
+  EXPECT_HAS(again.err,
+             (parent / "cli_thing" / "CMakeLists.txt").string() + " exists (--force overwrites)");
+}
+
+double jsonNumber(const std::string& json, const std::string& key) {
+  std::smatch m;
+  EXPECT_TRUE(std::regex_search(json, m, std::regex("\"" + key + "\": *([-+0-9.eE]+)"))) << json;
+  return m.empty() ? NAN : std::stod(m[1]);
+}
+
+// sigma_min against an independent computation: the SVD of diag(I/L, I) J (the model uses the
+// eigenvalues of J J^T), at a general pose and at the wrist lock (S5 = 0: J is singular).
+TEST_F(Cli, ModelPrintsSigmaMinOfTheScaledJacobian) {
+  const Model model(test::puma());
+  Data data(model);
+  const Vec6 q(0.3, -0.8, 1.2, 0.4, 0.9, -0.2);
+  computeAll(model, data, q, Vec6::Zero());
+  for (const double L : {1.0, 0.5}) {
+    Mat6 J = data.J_0;
+    J.topRows<3>() /= L;
+    const double svd = Eigen::JacobiSVD<Mat6>(J).singularValues().minCoeff();
+    const ProcessResult r = opspace(
+        {"model", "--q", "0.3 -0.8 1.2 0.4 0.9 -0.2", "--json", "--length-m", std::to_string(L)});
+    ASSERT_EQ(r.exitCode(), 0) << r.err;
+    EXPECT_NEAR(jsonNumber(r.out, "sigma_min"), svd, 1e-9 * (1.0 + svd));
+    EXPECT_EQ(jsonNumber(r.out, "sigma_min_length_m"), L);
+  }
+  const ProcessResult lock = opspace({"model", "--q", "0 -1.5708 1.5708 0 0 0"});
+  ASSERT_EQ(lock.exitCode(), 0) << lock.err;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(lock.out, m,
+                                std::regex("sigma_min of diag\\(I/L, I\\) J, L = 1 m: (\\S+)\n")))
+      << lock.out;
+  EXPECT_LT(std::abs(std::stod(m[1])), 1e-6);
+}
+
+}  // namespace
+}  // namespace opspace
