@@ -185,7 +185,8 @@ TEST_F(Cli, ModelPrintsSigmaMinOfTheScaledJacobian) {
   for (const double L : {1.0, 0.5}) {
     Mat6 J = data.J_0;
     J.topRows<3>() /= L;
-    const double svd = Eigen::JacobiSVD<Mat6>(J).singularValues().minCoeff();
+    const Eigen::JacobiSVD<Eigen::MatrixXd> decomposition(Eigen::MatrixXd{J});
+    const double svd = decomposition.singularValues().minCoeff();
     const ProcessResult r = opspace(
         {"model", "--q", "0.3 -0.8 1.2 0.4 0.9 -0.2", "--json", "--length-m", std::to_string(L)});
     ASSERT_EQ(r.exitCode(), 0) << r.err;

@@ -169,7 +169,7 @@ TEST_F(Host, MisnamedCopyIsRefusedEverywhereAndDoesNotBreakTheRightOne) {
   EXPECT_HAS(findError({dir("dup")}, "dup_copy"), why);
   EXPECT_HAS(findError({}, lib("dup", "dup_copy")), why);  // by path: the same refusal
   EXPECT_HAS(errorOf<PluginError>(
-                 [&] { PluginHost({}).createStrategy(lib("dup", "dup_copy"), nullptr, model); }),
+                 [&] { PluginHost().createStrategy(lib("dup", "dup_copy"), nullptr, model); }),
              why);
   const PluginIndex index = host.index();
   ASSERT_EQ(index.refused.size(), 1u);
