@@ -22,7 +22,7 @@ potentials:
   - {name: posture}
   - name: joint_limits
     params: ~
-plugin_dirs: [../../build/plugins, /nonexistent]
+plugin_dirs: [../../plugins, .]  # folders that exist (parsed as in configs/scenarios)
 duration_s: 3.0
 seed: 42
 imperfections:
