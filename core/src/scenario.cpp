@@ -147,6 +147,25 @@ void readControl(const YamlNode& n, Scenario& s) {
   }
 }
 
+void readGoal(const YamlNode& n, GoalConfig& g) {
+  n.requireOnlyKeys({"pos_floor_mm", "ori_floor_deg", "settle_s"});
+  if (n.has("pos_floor_mm")) g.pos_floor_mm = positive(n.at("pos_floor_mm"), 1e5);
+  if (n.has("ori_floor_deg")) g.ori_floor_deg = positive(n.at("ori_floor_deg"), 180.0);
+  if (n.has("settle_s")) g.settle_s = n.at("settle_s").asDoubleIn(0.0, 1e4);
+}
+
+void readMetrics(const YamlNode& n, const std::string& dir, MetricsConfig& m) {
+  n.requireOnlyKeys({"window_from"});
+  if (!n.has("window_from")) return;
+  const YamlNode w = n.at("window_from");
+  const std::string given = w.asString();
+  m.window_from = resolvePath(dir, given);
+  m.node = w;
+  if (given.empty() || !boost::filesystem::is_regular_file(m.window_from))
+    w.fail("a scenario file (relative to this file)",
+           "'" + given + "'" + (given.empty() ? "" : ", not a file: " + m.window_from));
+}
+
 }  // namespace
 
 long Scenario::cycles() const { return std::lround(duration_s * rate_hz); }
@@ -156,7 +175,7 @@ namespace {
 const std::initializer_list<const char*> kScenarioKeys = {
     "base",     "scenario",   "description", "robot",       "initial",       "trajectory",
     "control",  "strategy",   "potentials",  "plugin_dirs", "duration_s",    "seed",
-    "imperfections", "plant", "safety"};
+    "imperfections", "plant", "safety", "goal", "metrics"};
 
 // Control periods of one run at most: the run keeps one trace row (~1 kB) per period in memory.
 constexpr double kMaxCycles = 1e6;
@@ -260,6 +279,14 @@ void applyScenarioKeys(const YamlNode& root, const std::string& dir, Scenario& s
       s.safety.fallback_kd_per_s = p.at("fallback_kd_per_s").asDoubleIn(0.0, 1e3);
     if (p.has("compute_budget_us"))
       s.safety.compute_budget_us = p.at("compute_budget_us").asDoubleIn(0.0, 1e6);
+  }
+  if (root.has("goal")) {
+    s.goal = GoalConfig{};  // a block replaces the base's block whole
+    readGoal(root.at("goal"), s.goal);
+  }
+  if (root.has("metrics")) {
+    s.metrics = MetricsConfig{};
+    readMetrics(root.at("metrics"), dir, s.metrics);
   }
 }
 
@@ -436,6 +463,12 @@ std::string canonicalText(const Scenario& s) {
      << " delay=" << im.control_delay_cycles << "\n";
   os << "rotor=" << s.plant.rotor_mount << " accuracy=" << s.plant.integrator_accuracy
      << " kd=" << s.safety.fallback_kd_per_s << " budget=" << s.safety.compute_budget_us << "\n";
+  os << "goal=" << s.goal.pos_floor_mm << "," << s.goal.ori_floor_deg << ",";
+  if (s.goal.settle_s)
+    os << *s.goal.settle_s;
+  else
+    os << "derived";
+  os << " window_from=" << s.metrics.window_from << "\n";
   return os.str();
 }
 

@@ -5,8 +5,13 @@
 //   Gamma0_i = w_i clamp(gain (f(s_lo) - f(s_hi)) - kv min(1, f(s_lo) + f(s_hi)) q_i',
 //                        -max_torque, max_torque)
 // Zero outside the bands, C1 at their inner edges; continuous (not C1) where the clamp acts.
-// Angles are not wrapped: the plant has no stops and counts turns.
+// q is compared with a range of less than one turn through its equivalent nearest to the range
+// (wrapIntoRange: q and q + 2 pi are the same pose of a joint without stops, the plant counts
+// turns); a multi-turn joint (range >= 360 deg, the PUMA's q4 and q6) is never wrapped. Half way
+// through the gap outside such a range both limits are equally far and the push changes side.
 #include <algorithm>
+
+#include "opspace/joint_range.hpp"
 
 #include "opspace/plugin/register.hpp"
 #include "opspace/potential_util.hpp"
@@ -43,7 +48,7 @@ class JointLimits final : public opspace::NullSpacePotential {
 
   void compute(const opspace::PotentialInput& in, opspace::Vec6& gamma0) override {
     for (int i = 0; i < opspace::kDof; ++i) {
-      const double q = in.data.q[i];
+      const double q = opspace::wrapIntoRange(in.data.q[i], lo_[i], hi_[i]);
       const double f_lo = opspace::jointLimitProfile((lo_[i] + band_ - q) / band_);
       const double f_hi = opspace::jointLimitProfile((q - hi_[i] + band_) / band_);
       const double t = gain_ * (f_lo - f_hi) - kv_ * std::min(1.0, f_lo + f_hi) * in.data.qd[i];
@@ -59,5 +64,5 @@ class JointLimits final : public opspace::NullSpacePotential {
 
 }  // namespace
 
-OPSPACE_REGISTER_POTENTIAL(JointLimits, "joint_limits", "1.0.0",
+OPSPACE_REGISTER_POTENTIAL(JointLimits, "joint_limits", "1.1.0",
                            "Repulsion from the joint ranges of the robot description, C1 band")

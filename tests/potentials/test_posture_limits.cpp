@@ -62,7 +62,8 @@ TEST(Posture, ComputeDoesNotAllocate) {
   test::expectNoAllocation(*p, s);
 }
 
-// Joint i swept from its lower limit - 2 band to + 2 band (and the same at the upper limit);
+// Joint i swept from its lower limit - 1.5 band to + 1.5 band (and the same at the upper limit;
+// not to 2 band: the middle of a 40 deg gap outside a range is as near the other limit);
 // the other joints at the middle of their ranges.
 Vec6 midRange() {
   Vec6 q;
@@ -72,6 +73,8 @@ Vec6 midRange() {
   }
   return q;
 }
+
+constexpr double kReach = 1.5;  // bands either side of each limit
 
 TEST(JointLimits, ZeroInsideC1AtTheBandAndPushesAwayFromEachLimit) {
   auto p = test::loadPotential("joint_limits", "kv: 0.0\nmax_torque: 1000.0");
@@ -85,15 +88,15 @@ TEST(JointLimits, ZeroInsideC1AtTheBandAndPushesAwayFromEachLimit) {
     for (double limit : {j.q_min_rad, j.q_max_rad}) {
       const double away = limit == j.q_min_rad ? 1.0 : -1.0;  // direction into the range
       const int n = 4000;
-      const double h = 4.0 * band / n;
-      const auto g = test::sweep(*p, s, limit - 2.0 * band, limit + 2.0 * band, n,
+      const double h = 2.0 * kReach * band / n;
+      const auto g = test::sweep(*p, s, limit - kReach * band, limit + kReach * band, n,
                                  [&](PotScene& sc, double qi) {
                                    Vec6 q = midRange();
                                    q[i] = qi;
                                    sc.setState(q);
                                  });
       for (int k = 0; k <= n; ++k) {
-        const double qi = limit - 2.0 * band + h * k;
+        const double qi = limit - kReach * band + h * k;
         const double depth = away * (limit - qi) / band + 1.0;  // 1 at the limit, 0 at the edge
         EXPECT_TRUE(g[k].head(i).isZero(0.0) && g[k].tail(5 - i).isZero(0.0));
         if (depth <= 1e-9) {  // the band edge, up to rounding
@@ -114,16 +117,16 @@ TEST(JointLimits, ZeroInsideC1AtTheBandAndPushesAwayFromEachLimit) {
   }
   // C1 profile: |slope change| <= |f''| h = 2 gain / band^2 h.
   std::printf("  max jump %.2e N m, max slope change %.3e N m/rad (bound %.3e)\n", worst_jump,
-              worst_slope_jump, 2.0 * gain / (band * band) * (4.0 * band / 4000) * 1.01);
+              worst_slope_jump, 2.0 * gain / (band * band) * (2.0 * kReach * band / 4000) * 1.01);
   EXPECT_LT(worst_jump, 0.01 * 3.0 * gain);
-  EXPECT_LE(worst_slope_jump, 2.0 * gain / (band * band) * (4.0 * band / 4000) * 1.01);
+  EXPECT_LE(worst_slope_jump, 2.0 * gain / (band * band) * (2.0 * kReach * band / 4000) * 1.01);
 }
 
 TEST(JointLimits, ClampDampingAndWeights) {
   auto p = test::loadPotential("joint_limits", "weights: [1, 1, 1, 0, 1, 1]");
   PotScene s;
   Vec6 q = midRange();
-  q[0] = test::puma().joints[0].q_min_rad - 1.0;  // far past the limit: clamped at 30 N m
+  q[0] = test::puma().joints[0].q_min_rad - 15.0 * kDeg;  // f = 4: 40 N m, clamped at 30
   q[3] = test::puma().joints[3].q_min_rad;        // weight 0
   q[1] = test::puma().joints[1].q_max_rad - 5.0 * kDeg;  // half into the band, moving out
   Vec6 qd = Vec6::Zero();

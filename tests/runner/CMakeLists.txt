@@ -7,3 +7,7 @@ if(TARGET hosttest_good_test_nan)
   target_compile_definitions(test_closed_loop PRIVATE
                              OPSPACE_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/test_plugins/good")
 endif()
+opspace_add_test(test_metrics SOURCES test_metrics.cpp LIBS opspace_runner opspace_alloc_counter)
+opspace_add_test(test_run_status SOURCES test_run_status.cpp
+                 LIBS opspace_runner Boost::filesystem)
+add_dependencies(test_run_status opspace_osc_plain opspace_row_collapse)

@@ -38,11 +38,6 @@ struct RunSlot {
   std::string outcome;  ///< "" until done; "ok" or what went wrong with the process.
 };
 
-const char* const kMetrics[] = {
-    "status",          "failed_plugin",        "rms_pos_err_mm",        "max_pos_err_mm",
-    "final_pos_err_mm", "rms_ori_err_deg",     "max_ori_err_deg",       "final_ori_err_deg",
-    "peak_cmd_torque_ratio", "saturated_fraction", "peak_torque_rate_Nm_s",
-    "peak_joint_speed_rad_s", "time_singular_s", "restarts",            "cycles"};
 const char* const kTiming[] = {"cycle_us_median", "cycle_us_p99", "heap_allocs_per_cycle", "wall_s"};
 
 pid_t spawnRun(const std::string& exe, const RunSlot& r) {
@@ -97,6 +92,15 @@ YAML::Node readJson(const std::string& path) {
 std::string scalar(const YAML::Node& n, const char* key) {
   const YAML::Node v = n[key];
   return v && v.IsScalar() ? v.Scalar() : "";
+}
+
+// A summary.json value as a CSV field: a list (the flags) joined by '+', null empty.
+std::string summaryField(const YAML::Node& n, const char* key) {
+  const YAML::Node v = n[key];
+  if (!v || !v.IsSequence()) return scalar(n, key);
+  std::string out;
+  for (const auto& e : v) out += (out.empty() ? "" : "+") + (e.IsScalar() ? e.Scalar() : "");
+  return out;
 }
 
 std::string benchJson(const BenchConfig& b, double wall_s) {
@@ -197,7 +201,7 @@ int runBench(const BenchConfig& b, const BenchOptions& o) {
 
   int crashed = 0;
   std::string summary = "scenario,controller,strategy,potentials,repeat,seed";
-  for (const char* m : kMetrics) summary += std::string(",") + m;
+  for (const SummaryField& f : summaryFields()) summary += std::string(",") + f.name;
   summary += "\n";
   std::string timing = "scenario,controller,repeat";
   for (const char* m : kTiming) timing += std::string(",") + m;
@@ -209,12 +213,13 @@ int runBench(const BenchConfig& b, const BenchOptions& o) {
                std::to_string(runSeed(b, *r.scenario, r.repeat));
     const YAML::Node js = r.outcome == "ok" ? readJson(r.dir + "/summary.json")
                                                : YAML::Node(YAML::NodeType::Undefined);
-    if (!js.IsDefined()) {
-      ++crashed;
-      summary += ",crashed," + csvField(r.outcome);
-      for (std::size_t i = 2; i < std::size(kMetrics); ++i) summary += ",";
-    } else {
-      for (const char* m : kMetrics) summary += "," + csvField(scalar(js, m));
+    if (!js.IsDefined()) ++crashed;
+    for (const SummaryField& f : summaryFields()) {  // a crashed run: how it died, no metrics
+      const std::string name = f.name;
+      summary += "," + (js.IsDefined()            ? csvField(summaryField(js, f.name))
+                        : name == "status"        ? std::string("crashed")
+                        : name == "failed_plugin" ? csvField(r.outcome)
+                                                  : std::string());
     }
     summary += "\n";
     timing += csvField(r.scenario->name) + "," + csvField(r.controller->label) + "," +

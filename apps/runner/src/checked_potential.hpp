@@ -8,6 +8,7 @@
 #include <string>
 
 #include "opspace/plugin/potential.hpp"
+#include "opspace/runner/metrics.hpp"
 
 namespace opspace {
 
@@ -25,20 +26,20 @@ class CheckedPotential final : public NullSpacePotential {
       inner_->compute(in, gamma0);
     } catch (const std::exception& e) {
       addTime(t0);
-      status_ = "failed";
+      status_ = kRunFailed;
       what_ = std::string("compute threw: ") + e.what();
       gamma0.setZero();
       return;
     } catch (...) {
       addTime(t0);
-      status_ = "failed";
+      status_ = kRunFailed;
       what_ = "compute threw a non-standard exception";
       gamma0.setZero();
       return;
     }
     addTime(t0);
     if (!gamma0.allFinite()) {
-      status_ = "diverged";
+      status_ = kRunDiverged;
       what_ = "compute returned a non-finite Gamma0";
       gamma0.setZero();
     }
@@ -47,15 +48,15 @@ class CheckedPotential final : public NullSpacePotential {
   void startCycle() { cycle_us_ = 0.0; }
   /// Time spent in this potential's compute since startCycle().
   double cycleUs() const { return cycle_us_; }
-  bool failed() const { return status_ != nullptr; }
-  const char* status() const { return status_; }
+  bool failed() const { return status_ != RunFlag{}; }
+  RunFlag status() const { return status_; }
   const std::string& name() const { return name_; }
   const std::string& what() const { return what_; }
 
  private:
   NullSpacePotential* inner_;
   std::string name_;
-  const char* status_ = nullptr;
+  RunFlag status_{};  ///< kRunFailed or kRunDiverged once it failed.
   std::string what_;
   double cycle_us_ = 0.0;
 

@@ -13,10 +13,10 @@
 #include "opspace/osc.hpp"
 #include "opspace/plugin/host.hpp"
 #include "opspace/robot_model.hpp"
-#include "opspace/runner/trace.hpp"
 #include "opspace/runner/validate.hpp"
 #include "opspace/sim/plant.hpp"
 #include "run_files.hpp"
+#include "run_log.hpp"
 
 namespace opspace {
 
@@ -53,9 +53,13 @@ double percentile(std::vector<double> v, double p) {
   return v[k];
 }
 
-void fail(RunMetrics& m, const char* status, const std::string& who, const std::string& what) {
-  if (m.status == "diverged" || m.status == "failed") return;  // first cause wins
-  m.status = status;
+bool stopped(const RunMetrics& m) {
+  return (m.flags & (kRunDiverged | kRunFailed)) != 0;
+}
+
+void fail(RunMetrics& m, RunFlag flag, const std::string& who, const std::string& what) {
+  if (stopped(m)) return;  // first cause wins
+  m.flags |= flag;
   m.failed_plugin = who;
   m.failure = what;
 }
@@ -79,7 +83,7 @@ void overBudget(RunMetrics& m, const std::string& strategy, const std::vector<Ch
       worst = p.cycleUs();
     }
   const double share = who == strategy ? own : worst;
-  fail(m, "failed", who,
+  fail(m, kRunFailed, who,
        "compute took " + microseconds(us) + " (" + who + ": " + microseconds(share) +
            "), over the budget of " + microseconds(budget_us) + " (safety.compute_budget_us)");
 }
@@ -96,8 +100,6 @@ RunResult runScenario(const Scenario& s, const RunOptions& o) {
   const PluginHost host(scenarioPluginDirs(s, o.extra_plugin_dirs));
   const Model model(perturbedModel(s, s.seed));  // the controller's own model
   Data data(model);
-  const Model truth(s.robot);  // the host's measurement model (exact kinematics)
-  Data truth_data(truth);
   ScenarioPlugins plugins = createScenarioPlugins(s, host, model);
   PluginHandle<Strategy>& strategy = plugins.strategy;
   std::vector<PluginHandle<NullSpacePotential>>& potentials = plugins.potentials;
@@ -132,11 +134,10 @@ RunResult runScenario(const Scenario& s, const RunOptions& o) {
   cycle_us.reserve(static_cast<std::size_t>(n));
   std::vector<Vec6> delay_line(static_cast<std::size_t>(s.imperfections.control_delay_cycles) + 1,
                                Vec6::Zero());
-  TraceWriter trace(o.write_trace ? n : 0);
-  MetricsAccumulator acc;
+  RunLog log(s, original, o.write_trace);
   const bool counting = allocationCountingEnabled();
   std::uint64_t allocs = 0;
-  bool safe_mode = false, any_singular_solve = false, any_saturated = false;
+  bool safe_mode = false;
   Vec6 q_meas, qd_meas;
   SingularitySet host_dirs;
 
@@ -159,9 +160,9 @@ RunResult runScenario(const Scenario& s, const RunOptions& o) {
       try {
         strategy->compute(in, out);
       } catch (const std::exception& e) {
-        fail(m, "failed", strategy.record.name, std::string("compute threw: ") + e.what());
+        fail(m, kRunFailed, strategy.record.name, std::string("compute threw: ") + e.what());
       } catch (...) {
-        fail(m, "failed", strategy.record.name, "compute threw a non-standard exception");
+        fail(m, kRunFailed, strategy.record.name, "compute threw a non-standard exception");
       }
     }
     const auto c1 = Clock::now();
@@ -170,18 +171,18 @@ RunResult runScenario(const Scenario& s, const RunOptions& o) {
     cycle_us.push_back(us);
     for (const auto& c : checked)
       if (c.failed()) fail(m, c.status(), c.name(), c.what());
-    if (!safe_mode && m.status != "failed" && !out.tau.allFinite())
-      fail(m, "diverged", strategy.record.name, "compute returned a non-finite torque");
+    if (!safe_mode && !stopped(m) && !out.tau.allFinite())
+      fail(m, kRunDiverged, strategy.record.name, "compute returned a non-finite torque");
     if (!safe_mode && s.safety.compute_budget_us > 0 && us > s.safety.compute_budget_us)
       overBudget(m, strategy.record.name, checked, us, s.safety.compute_budget_us);
-    safe_mode = safe_mode || m.status == "failed" || m.status == "diverged";
+    safe_mode = safe_mode || stopped(m);
     if (safe_mode) {
       out = StrategyOutput{};
       out.mode = "safe_hold";
       out.tau = computeSafeHoldTorque(data, s.safety.fallback_kd_per_s);
     }
-    any_singular_solve = any_singular_solve || out.status == SolveStatus::kSingular;
-    if (out.restart_trajectory && !safe_mode) {
+    const bool reanchored = out.restart_trajectory && !safe_mode;
+    if (reanchored) {
       current = current.restartedFrom(t, data.T_0c, data.twist_0, s.restart_min_duration_s);
       ++m.restarts;
     }
@@ -189,57 +190,25 @@ RunResult runScenario(const Scenario& s, const RunOptions& o) {
     // saturate
     const Vec6 tau_sat = out.tau.cwiseMax(-limits).cwiseMin(limits);
     const bool saturated = (out.tau.cwiseAbs().array() > limits.array()).any();
-    any_saturated = any_saturated || saturated;
     std::rotate(delay_line.begin(), delay_line.begin() + 1, delay_line.end());
     delay_line.back() = tau_sat;
     if (k == 0) std::fill(delay_line.begin(), delay_line.end(), tau_sat);
     const Vec6 tau_apply = delay_line.front();
 
-    // log (true state at t, against the original trajectory)
-    computeForwardKinematics(truth, truth_data, q_true);
-    computeJacobian(truth, truth_data);
-    const TaskTarget reference = original.evaluate(t);
-    const Vec6 e = computeTaskError(truth_data.T_0c, reference.pose);
-    const SingularityMeasures& sm = truth_data.measures;
-    const unsigned host_active = HostDetector::activeFlags(sm);
-    const bool host_singular = host_active != 0;
-    acc.addCycle(e.head<3>().norm(), e.tail<3>().norm(), out.tau, limits, saturated, qd_true,
-                 host_singular, dt);
-    if (o.write_trace) {
-      TraceRow r;
-      r.t = t;
-      r.q = q_true;
-      r.qd = qd_true;
-      r.tau_cmd = out.tau;
-      r.tau_applied = tau_apply;
-      r.pos = truth_data.T_0c.translation();
-      r.pos_des = reference.pose.translation();
-      r.rot = rotationLog(truth_data.T_0c.linear());
-      r.rot_des = rotationLog(reference.pose.linear());
-      r.pos_err_mm = 1e3 * e.head<3>().norm();
-      r.ori_err_deg = e.tail<3>().norm() * 180.0 / M_PI;
-      r.head_m = sm.head_m;
-      r.elbow_m = sm.elbow_m;
-      r.wrist = sm.wrist;
-      r.sigma_min = computeJacobianSigmaMin(truth_data, 1.0);
-      r.host_singular = host_singular;
-      r.mode = out.mode;
-      r.active = out.singular.active;
-      r.rows_removed = out.rows_removed;
-      r.restart = out.restart_trajectory;
-      trace.add(r);
-    }
+    // log (true state at t, against the original path, the reference in use and the goal)
+    const unsigned host_active =
+        log.add({t, q_true, qd_true, desired, out, tau_apply, saturated, reanchored});
 
     if (o.on_cycle) {
       CycleView v;
       v.t = t;
       v.q = q_true;
-      v.actual = truth_data.T_0c;
+      v.actual = log.truthData().T_0c;
       v.desired = desired.pose;
       v.mode = out.mode;
       v.strategy_active = out.singular.active;
       v.host_active = host_active;
-      computeDegenerateDirections(truth, truth_data, v.directions);
+      computeDegenerateDirections(log.truth(), log.truthData(), v.directions);
       if (out.singular.active & kHeadLock) v.directions.head_dir = out.singular.head_dir;
       if (out.singular.active & kElbowLock) v.directions.elbow_dir = out.singular.elbow_dir;
       if (out.singular.active & kWristLock) v.directions.wrist_dir = out.singular.wrist_dir;
@@ -251,24 +220,24 @@ RunResult runScenario(const Scenario& s, const RunOptions& o) {
     try {
       plant.step(tau_apply);
     } catch (const std::exception& e2) {
-      fail(m, "diverged", "plant", std::string("simulation failed: ") + e2.what());
+      fail(m, kRunDiverged, "plant", std::string("simulation failed: ") + e2.what());
       break;
     }
     if (!plant.q().allFinite() || plant.qd().cwiseAbs().maxCoeff() > 1e3) {
-      fail(m, "diverged", "plant", "joint speed above 1000 rad/s or non-finite state");
+      fail(m, kRunDiverged, "plant", "joint speed above 1000 rad/s or non-finite state");
       break;
     }
   }
 
-  acc.finish(m);
-  if (m.status == "ok" && any_singular_solve) m.status = "singular";
-  if (m.status == "ok" && any_saturated) m.status = "saturated";
+  log.finish(m, current.endTime());
+  m.status = statusWord(m.flags);
   result.timing.cycle_us_median = percentile(cycle_us, 0.5);
   result.timing.cycle_us_p99 = percentile(cycle_us, 0.99);
   result.timing.heap_allocs_per_cycle =
       counting ? static_cast<double>(allocs) / static_cast<double>(std::max<long>(m.cycles, 1)) : -1.0;
   result.timing.wall_s = std::chrono::duration<double>(Clock::now() - wall0).count();
-  if (!o.out_dir.empty()) writeRunFiles(s, result, o.write_trace ? &trace.text() : nullptr, o.out_dir);
+  if (!o.out_dir.empty())
+    writeRunFiles(s, result, o.write_trace ? &log.traceText() : nullptr, o.out_dir);
   return result;
 }
 

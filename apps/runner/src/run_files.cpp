@@ -11,6 +11,7 @@
 
 #include "opspace/error.hpp"
 #include "opspace/json_writer.hpp"
+#include "opspace/runner/singular_window.hpp"
 
 #ifndef OPSPACE_GIT_REVISION
 #define OPSPACE_GIT_REVISION "unknown"
@@ -42,29 +43,57 @@ void writeFileAtomically(const std::string& path, const std::string& text) {
   }
 }
 
+namespace {
+void writeValue(JsonWriter& w, const SummaryValue& v) {
+  switch (v.kind) {
+    case SummaryValue::Kind::kNull:
+      w.nullValue();
+      break;
+    case SummaryValue::Kind::kReal:
+      w.value(v.real);
+      break;
+    case SummaryValue::Kind::kInteger:
+      w.value(v.integer);
+      break;
+    case SummaryValue::Kind::kText:
+      w.value(v.text);
+      break;
+    case SummaryValue::Kind::kFlags:
+      w.beginArray();
+      for (int i = 0; i < kRunFlagCount; ++i)
+        if (v.flags & (1u << i)) w.value(runFlagName(static_cast<RunFlag>(1u << i)));
+      w.endArray();
+      break;
+  }
+}
+}  // namespace
+
 std::string summaryJson(const Scenario& s, const RunResult& r) {
   const RunMetrics& m = r.metrics;
   JsonWriter w(10);
   w.beginObject();
   w.key("scenario").value(s.name);
-  w.key("status").value(m.status);
-  if (!m.failed_plugin.empty()) {
-    w.key("failed_plugin").value(m.failed_plugin);
-    w.key("failure").value(m.failure);
+  for (const SummaryField& f : summaryFields()) writeValue(w.key(f.name), f.get(m));
+  if (!m.failure.empty()) w.key("failure").value(m.failure);
+  // The values the goal and the windows were judged with (goal.hpp, metrics.hpp).
+  w.key("goal").beginObject();
+  w.key("pos_floor_mm").value(s.goal.pos_floor_mm);
+  w.key("ori_floor_deg").value(s.goal.ori_floor_deg);
+  w.key("settle_s").value(goalSettleTime(s.goal, s.gains));
+  w.key("settle_from").value(s.goal.settle_s ? "scenario" : "gains");
+  w.key("reference_end_s").value(m.reference_end_s);
+  w.key("deadline_s").value(m.goal_deadline_s);
+  w.endObject();
+  w.key("windows").beginObject();
+  // metrics.window_from as written (relative to its file), or null: the run's own path.
+  if (s.metrics.node) {
+    w.key("singular_from").value(s.metrics.node->asString());
+  } else {
+    w.key("singular_from").nullValue();
   }
-  w.key("rms_pos_err_mm").value(m.rms_pos_err_mm);
-  w.key("max_pos_err_mm").value(m.max_pos_err_mm);
-  w.key("final_pos_err_mm").value(m.final_pos_err_mm);
-  w.key("rms_ori_err_deg").value(m.rms_ori_err_deg);
-  w.key("max_ori_err_deg").value(m.max_ori_err_deg);
-  w.key("final_ori_err_deg").value(m.final_ori_err_deg);
-  w.key("peak_cmd_torque_ratio").value(m.peak_cmd_torque_ratio);
-  w.key("saturated_fraction").value(m.saturated_fraction);
-  w.key("peak_torque_rate_Nm_s").value(m.peak_torque_rate_Nm_s);
-  w.key("peak_joint_speed_rad_s").value(m.peak_joint_speed_rad_s);
-  w.key("time_singular_s").value(m.time_singular_s);
-  w.key("restarts").value(m.restarts);
-  w.key("cycles").value(m.cycles);
+  w.key("singular_margin_s").value(kSingularWindowMargin_s);
+  w.key("exit_s").value(static_cast<double>(exitWindowCycles(s.gains, s.dt())) * s.dt());
+  w.endObject();
   w.key("provenance").beginObject();
   w.key("opspace_revision").value(opspaceRevision());
   w.key("config_hash").value(r.config_hash);

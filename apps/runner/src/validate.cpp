@@ -3,6 +3,7 @@
 #include "opspace/error.hpp"
 #include "opspace/robot_model.hpp"
 #include "opspace/runner/bench.hpp"
+#include "opspace/runner/singular_window.hpp"
 
 namespace opspace {
 
@@ -55,6 +56,7 @@ void validateScenario(const Scenario& s, const std::vector<std::string>& extra_p
   const PluginHost host(scenarioPluginDirs(s, extra_plugin_dirs));
   const Model model(perturbedModel(s, s.seed));
   (void)createScenarioPlugins(s, host, model);
+  if (!s.metrics.window_from.empty()) (void)windowSibling(s);
 }
 
 ConfigKind configKind(const YamlNode& root) {

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "opspace/goal.hpp"
 #include "opspace/plugin/strategy.hpp"
 #include "opspace/robot_description.hpp"
 #include "opspace/trajectory.hpp"
@@ -53,6 +54,14 @@ struct SafetyConfig {
   double compute_budget_us = 0.0;      ///< 0: no budget check.
 };
 
+/// How the run's metrics are taken (docs/scenario-config.md, "Outputs").
+struct MetricsConfig {
+  /// A scenario whose singular window this run uses (a nonsingular twin names its singular
+  /// sibling), resolved against the file; "": the run's own window.
+  std::string window_from;
+  std::optional<YamlNode> node;  ///< The window_from key (file, line, key for messages).
+};
+
 struct Scenario {
   std::string file;  ///< The config file ("" when built in code).
   std::string name;
@@ -74,6 +83,8 @@ struct Scenario {
   Imperfections imperfections;
   PlantConfig plant;
   SafetyConfig safety;
+  GoalConfig goal;
+  MetricsConfig metrics;
 
   double dt() const { return 1.0 / rate_hz; }
   long cycles() const;

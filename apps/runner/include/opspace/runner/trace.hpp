@@ -13,7 +13,8 @@ struct TraceRow {
   Vec6 q = Vec6::Zero(), qd = Vec6::Zero(), tau_cmd = Vec6::Zero(), tau_applied = Vec6::Zero();
   Vec3 pos = Vec3::Zero(), pos_des = Vec3::Zero();
   Vec3 rot = Vec3::Zero(), rot_des = Vec3::Zero();  ///< Rotation vectors (log of R_06) in {0}.
-  double pos_err_mm = 0, ori_err_deg = 0;
+  double pos_err_mm = 0, ori_err_deg = 0;           ///< Against the original path.
+  double pos_err_ref_mm = 0, ori_err_ref_deg = 0;   ///< Against the reference in use.
   double head_m = 0, elbow_m = 0, wrist = 0, sigma_min = 0;  ///< Host-computed, true state.
   bool host_singular = false;
   const char* mode = "";

@@ -1,0 +1,32 @@
+// The singular window of a run, taken from the REFERENCE PATH before the run (not from the arm's
+// state), so that it is the same for every controller and for a scenario's nonsingular twin.
+#pragma once
+
+#include <optional>
+
+#include "opspace/runner/metrics.hpp"
+#include "opspace/scenario.hpp"
+
+namespace opspace {
+
+/// Margin added on each side of the singular stretch of the path (s), issue 12 section 4.
+inline constexpr double kSingularWindowMargin_s = 0.2;
+
+/// The times t_k = k dt (k = 0 .. cycles - 1) at which the host detector (HostDetector) flags
+/// the joint configuration that follows the scenario's original trajectory: the closed-form IK
+/// (puma_ik.hpp) of each desired pose, the solution nearest to the previous one, starting at q0.
+/// A pose out of reach counts as singular (the path is beyond the elbow-lock surface that
+/// bounds the workspace). Window: [first - margin, last + margin]; none when no sample is
+/// flagged or the robot is not a PUMA-structured arm (pumaIkApplies).
+std::optional<TimeWindow> pathSingularWindow(const Scenario& s);
+
+/// The scenario of metrics.window_from. Throws ConfigError naming the key when it cannot be
+/// loaded (validateScenario checks this).
+Scenario windowSibling(const Scenario& s);
+
+/// The window a run of `s` uses: that of metrics.window_from (a twin's singular sibling) when
+/// set, else its own; clipped to the run's times [0, (cycles - 1) dt]. Throws ConfigError naming
+/// the window_from key when the sibling scenario cannot be loaded.
+std::optional<TimeWindow> runSingularWindow(const Scenario& s);
+
+}  // namespace opspace

@@ -1,0 +1,55 @@
+#include "opspace/runner/singular_window.hpp"
+
+#include <algorithm>
+
+#include "opspace/error.hpp"
+#include "opspace/puma_ik.hpp"
+#include "opspace/robot_model.hpp"
+
+namespace opspace {
+
+std::optional<TimeWindow> pathSingularWindow(const Scenario& s) {
+  const Model model(s.robot);  // exact kinematics, as the host's detector uses
+  if (!pumaIkApplies(model)) return std::nullopt;
+  Data data(model);
+  const Trajectory path = buildTrajectory(s);
+  const long n = s.cycles();
+  const double dt = s.dt();
+  Vec6 q = s.q0;
+  long first = -1, last = -1;
+  for (long k = 0; k < n; ++k) {
+    const double t = static_cast<double>(k) * dt;
+    const bool reached = solvePumaIkNearest(model, path.evaluate(t).pose, q, Vec6::Ones(), q);
+    computeForwardKinematics(model, data, q);
+    if (!reached || HostDetector::activeFlags(data.measures) != 0) {
+      if (first < 0) first = k;
+      last = k;
+    }
+  }
+  if (first < 0) return std::nullopt;
+  return TimeWindow{static_cast<double>(first) * dt - kSingularWindowMargin_s,
+                    static_cast<double>(last) * dt + kSingularWindowMargin_s};
+}
+
+Scenario windowSibling(const Scenario& s) {
+  try {
+    return loadScenario(s.metrics.window_from);
+  } catch (const ConfigError& e) {
+    const std::string what = std::string("in the window_from scenario: ") + e.what();
+    if (s.metrics.node) s.metrics.node->failMessage(what);
+    throw ConfigError(s.metrics.window_from + ": " + what);
+  }
+}
+
+std::optional<TimeWindow> runSingularWindow(const Scenario& s) {
+  std::optional<TimeWindow> w =
+      pathSingularWindow(s.metrics.window_from.empty() ? s : windowSibling(s));
+  if (!w) return w;
+  const double t_last = static_cast<double>(s.cycles() - 1) * s.dt();
+  w->start_s = std::max(0.0, w->start_s);
+  w->end_s = std::min(t_last, w->end_s);
+  if (w->start_s > w->end_s) return std::nullopt;
+  return w;
+}
+
+}  // namespace opspace

@@ -1,0 +1,81 @@
+// joint_limits compares an angle with its range wrap-aware: q and q + 2 pi k (the same physical
+// pose of a joint without stops) give the same Gamma0 for a range of less than one turn; a
+// multi-turn joint (range >= 360 deg) is never wrapped. And wrapIntoRange itself.
+#include <cstdio>
+
+#include "opspace/joint_range.hpp"
+#include "potential_fixture.hpp"
+
+namespace opspace {
+namespace {
+
+using test::PotScene;
+
+constexpr double kDeg = M_PI / 180.0;
+constexpr double kTurn = 2.0 * M_PI;
+
+TEST(WrapIntoRange, NearestEquivalentForLessThanOneTurnNeverForMultiTurn) {
+  const double lo = 70 * kDeg, hi = 290 * kDeg;                       // 220 deg: wraps
+  EXPECT_NEAR(wrapIntoRange(-71 * kDeg, lo, hi), 289 * kDeg, 1e-12);  // the q2
+  EXPECT_EQ(wrapIntoRange(289 * kDeg, lo, hi), 289 * kDeg);           // inside: itself
+  EXPECT_NEAR(wrapIntoRange(289 * kDeg + 3 * kTurn, lo, hi), 289 * kDeg, 1e-12);
+  // Outside, the equivalent nearest to the range: the gap is (290, 430) deg, middle 360.
+  EXPECT_NEAR(wrapIntoRange(300 * kDeg, lo, hi), 300 * kDeg, 1e-12);  // 10 past hi
+  EXPECT_NEAR(wrapIntoRange(-10 * kDeg, lo, hi), 350 * kDeg, 1e-12);  // 60 past hi
+  EXPECT_NEAR(wrapIntoRange(10 * kDeg, lo, hi), 10 * kDeg, 1e-12);    // 60 below lo
+  EXPECT_NEAR(wrapIntoRange(60 * kDeg - kTurn, lo, hi), 60 * kDeg, 1e-12);
+  for (double q = -800.0; q <= 800.0; q += 0.37) {  // never farther than any other equivalent
+    const double w = wrapIntoRange(q * kDeg, lo, hi);
+    const auto gap = [&](double x) { return std::max({lo - x, x - hi, 0.0}); };
+    EXPECT_NEAR(std::remainder(w - q * kDeg, kTurn), 0.0, 1e-9);
+    for (int k = -3; k <= 3; ++k) EXPECT_LE(gap(w), gap(q * kDeg + k * kTurn) + 1e-12) << q;
+    EXPECT_EQ(insideRange(q * kDeg, lo, hi), gap(w) == 0.0) << q;
+  }
+  // Multi-turn: [-266, 266] and exactly one turn are left alone.
+  EXPECT_EQ(wrapIntoRange(300 * kDeg, -266 * kDeg, 266 * kDeg), 300 * kDeg);
+  EXPECT_EQ(wrapIntoRange(-300 * kDeg, -266 * kDeg, 266 * kDeg), -300 * kDeg);
+  EXPECT_FALSE(insideRange(300 * kDeg, -266 * kDeg, 266 * kDeg));
+  EXPECT_EQ(wrapIntoRange(-1.0, 0.0, kTurn), -1.0);
+}
+
+Vec6 midRange() {
+  Vec6 q;
+  for (int i = 0; i < 6; ++i) {
+    const auto& j = test::puma().joints[static_cast<std::size_t>(i)];
+    q[i] = 0.5 * (j.q_min_rad + j.q_max_rad);
+  }
+  return q;
+}
+
+// Each joint half way into the band at each limit, and a turn (or two) away from there.
+TEST(JointLimits, SamePhysicalPoseSameTorqueOnlyMultiTurnJointsCountTurns) {
+  auto p = test::loadPotential("joint_limits", "kv: 0.0\nmax_torque: 1000.0");
+  PotScene s;
+  int wrapped = 0, multi = 0;
+  for (int i = 0; i < 6; ++i) {
+    const auto& j = test::puma().joints[static_cast<std::size_t>(i)];
+    const bool multi_turn = j.q_max_rad - j.q_min_rad >= kTurn;
+    for (double q : {j.q_min_rad + 5 * kDeg, j.q_max_rad - 5 * kDeg}) {
+      Vec6 a = midRange(), b = midRange();
+      a[i] = q;
+      b[i] = q + (q > 0 ? -kTurn : kTurn);
+      s.setState(a);
+      const double ga = s.run(*p)[i];
+      s.setState(b);
+      const double gb = s.run(*p)[i];
+      EXPECT_NE(ga, 0.0) << "joint " << i + 1;
+      if (multi_turn) {
+        ++multi;
+        EXPECT_NE(ga, gb) << "joint " << i + 1 << ": a multi-turn joint must count turns";
+      } else {
+        ++wrapped;
+        EXPECT_NEAR(ga, gb, 1e-9 * std::abs(ga)) << "joint " << i + 1 << " at " << q / kDeg;
+      }
+    }
+  }
+  std::printf("  %d limits compared wrapped, %d multi-turn\n", wrapped, multi);
+  EXPECT_GT(wrapped, 0);
+}
+
+}  // namespace
+}  // namespace opspace
