@@ -18,14 +18,20 @@ HERE = os.environ.get("BENCHTEST_DIR", os.path.dirname(os.path.abspath(__file__)
 # heap_allocs_per_cycle: 0 when counted, -1 when not (the sanitizer build).
 ALLOCS_PER_CYCLE = 0.0 if os.environ.get("BENCHTEST_COUNTS_ALLOCS", "1") == "1" else -1.0
 
+# The columns of apps/runner/src/summary_fields.cpp after the bench's own six.
 SUMMARY_HEADER = [
-    "scenario", "controller", "strategy", "potentials", "repeat", "seed", "status",
+    "scenario", "controller", "strategy", "potentials", "repeat", "seed", "status", "flags",
     "failed_plugin", "rms_pos_err_mm", "max_pos_err_mm", "final_pos_err_mm", "rms_ori_err_deg",
-    "max_ori_err_deg", "final_ori_err_deg", "peak_cmd_torque_ratio", "saturated_fraction",
-    "peak_torque_rate_Nm_s", "peak_joint_speed_rad_s", "time_singular_s", "restarts", "cycles"]
+    "max_ori_err_deg", "final_ori_err_deg", "rms_pos_err_ref_mm", "max_pos_err_ref_mm",
+    "rms_ori_err_ref_deg", "max_ori_err_ref_deg", "win_start_s", "win_end_s",
+    "win_rms_pos_err_mm", "win_max_pos_err_mm", "win_rms_ori_err_deg", "win_max_ori_err_deg",
+    "win_rms_pos_err_ref_mm", "win_max_pos_err_ref_mm", "win_rms_ori_err_ref_deg",
+    "win_max_ori_err_ref_deg", "time_to_goal_s", "goal_reached", "peak_cmd_torque_ratio",
+    "peak_exit_torque_ratio", "saturated_fraction", "peak_torque_rate_Nm_s",
+    "peak_joint_speed_rad_s", "time_singular_s", "restarts", "cycles"]
 TIMING_HEADER = ["scenario", "controller", "repeat", "cycle_us_median", "cycle_us_p99",
                  "heap_allocs_per_cycle", "wall_s"]
-RUN_STATUSES = {"ok", "saturated", "singular", "diverged", "failed"}
+RUN_STATUSES = {"ok", "saturated", "singular", "goal_not_reached", "diverged", "failed"}
 
 
 def bench(bench_file, out, jobs):
