@@ -222,5 +222,31 @@ TEST(RunStatus, SingularAndSaturatedBothShow) {
   EXPECT_NE(flagsText(m.flags).find("singular+saturated"), std::string::npos);
 }
 
+TEST(GoalKeys, DefaultsGivenValuesAndOneLineErrors) {
+  const Scenario d = scenario(kWristQ0, kWristTurn, 3.5, "{name: osc_plain}");
+  EXPECT_EQ(d.goal.pos_floor_mm, 1.0);
+  EXPECT_EQ(d.goal.ori_floor_deg, 0.5);
+  EXPECT_FALSE(d.goal.settle_s.has_value());
+  const Scenario g = scenario(kWristQ0, kWristTurn, 3.5, "{name: osc_plain}",
+                              "goal: {pos_floor_mm: 2, ori_floor_deg: 1, settle_s: 0.5}\n");
+  EXPECT_EQ(g.goal.pos_floor_mm, 2.0);
+  EXPECT_EQ(goalSettleTime(g.goal, g.gains), 0.5);
+  EXPECT_NE(canonicalText(d), canonicalText(g));
+  for (const auto& [bad, expected] :
+       {std::pair<std::string, std::string>{"goal: {pos_floor_mm: 0}",
+                                            "key 'goal.pos_floor_mm': expected a number in (0, "},
+        {"goal: {settle_s: -1}", "key 'goal.settle_s': expected a number in [0, "},
+        {"goal: {floor: 1}", "goal.floor"},
+        {"metrics: {window_from: 3}", "key 'metrics.window_from': expected a scenario file"}}) {
+    try {
+      scenario(kWristQ0, kWristTurn, 3.5, "{name: osc_plain}", bad + "\n");
+      ADD_FAILURE() << bad;
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("test.yaml:"), std::string::npos) << e.what();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace opspace
