@@ -1,5 +1,6 @@
 #include "opspace/scenario.hpp"
 
+#include <climits>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -9,6 +10,7 @@
 
 #include "opspace/error.hpp"
 #include "opspace/names.hpp"
+#include "opspace/plugin/host.hpp"
 #include "opspace/robot_model.hpp"
 
 namespace opspace {
@@ -24,6 +26,9 @@ constexpr double kMaxSpeed_deg_s = 1e4;
 // Shortest segment of a trajectory (a waypoint's or a restart's): the targets' accelerations go
 // as 1 / T^2, which is 0 / 0 at t = 0 once T^2 underflows (duration_s: 1e-300).
 constexpr double kMinSegment_s = 1e-3;
+// Finest encoder resolution: q / quantum must stay finite (5e-324 made it infinite); 1e-9 rad is
+// finer than a 32-bit absolute encoder (2 pi / 2^32 = 1.5e-9 rad).
+constexpr double kMinQuantum_rad = 1e-9;
 
 std::string resolvePath(const std::string& dir, const std::string& p) {
   if (p.empty() || p[0] == '/') return p;
@@ -50,12 +55,14 @@ double segmentDuration(const YamlNode& n, double max) {
   return v;
 }
 
-PluginConfig readPlugin(const YamlNode& n) {
+// A path in `name:` is relative to the file's folder `dir`, as every other path of the file.
+PluginConfig readPlugin(const YamlNode& n, const std::string& dir) {
   n.requireOnlyKeys({"name", "params"});
   PluginConfig p;
   p.node = n;
   p.name = n.at("name").asString();
   if (p.name.empty()) n.at("name").fail("a plugin name or path", "an empty string");
+  p.name = resolvePluginName(p.name, dir);
   if (n.has("params")) {
     const YamlNode params = n.at("params");
     if (!params.isMap() && !params.raw().IsNull()) params.fail("a map of parameters", params.describe());
@@ -114,15 +121,19 @@ void readImperfections(const YamlNode& n, Imperfections& im) {
   if (n.has("model_inertia_error_pct"))
     im.model_inertia_error_pct = n.at("model_inertia_error_pct").asDoubleIn(0.0, 90.0);
   if (n.has("q_noise_std_rad")) im.q_noise_std_rad = n.at("q_noise_std_rad").asDoubleIn(0.0, 0.1);
-  if (n.has("q_quantum_rad")) im.q_quantum_rad = n.at("q_quantum_rad").asDoubleIn(0.0, 0.1);
+  if (n.has("q_quantum_rad")) {
+    const YamlNode q = n.at("q_quantum_rad");
+    im.q_quantum_rad = q.asDoubleIn(0.0, 0.1);
+    if (im.q_quantum_rad != 0.0 && im.q_quantum_rad < kMinQuantum_rad) {
+      std::ostringstream os;
+      os << "0 (no quantisation) or a resolution in [" << kMinQuantum_rad << ", 0.1]";
+      q.fail(os.str(), q.describe());
+    }
+  }
   if (n.has("qd_noise_std_rad_s"))
     im.qd_noise_std_rad_s = n.at("qd_noise_std_rad_s").asDoubleIn(0.0, 10.0);
-  if (n.has("control_delay_cycles")) {
-    const YamlNode d = n.at("control_delay_cycles");
-    const long v = d.asInt();
-    if (v < 0 || v > 100) d.fail("an integer in [0, 100]", d.describe());
-    im.control_delay_cycles = static_cast<int>(v);
-  }
+  if (n.has("control_delay_cycles"))
+    im.control_delay_cycles = static_cast<int>(n.at("control_delay_cycles").asIntIn(0, 100));
   if (n.has("model_friction_error_pct"))
     im.model_friction_error_pct = n.at("model_friction_error_pct").asDoubleIn(0.0, 90.0);
   if (n.has("plant_stiction")) im.plant_stiction = n.at("plant_stiction").asBool();
@@ -171,6 +182,25 @@ void readControl(const YamlNode& n, Scenario& s) {
   }
 }
 
+void readGoal(const YamlNode& n, GoalConfig& g) {
+  n.requireOnlyKeys({"pos_floor_mm", "ori_floor_deg", "settle_s"});
+  if (n.has("pos_floor_mm")) g.pos_floor_mm = positive(n.at("pos_floor_mm"), 1e5);
+  if (n.has("ori_floor_deg")) g.ori_floor_deg = positive(n.at("ori_floor_deg"), 180.0);
+  if (n.has("settle_s")) g.settle_s = n.at("settle_s").asDoubleIn(0.0, 1e4);
+}
+
+void readMetrics(const YamlNode& n, const std::string& dir, MetricsConfig& m) {
+  n.requireOnlyKeys({"window_from"});
+  if (!n.has("window_from")) return;
+  const YamlNode w = n.at("window_from");
+  const std::string given = w.asString();
+  m.window_from = resolvePath(dir, given);
+  m.node = w;
+  if (given.empty() || !boost::filesystem::is_regular_file(m.window_from))
+    w.fail("a scenario file (relative to this file)",
+           "'" + given + "'" + (given.empty() ? "" : ", not a file: " + m.window_from));
+}
+
 }  // namespace
 
 long Scenario::cycles() const { return std::lround(duration_s * rate_hz); }
@@ -180,7 +210,7 @@ namespace {
 const std::initializer_list<const char*> kScenarioKeys = {
     "base",     "scenario",   "description", "robot",       "initial",       "trajectory",
     "control",  "strategy",   "potentials",  "plugin_dirs", "duration_s",    "seed",
-    "imperfections", "plant", "safety"};
+    "imperfections", "plant", "safety", "goal", "metrics"};
 
 // Control periods of one run at most: the run keeps one trace row (~1 kB) per period in memory.
 constexpr double kMaxCycles = 1e6;
@@ -240,27 +270,32 @@ void applyScenarioKeys(const YamlNode& root, const std::string& dir, Scenario& s
     for (std::size_t i = 0; i < wps.size(); ++i) s.waypoints.push_back(readWaypoint(wps.at(i)));
   }
   if (root.has("control")) readControl(root.at("control"), s);
-  if (root.has("strategy")) s.strategy = readPlugin(root.at("strategy"));
+  if (root.has("strategy")) s.strategy = readPlugin(root.at("strategy"), dir);
   if (root.has("potentials")) {
     const YamlNode pots = root.at("potentials");
     if (!pots.isSequence()) pots.fail("a sequence of plugins", pots.describe());
     s.potentials.clear();
-    for (std::size_t i = 0; i < pots.size(); ++i) s.potentials.push_back(readPlugin(pots.at(i)));
+    for (std::size_t i = 0; i < pots.size(); ++i)
+      s.potentials.push_back(readPlugin(pots.at(i), dir));
   }
   if (root.has("plugin_dirs")) {
     const YamlNode dirs = root.at("plugin_dirs");
     if (!dirs.isSequence()) dirs.fail("a sequence of folders", dirs.describe());
     s.plugin_dirs.clear();
-    for (std::size_t i = 0; i < dirs.size(); ++i)
+    for (std::size_t i = 0; i < dirs.size(); ++i) {
       s.plugin_dirs.push_back(resolvePath(dir, dirs.at(i).asString()));
+      // Refused, not skipped: a misspelt folder would otherwise surface as "plugin not found".
+      boost::system::error_code ec;
+      if (!boost::filesystem::is_directory(s.plugin_dirs.back(), ec))
+        dirs.at(i).fail(
+            "an existing folder",
+            "'" + s.plugin_dirs.back() +
+                (boost::filesystem::exists(s.plugin_dirs.back(), ec) ? "', which is not a folder"
+                                                                     : "', which does not exist"));
+    }
   }
   if (root.has("duration_s")) s.duration_s = positive(root.at("duration_s"), 1e4);
-  if (root.has("seed")) {
-    const YamlNode seed = root.at("seed");
-    const long v = seed.asInt();
-    if (v < 0) seed.fail("an integer >= 0", seed.describe());
-    s.seed = static_cast<unsigned long>(v);
-  }
+  if (root.has("seed")) s.seed = static_cast<unsigned long>(root.at("seed").asIntIn(0, LONG_MAX));
   if (root.has("imperfections")) {
     s.imperfections = Imperfections{};  // a block replaces the base's block whole
     readImperfections(root.at("imperfections"), s.imperfections);
@@ -284,6 +319,14 @@ void applyScenarioKeys(const YamlNode& root, const std::string& dir, Scenario& s
       s.safety.fallback_kd_per_s = p.at("fallback_kd_per_s").asDoubleIn(0.0, 1e3);
     if (p.has("compute_budget_us"))
       s.safety.compute_budget_us = p.at("compute_budget_us").asDoubleIn(0.0, 1e6);
+  }
+  if (root.has("goal")) {
+    s.goal = GoalConfig{};  // a block replaces the base's block whole
+    readGoal(root.at("goal"), s.goal);
+  }
+  if (root.has("metrics")) {
+    s.metrics = MetricsConfig{};
+    readMetrics(root.at("metrics"), dir, s.metrics);
   }
 }
 
@@ -483,6 +526,12 @@ std::string canonicalText(const Scenario& s) {
        << " friction_compensation=" << static_cast<int>(s.friction_compensation) << "\n";
   os << "rotor=" << s.plant.rotor_mount << " accuracy=" << s.plant.integrator_accuracy
      << " kd=" << s.safety.fallback_kd_per_s << " budget=" << s.safety.compute_budget_us << "\n";
+  os << "goal=" << s.goal.pos_floor_mm << "," << s.goal.ori_floor_deg << ",";
+  if (s.goal.settle_s)
+    os << *s.goal.settle_s;
+  else
+    os << "derived";
+  os << " window_from=" << s.metrics.window_from << "\n";
   return os.str();
 }
 

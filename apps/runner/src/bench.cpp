@@ -1,5 +1,6 @@
 #include "opspace/runner/bench.hpp"
 
+#include <climits>
 #include <sstream>
 #include <stdexcept>
 
@@ -58,6 +59,21 @@ YamlNode overridesFor(const YamlNode& overrides, const BenchController& c) {
   return YamlNode(m, overrides.file(), overrides.path());
 }
 
+/// A plugin block, or a sequence of them, with a path in `name:` made absolute against the bench
+/// file's folder `dir` (as the validation reads it): the run's config.yaml lives elsewhere.
+std::string emitPlugins(const YAML::Node& n, const std::string& dir) {
+  YAML::Node out = YAML::Clone(n);
+  auto resolve = [&](YAML::Node p) {
+    if (p.IsMap() && p["name"] && p["name"].IsScalar())
+      p["name"] = resolvePluginName(p["name"].as<std::string>(), dir);
+  };
+  if (out.IsSequence())
+    for (YAML::Node p : out) resolve(p);
+  else
+    resolve(out);
+  return emit(out);
+}
+
 }  // namespace
 
 unsigned long runSeed(const BenchConfig& bench, const BenchScenario& s, int repeat) {
@@ -87,8 +103,10 @@ std::string runConfigText(const BenchConfig& bench, const BenchScenario& s,
       }
       os << key << ": " << emit(bench.overrides->at(key).raw()) << "\n";
     }
-  os << "strategy: " << emit(c.strategy.raw()) << "\n";
-  os << "potentials: " << (c.potentials ? emit(c.potentials->raw()) : std::string("[]")) << "\n";
+  const std::string dir = fs::path(bench.file).parent_path().string();
+  os << "strategy: " << emitPlugins(c.strategy.raw(), dir) << "\n";
+  os << "potentials: " << (c.potentials ? emitPlugins(c.potentials->raw(), dir) : std::string("[]"))
+     << "\n";
   if (c.control) os << "control: " << emit(c.control->raw()) << "\n";
   os << "seed: " << runSeed(bench, s, repeat) << "\n";
   return os.str();
@@ -109,11 +127,7 @@ BenchConfig loadBench(const std::string& path) {
     if (v < 1 || v > 1000) r.fail("an integer in [1, 1000]", r.describe());
     b.repeats = static_cast<int>(v);
   }
-  if (root.has("seed")) {
-    const YamlNode s = root.at("seed");
-    if (s.asInt() < 0) s.fail("an integer >= 0", s.describe());
-    b.seed = static_cast<unsigned long>(s.asInt());
-  }
+  if (root.has("seed")) b.seed = static_cast<unsigned long>(root.at("seed").asIntIn(0, LONG_MAX));
   if (root.has("overrides")) {
     const YamlNode o = root.at("overrides");
     o.requireOnlyKeys({"duration_s", "imperfections", "control", "plant", "safety",

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "opspace/goal.hpp"
 #include "opspace/plugin/strategy.hpp"
 #include "opspace/robot_description.hpp"
 #include "opspace/trajectory.hpp"
@@ -17,7 +18,7 @@ namespace opspace {
 /// A plugin named in a config: by name (looked up in the search path) or by path, and its
 /// parameters (a YAML map, validated against the plugin's schema when the plugin is created).
 struct PluginConfig {
-  std::string name;                 ///< Name or path, as written.
+  std::string name;  ///< A name as written, or a path made absolute against the file's folder.
   std::optional<YamlNode> params;   ///< Absent: all defaults.
   std::optional<YamlNode> node;     ///< The block that names it (file, line, key for messages).
 };
@@ -63,6 +64,14 @@ struct SafetyConfig {
   double compute_budget_us = 0.0;      ///< 0: no budget check.
 };
 
+/// How the run's metrics are taken (docs/scenario-config.md, "Outputs").
+struct MetricsConfig {
+  /// A scenario whose singular window this run uses (a nonsingular twin names its singular
+  /// sibling), resolved against the file; "": the run's own window.
+  std::string window_from;
+  std::optional<YamlNode> node;  ///< The window_from key (file, line, key for messages).
+};
+
 struct Scenario {
   std::string file;  ///< The config file ("" when built in code).
   std::string name;
@@ -85,6 +94,8 @@ struct Scenario {
   Imperfections imperfections;
   PlantConfig plant;
   SafetyConfig safety;
+  GoalConfig goal;
+  MetricsConfig metrics;
 
   double dt() const { return 1.0 / rate_hz; }
   long cycles() const;
