@@ -3,11 +3,13 @@
 
 Usage: python3 scripts/report.py DIR
 
-Reads DIR/summary.csv, DIR/timing.csv, DIR/bench.json and DIR/runs/<scenario>/<controller>/<repeat>/
-trace.csv; writes DIR/report.md and DIR/figures/*.png, and prints a compact table and the
-paper-claim verdicts to stdout. The output depends only on the inputs: scenarios and controllers
-are taken in bench.json order (extras found only in summary.csv follow, sorted), floats have a
-fixed format, figures use the Agg backend and carry no varying metadata.
+Reads DIR/summary.csv, DIR/timing.csv, DIR/bench.json, DIR/runs/<scenario>/<controller>/<repeat>/
+trace.csv and config.yaml; writes DIR/report.md and DIR/figures/*.png, and prints a compact table
+and the claim verdicts to stdout. The claims (labels, scenarios, twins, metrics, floors, factors,
+controllers) come from the bench file's `claims:` block via bench.json; their criteria are in
+scripts/report_claims.py. The output depends only on the inputs: scenarios and controllers are
+taken in bench.json order (extras found only in summary.csv follow, sorted), floats have a fixed
+format, figures use the Agg backend and carry no varying metadata.
 
 Exit codes: 0 written, 2 unusable input (one line on stderr).
 """
@@ -20,63 +22,40 @@ import re
 import sys
 import textwrap
 
-# ---------------------------------------------------------------------------------------------
-# Names used by the paper claims (controller labels and scenario names of the C++ bench).
-# ---------------------------------------------------------------------------------------------
-PLAIN = "osc_plain"
-COLLAPSE = "row_collapse"
-BLEND = "row_collapse_blend"
-NONSINGULAR = "nonsingular"
-WRIST_FEASIBLE = "wrist_feasible"
-WRIST_ESCAPE = "wrist_escape"
-ELBOW_ESCAPE = "elbow_escape"
-SINGULAR_SCENARIOS = ("wrist_feasible", "wrist_escape", "elbow_escape", "head_escape", "wrist_elbow")
-
-# ---------------------------------------------------------------------------------------------
-# Claim thresholds (printed in the report next to each claim).
-# ---------------------------------------------------------------------------------------------
-# Claim 1: row_collapse rms errors on wrist_feasible <= ratio x its nonsingular ones.
-FEASIBLE_MAX_RMS_RATIO = 1.5
-# Claim 2: row_collapse rms errors on elbow_escape <= ratio x its nonsingular ones.
-ELBOW_MAX_RMS_RATIO = 1.5
-# Claim 3: row_collapse on wrist_escape.
-WRIST_ESCAPE_MIN_MAX_ORI_RATIO = 3.0   # max_ori_err_deg >= this x nonsingular max_ori_err_deg
-WRIST_ESCAPE_MAX_FINAL_ORI_DEG = 1.0   # final_ori_err_deg <= this
-WRIST_ESCAPE_MAX_FINAL_ORI_FRACTION = 0.2  # final_ori_err_deg <= this x max_ori_err_deg
-WRIST_ESCAPE_MAX_FINAL_POS_MM = 2.0    # final_pos_err_mm <= this
-# Claim 4: osc_plain fails near singularity.
-PLAIN_FAIL_STATUSES = ("diverged", "failed", "singular", "saturated")
-PLAIN_FAIL_STATUS_MIN_FRACTION = 0.5   # of its evaluated repeats ending with a failure status
-PLAIN_TORQUE_RATIO_LIMIT = 1.0         # peak_cmd_torque_ratio > this
-PLAIN_RMS_POS_FACTOR = 5.0             # rms_pos_err_mm > this x row_collapse's
-PLAIN_MIN_SCENARIO_FRACTION = 0.5      # of SINGULAR_SCENARIOS, and wrist_feasible is required
-# Claim 5: blending lowers the switch jerk: lower peak torque rate on strictly more than this
-# fraction of the scenarios where row_collapse switches.
-BLEND_MAJORITY_FRACTION = 0.5
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import report_claims  # noqa: E402  (beside this file)
+from report_claims import mean_ci  # noqa: E402
 
 DEFAULT_TORQUE_LIMITS_NM = [97.6, 186.4, 89.4, 24.2, 20.1, 21.3]
-
-HOLDS, FAILS = "holds", "does not hold"
-NOT_EVALUATED = "not evaluated (missing runs)"
 
 SUMMARY_COLUMNS = ["scenario", "controller", "strategy", "potentials", "repeat", "seed", "status",
                    "failed_plugin", "rms_pos_err_mm", "max_pos_err_mm", "final_pos_err_mm",
                    "rms_ori_err_deg", "max_ori_err_deg", "final_ori_err_deg",
                    "peak_cmd_torque_ratio", "saturated_fraction", "peak_torque_rate_Nm_s",
                    "peak_joint_speed_rad_s", "time_singular_s", "restarts", "cycles"]
-METRICS = SUMMARY_COLUMNS[8:]
+# Written by newer `opspace run`s (docs/scenario-config.md); read when present, warned when not.
+OPTIONAL_COLUMNS = ["rms_pos_err_ref_mm", "max_pos_err_ref_mm", "rms_ori_err_ref_deg",
+                    "max_ori_err_ref_deg", "win_start_s", "win_end_s", "win_rms_pos_err_mm",
+                    "win_max_pos_err_mm", "win_rms_ori_err_deg", "win_max_ori_err_deg",
+                    "win_rms_pos_err_ref_mm", "win_max_pos_err_ref_mm", "win_rms_ori_err_ref_deg",
+                    "win_max_ori_err_ref_deg", "time_to_goal_s", "goal_reached",
+                    "peak_exit_torque_ratio"]
+OPTIONAL_TEXT_COLUMNS = ["flags"]
+METRICS = SUMMARY_COLUMNS[8:] + OPTIONAL_COLUMNS
 TIMING_COLUMNS = ["scenario", "controller", "repeat", "cycle_us_median", "cycle_us_p99",
                   "heap_allocs_per_cycle", "wall_s"]
-TABLE_METRICS = [  # (column, header)
+TABLE_METRICS = [  # (column, header); optional columns are left out when absent
     ("rms_pos_err_mm", "rms pos (mm)"), ("max_pos_err_mm", "max pos (mm)"),
     ("final_pos_err_mm", "final pos (mm)"), ("rms_ori_err_deg", "rms ori (deg)"),
     ("max_ori_err_deg", "max ori (deg)"), ("final_ori_err_deg", "final ori (deg)"),
-    ("peak_cmd_torque_ratio", "peak torque ratio"), ("saturated_fraction", "saturated fraction"),
+    ("win_rms_pos_err_ref_mm", "window rms pos vs ref (mm)"),
+    ("win_rms_ori_err_ref_deg", "window rms ori vs ref (deg)"),
+    ("time_to_goal_s", "time to goal (s)"),
+    ("peak_cmd_torque_ratio", "peak torque ratio"),
+    ("peak_exit_torque_ratio", "peak exit torque ratio"), ("saturated_fraction", "saturated fraction"),
     ("peak_torque_rate_Nm_s", "peak torque rate (N m/s)"),
     ("peak_joint_speed_rad_s", "peak joint speed (rad/s)"), ("time_singular_s", "time singular (s)"),
     ("restarts", "restarts")]
-
-
 class InputError(Exception):
     pass
 
@@ -125,7 +104,9 @@ def parse_float(s):
         return None
 
 
-def read_csv(path, columns):
+def read_csv(path, columns, optional=()):
+    """Rows of a CSV file as dicts of the required `columns` and the `optional` ones present;
+    returns (rows, the optional columns found)."""
     try:
         with open(path, newline="", encoding="utf-8") as f:
             reader = csv.reader(f)
@@ -136,14 +117,16 @@ def read_csv(path, columns):
             missing = [c for c in columns if c not in header]
             if missing:
                 raise InputError("%s lacks column(s) %s" % (path, ",".join(missing)))
-            idx = [header.index(c) for c in columns]
+            found = [c for c in optional if c in header]
+            want = list(columns) + found
+            idx = [header.index(c) for c in want]
             rows = []
             for rec in reader:
                 if not rec or all(not x.strip() for x in rec):
                     continue
                 rec = rec + [""] * (len(header) - len(rec))
-                rows.append({c: rec[i].strip() for c, i in zip(columns, idx)})
-            return rows
+                rows.append({c: rec[i].strip() for c, i in zip(want, idx)})
+            return rows, found
     except OSError as e:
         raise InputError("cannot read %s: %s" % (path, e.strerror or e))
 
@@ -155,20 +138,27 @@ def parse_int(s, default=0):
         return default
 
 
-def load_summary(d):
+def load_summary(d, warnings):
+    """(runs, the metric columns present)."""
     path = os.path.join(d, "summary.csv")
     if not os.path.isfile(path):
         raise InputError("%s not found" % path)
+    rows, found = read_csv(path, SUMMARY_COLUMNS, OPTIONAL_COLUMNS + OPTIONAL_TEXT_COLUMNS)
+    absent = [c for c in OPTIONAL_COLUMNS + OPTIONAL_TEXT_COLUMNS if c not in found]
+    if absent:
+        warnings.append("summary.csv has no column(s) %s (written by a newer opspace): the claims "
+                        "and tables that need them say so" % ", ".join(absent))
+    metrics = SUMMARY_COLUMNS[8:] + [c for c in OPTIONAL_COLUMNS if c in found]
     runs = []
-    for r in read_csv(path, SUMMARY_COLUMNS):
+    for r in rows:
         run = {"scenario": r["scenario"], "controller": r["controller"],
                "strategy": r["strategy"], "potentials": r["potentials"],
                "repeat": parse_int(r["repeat"]), "seed": r["seed"], "status": r["status"] or "?",
-               "failed_plugin": r["failed_plugin"]}
-        for m in METRICS:
+               "failed_plugin": r["failed_plugin"], "flags": r.get("flags", "")}
+        for m in metrics:
             run[m] = parse_float(r[m])
         runs.append(run)
-    return runs
+    return runs, metrics
 
 
 def load_timing(d):
@@ -176,7 +166,7 @@ def load_timing(d):
     if not os.path.isfile(path):
         return None
     out = []
-    for r in read_csv(path, TIMING_COLUMNS):
+    for r in read_csv(path, TIMING_COLUMNS)[0]:
         t = {"scenario": r["scenario"], "controller": r["controller"],
              "repeat": parse_int(r["repeat"])}
         for m in TIMING_COLUMNS[3:]:
@@ -260,32 +250,27 @@ def read_trace(path):
     return out
 
 
+
 # ---------------------------------------------------------------------------------------------
 # Aggregation
 # ---------------------------------------------------------------------------------------------
 class Cell:
-    """All repeats of one (scenario, controller)."""
+    """All repeats of one (scenario, controller): means with 95 % t intervals."""
 
-    def __init__(self, runs):
+    def __init__(self, runs, metrics):
         self.runs = sorted(runs, key=lambda r: r["repeat"])
         self.evaluated = [r for r in self.runs
                           if r["status"] != "crashed" and r["rms_pos_err_mm"] is not None]
         self.n = len(self.evaluated)
-        self.mean, self.std = {}, {}
-        for m in METRICS:
-            vals = [r[m] for r in self.evaluated if r[m] is not None]
-            if not vals:
-                self.mean[m] = self.std[m] = None
+        self.mean, self.ci = {}, {}
+        for m in metrics:
+            vals = [r[m] for r in self.evaluated if r.get(m) is not None]
+            if vals and not all(math.isfinite(v) for v in vals):
+                self.mean[m], self.ci[m] = float("nan"), None
                 continue
-            mu = sum(vals) / len(vals)
-            self.mean[m] = mu
-            if len(vals) > 1:
-                if all(math.isfinite(v) for v in vals):
-                    self.std[m] = math.sqrt(sum((v - mu) ** 2 for v in vals) / (len(vals) - 1))
-                else:
-                    self.std[m] = float("nan")
-            else:
-                self.std[m] = None
+            ci = mean_ci(vals)
+            self.mean[m] = ci[0] if ci else None
+            self.ci[m] = ci
 
     def status_text(self):
         counts = {}
@@ -294,18 +279,18 @@ class Cell:
             if fp.startswith(r["status"]):   # crashed runs: "crashed (signal 11)" is in this field
                 s = fp
             else:
-                s = r["status"] + (" (%s)" % fp if fp else "")
+                s = (r["flags"] or r["status"]) + (" (%s)" % fp if fp else "")
             counts[s] = counts.get(s, 0) + 1
         if len(self.runs) == 1:
             return next(iter(counts))
         return ", ".join("%d %s" % (counts[s], s) for s in sorted(counts))
 
     def cell_text(self, m, multi):
-        mu, sd = self.mean[m], self.std[m]
+        mu, ci = self.mean.get(m), self.ci.get(m)
         if mu is None:
             return "n/a"
-        if multi and sd is not None:
-            return "%s ± %s" % (fmt(mu), fmt(sd))
+        if multi and ci is not None and ci[1] is not None:
+            return "%s ± %s" % (fmt(mu), fmt(ci[2] - mu))
         return fmt(mu)
 
 
@@ -317,260 +302,87 @@ def median(vals):
     return v[k] if len(v) % 2 else 0.5 * (v[k - 1] + v[k])
 
 
+def by_repeat(runs):
+    """(scenario, controller) -> {repeat: run}."""
+    out = {}
+    for r in runs:
+        out.setdefault((r["scenario"], r["controller"]), {})[r["repeat"]] = r
+    return out
+
+
+def twins_of(specs):
+    """scenario -> its twin, from the claims."""
+    out = {}
+    for s in specs or []:
+        out.setdefault(s["scenario"], s["twin"])
+    return out
+
+
 # ---------------------------------------------------------------------------------------------
-# Claims (three-valued: True, False, None = cannot be decided from the runs present)
+# Conditions: what the runs' configs say is compensated (the config.yaml of each run and the
+# `base:` files it names; a top-level block of a file replaces the base's, as in the loader)
 # ---------------------------------------------------------------------------------------------
-def and3(vals):
-    if any(v is False for v in vals):
-        return False
-    if any(v is None for v in vals):
-        return None
-    return True
+def merged_config(path, depth=0):
+    import yaml
+    with open(path, encoding="utf-8") as f:
+        doc = yaml.safe_load(f) or {}
+    if not isinstance(doc, dict):
+        return {}
+    base = doc.get("base")
+    if isinstance(base, str) and depth < 20:
+        merged = merged_config(os.path.join(os.path.dirname(path), base), depth + 1)
+        merged.update({k: v for k, v in doc.items() if k != "base"})
+        return merged
+    return doc
 
 
-def or3(vals):
-    if any(v is True for v in vals):
-        return True
-    if any(v is None for v in vals):
-        return None
-    return False
-
-
-def verdict(v):
-    return {True: HOLDS, False: FAILS, None: NOT_EVALUATED}[v]
-
-
-def mark(v):
-    return {True: "yes", False: "no", None: "n/a"}[v]
-
-
-def mode_switches(d, scen, ctrl, repeats):
-    """Changes of the strategy's mode column over a run's trace (summed over the repeats that
-    have one), or None when no trace is there: a mode switch is what can cause jerk."""
-    total, found = 0, False
-    for r in repeats:
-        p = os.path.join(d, "runs", scen, ctrl, str(r), "trace.csv")
-        if not os.path.isfile(p):
-            continue
-        with open(p, newline="") as f:
-            reader = csv.reader(f)
-            header = next(reader, [])
-            if "mode" not in header:
+def run_conditions(d, scenarios, ctrls, warnings):
+    """scenario -> (friction compensation, imperfections dict) of its first run's config."""
+    out = {}
+    for s in scenarios:
+        for c in ctrls:
+            p = os.path.join(d, "runs", s, c, "0", "config.yaml")
+            if not os.path.isfile(p):
                 continue
-            k, prev = header.index("mode"), None
-            for row in reader:
-                if prev is not None and row[k] != prev:
-                    total += 1
-                prev = row[k]
-        found = True
-    return total if found else None
+            try:
+                cfg = merged_config(p)
+            except Exception as e:   # noqa: BLE001  (missing base file, no PyYAML, bad YAML)
+                warnings.append("cannot read the conditions of %s: %s" % (p, str(e).splitlines()[0]))
+                break
+            ctl = cfg.get("control") if isinstance(cfg.get("control"), dict) else {}
+            imp = cfg.get("imperfections") if isinstance(cfg.get("imperfections"), dict) else {}
+            out[s] = (str(ctl.get("friction_compensation", "none")), imp)
+            break
+    return out
 
 
-class Claims:
-    def __init__(self, cells, scenarios, switches=None):
-        self.cells = cells
-        self.scenarios = scenarios
-        self.switches = switches or {}  # scenario -> mode switches of COLLAPSE (None: no trace)
-
-    def get(self, scen, ctrl, metric):
-        c = self.cells.get((scen, ctrl))
-        if c is None or c.n == 0:
-            return None
-        v = c.mean[metric]
-        return None if v is None or math.isnan(v) else v
-
-    def ratio_check(self, scen, ctrl, metric, ref_scen, ratio):
-        """metric(scen) <= ratio x metric(ref_scen) for ctrl."""
-        v, ref = self.get(scen, ctrl, metric), self.get(ref_scen, ctrl, metric)
-        if v is None or ref is None:
-            return None, "%s %s: %s %s, %s %s -> n/a (missing runs)" % (
-                ctrl, metric, scen, fmt(v), ref_scen, fmt(ref)), None
-        ok = v <= ratio * ref
-        r = v / ref if ref > 0 else (float("inf") if v > 0 else 0.0)
-        return ok, "%s %s: %s %s vs %s %s: ratio %s, limit %s -> %s" % (
-            ctrl, metric, scen, fmt(v), ref_scen, fmt(ref), fmt(r), fmt(ratio), mark(ok)), r
-
-    def rms_claim(self, num, title, scen, ratio, const_name):
-        checks = [self.ratio_check(scen, COLLAPSE, m, NONSINGULAR, ratio)
-                  for m in ("rms_pos_err_mm", "rms_ori_err_deg")]
-        v = and3([c[0] for c in checks])
-        return {"num": num, "title": title,
-                "statement": "%s's rms position and rms orientation error on %s are each at most "
-                             "%s x its own on %s." % (COLLAPSE, scen, fmt(ratio), NONSINGULAR),
-                "thresholds": ["%s = %s" % (const_name, fmt(ratio))],
-                "lines": [c[1] for c in checks], "value": v,
-                "short": "%s/%s ratio: pos %s, ori %s (limit %s)" % (
-                    scen, NONSINGULAR, fmt(checks[0][2]), fmt(checks[1][2]), fmt(ratio))}
-
-    def claim1(self):
-        return self.rms_claim(1, "Feasible singular path (Section 7, A3/A4 vs A1/A2)",
-                              WRIST_FEASIBLE, FEASIBLE_MAX_RMS_RATIO, "FEASIBLE_MAX_RMS_RATIO")
-
-    def claim2(self):
-        return self.rms_claim(2, "Elbow escape (Section 7.1, A7/A8 vs A1/A2)", ELBOW_ESCAPE,
-                              ELBOW_MAX_RMS_RATIO, "ELBOW_MAX_RMS_RATIO")
-
-    def claim3(self):
-        s, c = WRIST_ESCAPE, COLLAPSE
-        mx = self.get(s, c, "max_ori_err_deg")
-        mx_ns = self.get(NONSINGULAR, c, "max_ori_err_deg")
-        fo = self.get(s, c, "final_ori_err_deg")
-        fp = self.get(s, c, "final_pos_err_mm")
-        checks = []
-
-        def add(ok_fn, text, *need):
-            ok = None if any(x is None for x in need) else ok_fn()
-            checks.append((ok, text + " -> " + (mark(ok) if ok is not None else "n/a (missing runs)")))
-
-        add(lambda: mx >= WRIST_ESCAPE_MIN_MAX_ORI_RATIO * mx_ns,
-            "large initial orientation error: %s max_ori_err_deg on %s %s >= %s x %s %s = %s" % (
-                c, s, fmt(mx), fmt(WRIST_ESCAPE_MIN_MAX_ORI_RATIO), NONSINGULAR, fmt(mx_ns),
-                fmt(None if mx_ns is None else WRIST_ESCAPE_MIN_MAX_ORI_RATIO * mx_ns)), mx, mx_ns)
-        add(lambda: fo <= WRIST_ESCAPE_MAX_FINAL_ORI_DEG,
-            "converges: final_ori_err_deg %s <= %s deg" % (fmt(fo), fmt(WRIST_ESCAPE_MAX_FINAL_ORI_DEG)),
-            fo)
-        add(lambda: fo <= WRIST_ESCAPE_MAX_FINAL_ORI_FRACTION * mx,
-            "converges: final_ori_err_deg %s <= %s x max %s = %s" % (
-                fmt(fo), fmt(WRIST_ESCAPE_MAX_FINAL_ORI_FRACTION), fmt(mx),
-                fmt(None if mx is None else WRIST_ESCAPE_MAX_FINAL_ORI_FRACTION * mx)), fo, mx)
-        add(lambda: fp <= WRIST_ESCAPE_MAX_FINAL_POS_MM,
-            "converges: final_pos_err_mm %s <= %s mm" % (fmt(fp), fmt(WRIST_ESCAPE_MAX_FINAL_POS_MM)),
-            fp)
-        return {"num": 3, "title": "Wrist escape (Section 7.2, A5/A6)",
-                "statement": "%s on %s has a large initial orientation error and then converges."
-                             % (c, s),
-                "thresholds": ["WRIST_ESCAPE_MIN_MAX_ORI_RATIO = %s" % fmt(WRIST_ESCAPE_MIN_MAX_ORI_RATIO),
-                               "WRIST_ESCAPE_MAX_FINAL_ORI_DEG = %s" % fmt(WRIST_ESCAPE_MAX_FINAL_ORI_DEG),
-                               "WRIST_ESCAPE_MAX_FINAL_ORI_FRACTION = %s" % fmt(WRIST_ESCAPE_MAX_FINAL_ORI_FRACTION),
-                               "WRIST_ESCAPE_MAX_FINAL_POS_MM = %s" % fmt(WRIST_ESCAPE_MAX_FINAL_POS_MM)],
-                "lines": [t for _, t in checks], "value": and3([ok for ok, _ in checks]),
-                "short": "max ori %s deg (nonsingular %s), final ori %s deg, final pos %s mm"
-                         % (fmt(mx), fmt(mx_ns), fmt(fo), fmt(fp))}
-
-    def plain_fails_on(self, scen):
-        """(True/False/None, text) for osc_plain on one singular scenario."""
-        cell = self.cells.get((scen, PLAIN))
-        if cell is None or cell.n == 0:
-            return None, "%s: no evaluated %s run -> n/a (missing runs)" % (scen, PLAIN)
-        n_fail = sum(1 for r in cell.evaluated if r["status"] in PLAIN_FAIL_STATUSES)
-        st_ok = n_fail >= PLAIN_FAIL_STATUS_MIN_FRACTION * cell.n
-        tr = self.get(scen, PLAIN, "peak_cmd_torque_ratio")
-        tr_ok = None if tr is None else tr > PLAIN_TORQUE_RATIO_LIMIT
-        e, e_rc = self.get(scen, PLAIN, "rms_pos_err_mm"), self.get(scen, COLLAPSE, "rms_pos_err_mm")
-        e_ok = None if e is None or e_rc is None else e > PLAIN_RMS_POS_FACTOR * e_rc
-        v = or3([st_ok, tr_ok, e_ok])
-        statuses = ",".join(r["status"] for r in cell.evaluated)
-        text = ("%s: status %s (%d of %d failure) -> %s; peak torque ratio %s > %s -> %s; "
-                "rms pos %s mm > %s x %s %s mm -> %s; => %s" % (
-                    scen, statuses, n_fail, cell.n, mark(st_ok), fmt(tr),
-                    fmt(PLAIN_TORQUE_RATIO_LIMIT), mark(tr_ok), fmt(e), fmt(PLAIN_RMS_POS_FACTOR),
-                    COLLAPSE, fmt(e_rc), mark(e_ok), mark(v)))
-        return v, text
-
-    def claim4(self):
-        per = [(s,) + self.plain_fails_on(s) for s in SINGULAR_SCENARIOS]
-        need = int(math.ceil(PLAIN_MIN_SCENARIO_FRACTION * len(SINGULAR_SCENARIOS)))
-        n_true = sum(1 for _, v, _ in per if v is True)
-        n_none = sum(1 for _, v, _ in per if v is None)
-        wf = dict((s, v) for s, v, _ in per)[WRIST_FEASIBLE]
-        if wf is False or n_true + n_none < need:
-            v = False
-        elif wf is True and n_true >= need:
-            v = True
+def compensation_lines(conds):
+    """What the controller compensates and what it does not, per group of scenarios alike."""
+    groups = {}
+    for s, (comp, imp) in conds.items():
+        groups.setdefault((comp, json.dumps(imp, sort_keys=True)), []).append(s)
+    L = []
+    for (comp, imp_text), scen in sorted(groups.items(), key=lambda kv: kv[1][0]):
+        imp = json.loads(imp_text)
+        fr, st = bool(imp.get("plant_friction")), bool(imp.get("plant_stiction"))
+        err = imp.get("model_friction_error_pct", 0)
+        if comp == "model":
+            f = ("friction COMPENSATED from the controller's model (viscous + Coulomb, %s %% "
+                 "seeded coefficient error)" % fmt(float(err)))
         else:
-            v = None
-        lines = [t for _, _, t in per]
-        lines.append("holds on %d of %d singular scenarios (%d undecided); needed: %s and at least "
-                     "%d" % (n_true, len(SINGULAR_SCENARIOS), n_none, WRIST_FEASIBLE, need))
-        return {"num": 4, "title": "Plain OSC fails near singularity (Sections 1, 4)",
-                "statement": "On each singular scenario %s ends with status %s, or exceeds the "
-                             "torque limits (peak_cmd_torque_ratio > %s), or has rms position error > %s x "
-                             "%s's; the claim holds if this is so on %s and on at least %d of the "
-                             "%d singular scenarios (%s)." % (
-                                 PLAIN, "/".join(PLAIN_FAIL_STATUSES), fmt(PLAIN_TORQUE_RATIO_LIMIT),
-                                 fmt(PLAIN_RMS_POS_FACTOR), COLLAPSE, WRIST_FEASIBLE, need,
-                                 len(SINGULAR_SCENARIOS), ", ".join(SINGULAR_SCENARIOS)),
-                "thresholds": ["PLAIN_FAIL_STATUSES = %s" % "/".join(PLAIN_FAIL_STATUSES),
-                               "PLAIN_FAIL_STATUS_MIN_FRACTION = %s (of evaluated repeats)"
-                               % fmt(PLAIN_FAIL_STATUS_MIN_FRACTION),
-                               "PLAIN_TORQUE_RATIO_LIMIT = %s" % fmt(PLAIN_TORQUE_RATIO_LIMIT),
-                               "PLAIN_RMS_POS_FACTOR = %s" % fmt(PLAIN_RMS_POS_FACTOR),
-                               "PLAIN_MIN_SCENARIO_FRACTION = %s" % fmt(PLAIN_MIN_SCENARIO_FRACTION)],
-                "lines": lines, "value": v,
-                "short": ", ".join("%s %s" % (sc, mark(x)) for sc, x, _ in per)}
-
-    def claim5(self):
-        lines, ratios = [], []
-        known = 0.0    # sum over decided switching scenarios: 1 - f if blend lower, else -f
-        unknown = 0    # scenarios whose contribution is undecided
-        n_switch = 0   # scenarios where row_collapse is known to switch
-        n_lower = 0
-        n_rc = 0       # scenarios with an evaluated row_collapse run
-        for s in self.scenarios:
-            rs = self.get(s, COLLAPSE, "restarts")
-            ts = self.get(s, COLLAPSE, "time_singular_s")
-            if rs is None and ts is None:
-                unknown += 1
-                lines.append("%s: no evaluated %s run -> n/a (missing runs)" % (s, COLLAPSE))
-                continue
-            n_rc += 1
-            ms = self.switches.get(s)
-            # A switch is a change of the strategy's mode during the run (from its trace); a run
-            # that starts collapsed and stays collapsed never switches. Without a trace, a
-            # restart (leaving the singular region) is the evidence.
-            sw = ms > 0 if ms is not None else (rs is not None and rs > 0)
-            if not sw:
-                lines.append("%s: %s does not switch (mode switches %s, restarts %s, time singular "
-                             "%s s) -> not counted" % (s, COLLAPSE, fmt(ms), fmt(rs), fmt(ts)))
-                continue
-            n_switch += 1
-            a, b = self.get(s, COLLAPSE, "peak_torque_rate_Nm_s"), self.get(s, BLEND, "peak_torque_rate_Nm_s")
-            if a is None or b is None:
-                unknown += 1
-                lines.append("%s: %s switches (restarts %s, time singular %s s); peak torque rate %s "
-                             "%s, %s %s -> n/a (missing runs)" % (s, COLLAPSE, fmt(rs), fmt(ts),
-                                                                  COLLAPSE, fmt(a), BLEND, fmt(b)))
-                continue
-            lower = b < a
-            n_lower += lower
-            known += (1 - BLEND_MAJORITY_FRACTION) if lower else -BLEND_MAJORITY_FRACTION
-            r = b / a if a > 0 else (float("inf") if b > 0 else 0.0)
-            ratios.append("%s %s" % (s, fmt(r)))
-            lines.append("%s: %s switches (restarts %s, time singular %s s); peak torque rate %s %s "
-                         "N m/s, %s %s N m/s, ratio %s -> %s" % (
-                             s, COLLAPSE, fmt(rs), fmt(ts), COLLAPSE, fmt(a), BLEND, fmt(b), fmt(r),
-                             "lower" if lower else "not lower"))
-        # Majority: n_lower > f x n_switch, i.e. sum over switching scenarios of (1 - f) if lower
-        # else -f is > 0. Decided only if every way of filling in the undecided scenarios agrees
-        # (an undecided one contributes between -f and 1 - f).
-        f = BLEND_MAJORITY_FRACTION
-        lo, hi = known - f * unknown, known + (1 - f) * unknown
-        if lo > 0:
-            v = True
-        elif hi <= 0 and n_switch > 0:
-            v = False
-        else:
-            v = None
-        lines.append("%s lower on %d of %d switching scenarios (%d undecided); majority needed"
-                     % (BLEND, n_lower, n_switch, unknown))
-        out = {"num": 5, "title": "Switch jerk removed by blending (Section 8)",
-               "statement": "On the scenarios where %s switches mode during the run (mode changes in its "
-                            "trace; restarts > 0 where there is no trace), "
-                            "%s has a lower peak_torque_rate_Nm_s than %s on the majority." % (
-                                COLLAPSE, BLEND, COLLAPSE),
-               "thresholds": ["BLEND_MAJORITY_FRACTION = %s (strictly more than this fraction)"
-                              % fmt(BLEND_MAJORITY_FRACTION)],
-               "lines": lines, "value": v,
-               "short": "blend/row_collapse peak torque rate: " + (", ".join(ratios) or "-")}
-        if v is None and unknown == 0 and n_switch == 0 and n_rc > 0:
-            out["verdict"] = "not evaluated (%s does not switch on any scenario)" % COLLAPSE
-        return out
-
-    def all(self):
-        out = [self.claim1(), self.claim2(), self.claim3(), self.claim4(), self.claim5()]
-        for c in out:
-            c.setdefault("verdict", verdict(c["value"]))
-        return out
+            f = "friction NOT compensated" if fr else "no plant friction, none compensated"
+        parts = ["plant friction %s" % ("on" if fr else "off"), f,
+                 "stiction (breakaway) %s" % ("on, never compensated (the model has none)" if st else "off"),
+                 "inertia, Coriolis and gravity compensated from the model with %s %% mass and %s %% "
+                 "inertia error" % (fmt(float(imp.get("model_mass_error_pct", 0))),
+                                    fmt(float(imp.get("model_inertia_error_pct", 0)))),
+                 "q quantum %s rad, q noise %s rad, q' %s" % (
+                     fmt(float(imp.get("q_quantum_rad", 0))), fmt(float(imp.get("q_noise_std_rad", 0))),
+                     "from differenced encoder counts (filtered)"
+                     if imp.get("qd_estimator") == "encoder_difference"
+                     else "true speed + %s rad/s noise" % fmt(float(imp.get("qd_noise_std_rad_s", 0))))]
+        L.append("- %s: %s." % (", ".join(scen), "; ".join(parts)))
+    return L
 
 
 # ---------------------------------------------------------------------------------------------
@@ -655,12 +467,44 @@ def line(ax, t, y, c, color, label):
     ax.plot(t, y, color=color, lw=1.0, label=label, **LINE_STYLE.get(c, {}))
 
 
-def scenario_figures(plt, fig_dir, scen, info, ctrls, traces, colors, limits):
+def error_figure(plt, fig_dir, scen, title, have, colors, lbl, spans, shade_label, twin):
+    """Position and orientation error against time; with a twin, its runs in a second column
+    beside the singular ones, on the same axes scales."""
+    ncol = 2 if twin else 1
+    fig, axes = plt.subplots(2, ncol, sharex=True, sharey="row", figsize=(10.5 + 5.0 * (ncol - 1), 6.8),
+                             squeeze=False)
+    fig.subplots_adjust(left=0.08 / ncol, right=1 - 0.24 / (1 + 0.5 * (ncol - 1)), bottom=0.08,
+                        top=0.88, hspace=0.08, wspace=0.05)
+    columns = [(have, spans, scen)] + ([(twin[0], twin[1], twin[2])] if twin else [])
+    for row, (col, ylab) in enumerate((("pos_err_mm", "position error (mm)"),
+                                       ("ori_err_deg", "orientation error (deg)"))):
+        for k, (runs, sp, name) in enumerate(columns):
+            ax = axes[row][k]
+            shade(ax, sp, shade_label)
+            for c, tr in runs:
+                line(ax, tr["t"], tr[col], c, colors[c], lbl(c))
+            if row == 0 and ncol > 1:
+                ax.set_title(name + (" (twin)" if k else ""), fontsize=9)
+            if k == 0:
+                ax.set_ylabel(ylab)
+        set_yscale(axes[row][0], [tr[col] for runs, _, _ in columns for _, tr in runs])
+    for k in range(ncol):
+        axes[1][k].set_xlabel("time (s)")
+    axes[0][ncol - 1].legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8)
+    fig.suptitle(title, fontsize=10)
+    name = "%s_errors.png" % safe_name(scen)
+    savefig(fig, os.path.join(fig_dir, name))
+    plt.close(fig)
+    return name
+
+
+def scenario_figures(plt, fig_dir, scen, info, ctrls, traces, colors, limits, twin=None):
+    """twin: (name, traces) of the scenario's nonsingular twin, drawn beside it."""
     import numpy as np
     have = [(c, traces[c]) for c in ctrls if traces.get(c) is not None]
     if not have:
         return [], None
-    ref = COLLAPSE if any(c == COLLAPSE for c, _ in have) else have[0][0]
+    ref = "row_collapse" if any(c == "row_collapse" for c, _ in have) else have[0][0]
     ref_tr = dict(have)[ref]
     spans = intervals(ref_tr["t"], ref_tr["host_singular"])
     shade_label = "host singular region (%s)" % ref
@@ -670,27 +514,16 @@ def scenario_figures(plt, fig_dir, scen, info, ctrls, traces, colors, limits):
     if sub:
         title += "\n" + "\n".join(textwrap.wrap(sub, 110))
     repeats = {c: tr.get("_repeat", 0) for c, tr in have}
+    if twin:
+        thave = [(c, twin[1][c]) for c in ctrls if twin[1].get(c) is not None]
+        repeats.update({c: min(repeats.get(c, 0), tr.get("_repeat", 0)) for c, tr in thave})
+        tspans = intervals(dict(thave)[ref]["t"], dict(thave)[ref]["host_singular"]) \
+            if ref in dict(thave) else []
+        twin = (thave, tspans, twin[0]) if thave else None
+
     def lbl(c):
         return c if repeats[c] == 0 else "%s (repeat %d)" % (c, repeats[c])
-    files = []
-
-    # Tracking errors.
-    fig, axes = plt.subplots(2, 1, sharex=True, figsize=(10.5, 6.8))
-    fig.subplots_adjust(left=0.08, right=0.76, bottom=0.08, top=0.88, hspace=0.08)
-    for ax, col, ylab in ((axes[0], "pos_err_mm", "position error (mm)"),
-                          (axes[1], "ori_err_deg", "orientation error (deg)")):
-        shade(ax, spans, shade_label)
-        for c, tr in have:
-            line(ax, tr["t"], tr[col], c, colors[c], lbl(c))
-        set_yscale(ax, [tr[col] for _, tr in have])
-        ax.set_ylabel(ylab)
-    axes[1].set_xlabel("time (s)")
-    axes[0].legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8)
-    fig.suptitle(title, fontsize=10)
-    name = "%s_errors.png" % safe_name(scen)
-    savefig(fig, os.path.join(fig_dir, name))
-    plt.close(fig)
-    files.append(name)
+    files = [error_figure(plt, fig_dir, scen, title, have, colors, lbl, spans, shade_label, twin)]
 
     # Torque ratio and torque rate.
     lim = np.array(limits, dtype=float)
@@ -751,7 +584,8 @@ def overview_figure(plt, fig_dir, scenarios, ctrls, cells, timing_cells, colors)
                 else:
                     cell = cells.get((s, c))
                     v = cell.mean[metric] if cell and cell.n else None
-                    e = cell.std[metric] if cell and cell.n else None
+                    ci = cell.ci.get(metric) if cell and cell.n else None
+                    e = ci[2] - ci[0] if ci and ci[1] is not None else None
                 vals.append(v)
                 errs.append(e)
             xs = x - 0.4 + width * (j + 0.5)
@@ -777,271 +611,288 @@ def overview_figure(plt, fig_dir, scenarios, ctrls, cells, timing_cells, colors)
     handles, labels = axs[0].get_legend_handles_labels()
     axs[5].axis("off")
     axs[5].legend(handles, labels, loc="center", title="controller", fontsize=9)
-    fig.suptitle("Overview: mean over repeats (error bars: sample std; cycle time: median)",
+    fig.suptitle("Overview: mean over repeats (error bars: 95 % t interval; cycle time: median)",
                  fontsize=10)
     name = "overview.png"
     savefig(fig, os.path.join(fig_dir, name))
     plt.close(fig)
     return name
 
-
 # ---------------------------------------------------------------------------------------------
 # Report
 # ---------------------------------------------------------------------------------------------
-def build(d):
-    warnings = []
-    runs = load_summary(d)
-    timing = load_timing(d)
-    if timing is None:
-        warnings.append("timing.csv not found: no timing table")
-    bench = load_bench(d, warnings)
-    limits = torque_limits(bench, warnings)
-
+def load_inputs(d):
+    x = {"warnings": []}
+    w = x["warnings"]
+    x["runs"], x["metrics"] = load_summary(d, w)
+    x["timing"] = load_timing(d)
+    if x["timing"] is None:
+        w.append("timing.csv not found: no timing table")
+    x["bench"] = bench = load_bench(d, w)
+    x["limits"] = torque_limits(bench, w)
     b_scen = [s for s in bench.get("scenarios", []) if isinstance(s, dict) and "name" in s]
     b_ctrl = [c for c in bench.get("controllers", []) if isinstance(c, dict) and "label" in c]
-    scen_info = {s["name"]: s for s in b_scen}
-    ctrl_info = {c["label"]: c for c in b_ctrl}
-    scenarios = ordered([s["name"] for s in b_scen], [r["scenario"] for r in runs])
-    ctrls = ordered([c["label"] for c in b_ctrl], [r["controller"] for r in runs])
-
+    x["scen_info"] = {s["name"]: s for s in b_scen}
+    x["ctrl_info"] = {c["label"]: c for c in b_ctrl}
+    runs = x["runs"]
+    x["scenarios"] = ordered([s["name"] for s in b_scen], [r["scenario"] for r in runs])
+    x["ctrls"] = ordered([c["label"] for c in b_ctrl], [r["controller"] for r in runs])
     groups = {}
     for r in runs:
         groups.setdefault((r["scenario"], r["controller"]), []).append(r)
-    cells = {k: Cell(v) for k, v in groups.items()}
+    x["cells"] = {k: Cell(v, x["metrics"]) for k, v in groups.items()}
     max_runs = max((len(v) for v in groups.values()), default=0)
-    repeats = bench.get("repeats") if isinstance(bench.get("repeats"), int) else max_runs
-    multi = repeats > 1 or max_runs > 1
-
+    x["repeats"] = bench.get("repeats") if isinstance(bench.get("repeats"), int) else max_runs
+    x["multi"] = x["repeats"] > 1 or max_runs > 1
     tgroups = {}
-    for t in timing or []:
+    for t in x["timing"] or []:
         tgroups.setdefault((t["scenario"], t["controller"]), []).append(t)
-    timing_cells = {}
-    for k in sorted(tgroups):
-        med = median([t["cycle_us_median"] for t in tgroups[k] if t["cycle_us_median"] is not None])
-        timing_cells[k] = (med, None)
+    x["timing_cells"] = {k: (median([t["cycle_us_median"] for t in tgroups[k]
+                                     if t["cycle_us_median"] is not None]), None)
+                         for k in sorted(tgroups)}
+    try:
+        x["specs"] = report_claims.claim_specs(bench)
+    except ValueError as e:
+        raise InputError(str(e))
+    x["results"] = None if x["specs"] is None else report_claims.evaluate(
+        x["specs"], by_repeat(runs), set(x["scenarios"]), set(x["ctrls"]), set(x["metrics"]))
+    x["twins"] = twins_of(x["specs"])
+    x["conditions"] = run_conditions(d, x["scenarios"], x["ctrls"], w)
+    return x
 
-    switches = {}
-    for s in scenarios:
-        cell = cells.get((s, COLLAPSE))
-        if cell is not None:
-            switches[s] = mode_switches(d, s, COLLAPSE, [r["repeat"] for r in cell.runs])
-    claims = Claims(cells, scenarios, switches).all()
 
-    # Figures.
+def first_traces(d, x, s):
+    """controller -> the trace of its lowest repeat with a readable one."""
+    traces = {}
+    for c in x["ctrls"]:
+        cell = x["cells"].get((s, c))
+        for r in (cell.runs if cell else []):
+            p = os.path.join(d, "runs", s, c, str(r["repeat"]), "trace.csv")
+            tr = read_trace(p) if os.path.isfile(p) else None
+            if tr is not None:
+                tr["_repeat"] = r["repeat"]
+                traces[c] = tr
+                break
+    return traces
+
+
+def make_figures(d, x):
     fig_dir = os.path.join(d, "figures")
     os.makedirs(fig_dir, exist_ok=True)
     plt = setup_matplotlib()
-    colors = {}
     palette = plt.get_cmap("tab10").colors
-    for i, c in enumerate(ctrls):
-        colors[c] = palette[i % len(palette)]
-    for i, c in enumerate(ctrls):   # odd controllers dashed, earlier ones on top: equal curves show
+    colors = {c: palette[i % len(palette)] for i, c in enumerate(x["ctrls"])}
+    for i, c in enumerate(x["ctrls"]):   # odd controllers dashed, earlier ones on top
         LINE_STYLE[c] = {"ls": "-" if i % 2 == 0 else "--", "zorder": 3.0 - 0.01 * i}
-    scen_figs = {}
-    trace_notes = {}
-    shade_ref = {}
-    for s in scenarios:
-        traces = {}
-        for c in ctrls:
-            cell = cells.get((s, c))
-            if cell is None:
-                continue
-            for r in cell.runs:   # repeat 0, else the lowest repeat with a readable trace
-                p = os.path.join(d, "runs", s, c, str(r["repeat"]), "trace.csv")
-                tr = read_trace(p) if os.path.isfile(p) else None
-                if tr is not None:
-                    tr["_repeat"] = r["repeat"]
-                    traces[c] = tr
-                    break
-        missing = [c for c in ctrls if (s, c) in cells and c not in traces]
-        trace_notes[s] = missing
-        scen_figs[s], shade_ref[s] = scenario_figures(plt, fig_dir, s, scen_info.get(s, {}), ctrls, traces,
-                                        colors, limits)
-    overview = overview_figure(plt, fig_dir, scenarios, ctrls, cells, timing_cells, colors)
+    twin_names = set(x["twins"].values())
+    x["scen_figs"], x["shade_ref"], x["trace_notes"] = {}, {}, {}
+    for s in x["scenarios"]:
+        if s in twin_names and s not in x["twins"]:
+            continue   # drawn beside its singular scenario
+        traces = first_traces(d, x, s)
+        x["trace_notes"][s] = [c for c in x["ctrls"] if (s, c) in x["cells"] and c not in traces]
+        t = x["twins"].get(s)
+        twin = (t, first_traces(d, x, t)) if t in x["scenarios"] else None
+        x["scen_figs"][s], x["shade_ref"][s] = scenario_figures(
+            plt, fig_dir, s, x["scen_info"].get(s, {}), x["ctrls"], traces, colors, x["limits"], twin)
+    x["overview"] = overview_figure(plt, fig_dir, x["scenarios"], x["ctrls"], x["cells"],
+                                    x["timing_cells"], colors)
+    x["fig_dir"] = fig_dir
 
-    # report.md
-    L = []
-    name = bench.get("bench", os.path.basename(os.path.abspath(d)))
-    L.append("# Benchmark report: %s" % name)
+
+def md_claims(x):
+    L = ["## Claims", ""]
+    if x["results"] is None:
+        L += ["This bench file has no `claims:` block: no claim is judged.", ""]
+        return L
+    L.append("Each claim is judged per controller from paired repeats (the singular run and its "
+             "nonsingular twin share the seed of each repeat), with the labels, metrics, floors "
+             "and factors of the bench file's `claims:` block. Kind `twin`: d_r = e_r - "
+             "max(factor x e_twin_r, floor); the claim holds if the upper 95 % bound of mean d "
+             "(Student t interval, mean ± t(0.975, n-1) s/sqrt(n)) is below 0 for every metric, "
+             "does not hold if the lower bound is above 0 for one, and is inconclusive otherwise; "
+             "a diverged, failed or crashed repeat counts against it. Kind `exceeds_twin` (the "
+             "control fails): the opposite sense. Kind `goal`: holds if every repeat reaches the "
+             "goal with its final errors under the floors, whatever the transient; does not hold "
+             "if a majority does not. The floors and the factor are choices, not derived "
+             "(quantisation alone gives about 0.1 mm and 0.02 deg).")
     L.append("")
-    L.append("Reproduces and compares the experiments of *Singularity Handling on Puma in "
-             "Operational Space Formulation* (Sections 7-8, figures A1-A8) across singularity-"
-             "handling strategies. Generated by `scripts/report.py` from this folder's "
-             "summary.csv, timing.csv, bench.json and runs/*/*/*/trace.csv.")
-    L.append("")
-    for w in warnings:
-        L.append("> Warning: %s" % w)
-        L.append("")
-    L.append("## Conditions")
-    L.append("")
+    L += report_claims.markdown(x["results"], md_table)
+    return L
+
+
+def md_conditions(x):
+    bench = x["bench"]
+    name = bench.get("bench", "?")
+    L = ["## Conditions", ""]
     L.append("- bench: `%s`%s" % (name, " (file `%s`)" % bench["file"] if bench.get("file") else ""))
-    L.append("- repeats: %d%s" % (repeats, " (tables show mean ± sample std over the evaluated "
-                                  "repeats, n = evaluated/total runs; the claims use the means)"
-                                  if multi else ""))
+    L.append("- repeats: %d%s" % (x["repeats"], " (tables show mean ± half-width of the 95 % t "
+                                  "interval over the evaluated repeats, n = evaluated/total runs)"
+                                  if x["multi"] else ""))
     if bench.get("conditions"):
         L.append("- conditions: %s" % str(bench["conditions"]).strip())
-    L.append("- torque limits (N m): %s" % ", ".join(fmt(x) for x in limits))
+    L.append("- torque limits (N m): %s" % ", ".join(fmt(v) for v in x["limits"]))
     if isinstance(bench.get("wall_s"), (int, float)):
         L.append("- bench wall time: %s s" % fmt(float(bench["wall_s"])))
-    n_crashed = sum(1 for r in runs if r["status"] == "crashed")
-    L.append("- runs: %d (%d crashed)" % (len(runs), n_crashed))
+    n_crashed = sum(1 for r in x["runs"] if r["status"] == "crashed")
+    L.append("- runs: %d (%d crashed)" % (len(x["runs"]), n_crashed))
+    L += ["", "### What is compensated and what is not", ""]
+    L.append("The controller compensates what its own model holds; friction compensation, where "
+             "on, is an assumption of this benchmark: the paper does not say how its platform "
+             "treated friction. From each scenario's run config:")
     L.append("")
-    if b_scen or scenarios:
-        L.append("### Scenarios")
-        L.append("")
-        rows = []
-        for s in scenarios:
-            i = scen_info.get(s, {})
-            imp = i.get("imperfections")
-            rows.append([s, i.get("reproduces", "") or "-", i.get("description", ""),
-                         json.dumps(imp, sort_keys=True) if imp else ""])
-        L.append(md_table(["scenario", "paper figures", "description", "imperfections"], rows))
-        L.append("")
-    L.append("### Controllers")
+    L += compensation_lines(x["conditions"]) or ["- (no run config found)"]
     L.append("")
+    return L + md_inventory(x)
+
+
+def md_inventory(x):
+    L = ["### Scenarios", ""]
     rows = []
-    for c in ctrls:
-        i = ctrl_info.get(c)
+    for s in x["scenarios"]:
+        i = x["scen_info"].get(s, {})
+        tw = x["twins"].get(s, "")
+        rows.append([s, i.get("reproduces", "") or "-", i.get("description", ""), tw or "-"])
+    L += [md_table(["scenario", "paper figures", "description", "twin"], rows), ""]
+    L += ["### Controllers", ""]
+    rows = []
+    for c in x["ctrls"]:
+        i = x["ctrl_info"].get(c)
         if i is None:   # from summary.csv
-            r0 = next(r for r in runs if r["controller"] == c)
+            r0 = next(r for r in x["runs"] if r["controller"] == c)
             i = {"strategy": r0["strategy"], "potentials": [p for p in r0["potentials"].split("+") if p]}
         pot = i.get("potentials") or []
-        rows.append([c, i.get("strategy", ""), "+".join(pot) if pot else "-",
-                     i.get("description", "")])
-    L.append(md_table(["controller", "strategy", "potentials", "description"], rows))
-    L.append("")
-    L.append("## Overview")
-    L.append("")
-    L.append("![overview](figures/%s)" % overview)
-    L.append("")
+        rows.append([c, i.get("strategy", ""), "+".join(pot) if pot else "-", i.get("description", "")])
+    L += [md_table(["controller", "strategy", "potentials", "description"], rows), ""]
+    return L
 
-    L.append("## Results per scenario")
-    L.append("")
-    for s in scenarios:
-        i = scen_info.get(s, {})
-        L.append("### %s" % s)
-        L.append("")
-        if i.get("description"):
-            L.append(i["description"] + (" (paper figures %s)" % i["reproduces"]
-                                         if i.get("reproduces") and "(paper " not in i["description"]
-                                         else ""))
-            L.append("")
-        header = ["controller"] + (["n"] if multi else []) + ["status"] + [h for _, h in TABLE_METRICS]
-        rows = []
-        for c in ctrls:
-            cell = cells.get((s, c))
-            if cell is None:
-                continue
-            row = [c] + (["%d/%d" % (cell.n, len(cell.runs))] if multi else []) + [cell.status_text()]
-            row += [cell.cell_text(m, multi) for m, _ in TABLE_METRICS]
-            rows.append(row)
-        L.append(md_table(header, rows))
-        L.append("")
-        figs = scen_figs.get(s, [])
-        if figs:
-            note = "Repeat-0 traces"
-            if trace_notes.get(s):
-                note += "; no trace for %s" % ", ".join(trace_notes[s])
-            L.append("%s; grey: host singular region (host_singular = 1) of the %s trace."
-                     % (note, shade_ref[s]))
-            L.append("")
-            for f in figs:
-                L.append("![%s](figures/%s)" % (f[:-4], f))
-                L.append("")
-        else:
-            L.append("No trace available for this scenario.")
-            L.append("")
-        shots = snapshot_figures(fig_dir, s)
-        if shots:   # written by `opspace bench` (opspace snapshot) when Xvfb and ImageMagick exist
-            L.append("The arm (`opspace snapshot`, repeat 0 of the run with the scenario's own "
-                     "strategy) at %s: the start and the first host-singular cycle (the middle of "
-                     "the run if there is none or the run starts singular)." % ", ".join("t = %s s" % fmt(t) for t, _ in shots))
-            L.append("")
-            L.append(" ".join("![%s](figures/%s)" % (f[:-4], f) for _, f in shots))
-            L.append("")
 
-    L.append("## Timing")
-    L.append("")
-    if timing is None:
-        L.append("timing.csv not found.")
-        L.append("")
+def md_scenario(x, s):
+    i = x["scen_info"].get(s, {})
+    L = ["### %s" % s, ""]
+    if i.get("description"):
+        L += [i["description"] + (" (paper figures %s)" % i["reproduces"]
+                                  if i.get("reproduces") and "(paper " not in i["description"] else ""), ""]
+    cols = [(m, h) for m, h in TABLE_METRICS if m in x["metrics"]]
+    header = ["controller"] + (["n"] if x["multi"] else []) + ["status"] + [h for _, h in cols]
+    rows = []
+    for c in x["ctrls"]:
+        cell = x["cells"].get((s, c))
+        if cell is None:
+            continue
+        row = [c] + (["%d/%d" % (cell.n, len(cell.runs))] if x["multi"] else []) + [cell.status_text()]
+        rows.append(row + [cell.cell_text(m, x["multi"]) for m, _ in cols])
+    L += [md_table(header, rows), ""]
+    return L + md_scenario_figures(x, s)
+
+
+def md_scenario_figures(x, s):
+    L = []
+    figs = x["scen_figs"].get(s)
+    if figs is None:   # a twin: drawn beside its singular scenario
+        owner = [k for k, v in x["twins"].items() if v == s]
+        return ["Drawn beside %s in its figures." % ", ".join(owner), ""] if owner else []
+    if figs:
+        note = "Repeat-0 traces"
+        if x["trace_notes"].get(s):
+            note += "; no trace for %s" % ", ".join(x["trace_notes"][s])
+        if x["twins"].get(s):
+            note += "; right column of the error figure: the twin `%s`" % x["twins"][s]
+        L += ["%s; grey: host singular region (host_singular = 1) of the %s trace."
+              % (note, x["shade_ref"][s]), ""]
+        for f in figs:
+            L += ["![%s](figures/%s)" % (f[:-4], f), ""]
     else:
-        L.append("Per controller over all its runs: median of cycle_us_median, max of cycle_us_p99, "
-                 "max of heap_allocs_per_cycle, sum of wall_s.")
-        L.append("")
-        rows = []
-        for c in ctrls:
-            ts = [t for t in timing if t["controller"] == c and t["cycle_us_median"] is not None]
-            if not ts:
-                continue
-            def vals(k):
-                return [t[k] for t in ts if t[k] is not None]
-            rows.append([c, str(len(ts)), fmt(median(vals("cycle_us_median"))),
-                         fmt(max(vals("cycle_us_p99"), default=None)),
-                         fmt(max(vals("heap_allocs_per_cycle"), default=None)),
-                         fmt(sum(vals("wall_s")) if vals("wall_s") else None)])
-        L.append(md_table(["controller", "runs", "cycle median (us)", "cycle p99 max (us)",
-                           "heap allocs/cycle max", "wall (s)"], rows))
-        L.append("")
-        L.append("Median cycle time (us) per scenario (median over repeats):")
-        L.append("")
-        rows = []
-        for s in scenarios:
-            rows.append([s] + [fmt(timing_cells.get((s, c), (None, None))[0]) for c in ctrls])
-        L.append(md_table(["scenario"] + ctrls, rows))
-        L.append("")
+        L += ["No trace available for this scenario.", ""]
+    shots = snapshot_figures(x["fig_dir"], s)
+    if shots:   # written by `opspace bench` (opspace snapshot) when Xvfb and ImageMagick exist
+        L += ["The arm (`opspace snapshot`, repeat 0 of the run with the scenario's own strategy) "
+              "at %s: the start and the first host-singular cycle (the middle of the run if there "
+              "is none or the run starts singular)." % ", ".join("t = %s s" % fmt(t) for t, _ in shots),
+              "", " ".join("![%s](figures/%s)" % (f[:-4], f) for _, f in shots), ""]
+    return L
 
-    L.append("## Paper claims")
-    L.append("")
-    L.append("Each verdict is computed from this run's summary.csv (%s). A claim is \"not "
-             "evaluated\" when the runs it needs are missing or crashed and the missing values "
-             "could change the outcome." % ("means over the evaluated repeats"
-                                            if multi else "one repeat"))
-    L.append("")
-    L.append(md_table(["#", "claim", "verdict"],
-                      [[str(c["num"]), c["title"], "**%s**" % c["verdict"]] for c in claims]))
-    L.append("")
-    for c in claims:
-        L.append("### Claim %d: %s" % (c["num"], c["title"]))
-        L.append("")
-        L.append(c["statement"])
-        L.append("")
-        L.append("Thresholds: %s" % "; ".join("`%s`" % t for t in c["thresholds"]))
-        L.append("")
-        for ln in c["lines"]:
-            L.append("- %s" % ln)
-        L.append("")
-        L.append("Verdict: **%s**" % c["verdict"])
-        L.append("")
-    text = "\n".join(L).rstrip("\n") + "\n"
-    path = os.path.join(d, "report.md")
-    tmp = path + ".tmp"
-    with open(tmp, "w", encoding="utf-8", newline="\n") as f:
-        f.write(text)
-    os.replace(tmp, path)
 
-    # stdout
+def md_timing(x):
+    L = ["## Timing", ""]
+    timing = x["timing"]
+    if timing is None:
+        return L + ["timing.csv not found.", ""]
+    L += ["Per controller over all its runs: median of cycle_us_median, max of cycle_us_p99, "
+          "max of heap_allocs_per_cycle, sum of wall_s.", ""]
+    rows = []
+    for c in x["ctrls"]:
+        ts = [t for t in timing if t["controller"] == c and t["cycle_us_median"] is not None]
+        if not ts:
+            continue
+
+        def vals(k):
+            return [t[k] for t in ts if t[k] is not None]
+        rows.append([c, str(len(ts)), fmt(median(vals("cycle_us_median"))),
+                     fmt(max(vals("cycle_us_p99"), default=None)),
+                     fmt(max(vals("heap_allocs_per_cycle"), default=None)),
+                     fmt(sum(vals("wall_s")) if vals("wall_s") else None)])
+    L += [md_table(["controller", "runs", "cycle median (us)", "cycle p99 max (us)",
+                    "heap allocs/cycle max", "wall (s)"], rows), ""]
+    L += ["Median cycle time (us) per scenario (median over repeats):", ""]
+    rows = [[s] + [fmt(x["timing_cells"].get((s, c), (None, None))[0]) for c in x["ctrls"]]
+            for s in x["scenarios"]]
+    return L + [md_table(["scenario"] + x["ctrls"], rows), ""]
+
+
+def report_text(d, x):
+    name = x["bench"].get("bench", os.path.basename(os.path.abspath(d)))
+    L = ["# Benchmark report: %s" % name, ""]
+    L += ["Reproduces and compares the experiments of *Singularity Handling on Puma in "
+          "Operational Space Formulation* (Sections 7-8, figures A1-A8) across singularity-"
+          "handling strategies, each singular scenario against its nonsingular twin. Generated by "
+          "`scripts/report.py` from this folder's summary.csv, timing.csv, bench.json and "
+          "runs/*/*/*/{trace.csv,config.yaml}.", ""]
+    for w in x["warnings"]:
+        L += ["> Warning: %s" % w, ""]
+    L += md_claims(x) + md_conditions(x)
+    L += ["## Overview", "", "![overview](figures/%s)" % x["overview"], "", "## Results per scenario", ""]
+    for s in x["scenarios"]:
+        L += md_scenario(x, s)
+    L += md_timing(x)
+    return "\n".join(L).rstrip("\n") + "\n"
+
+
+def stdout_text(x, path):
     hdr = ["scenario", "controller", "status", "rms pos mm", "rms ori deg", "torque ratio", "cycle us"]
     rows = []
-    for s in scenarios:
-        for c in ctrls:
-            cell = cells.get((s, c))
+    for s in x["scenarios"]:
+        for c in x["ctrls"]:
+            cell = x["cells"].get((s, c))
             if cell is None:
                 continue
             rows.append([s, c, cell.status_text(), fmt(cell.mean["rms_pos_err_mm"] if cell.n else None),
                          fmt(cell.mean["rms_ori_err_deg"] if cell.n else None),
                          fmt(cell.mean["peak_cmd_torque_ratio"] if cell.n else None),
-                         fmt(timing_cells.get((s, c), (None, None))[0])])
-    w = [max(len(str(x)) for x in col) for col in zip(hdr, *rows)]
-    out = ["  ".join(str(x).ljust(n) for x, n in zip(r, w)).rstrip() for r in [hdr] + rows]
-    for c in claims:
-        out.append("claim %d (%s): %s [%s]" % (c["num"], c["title"], c["verdict"], c["short"]))
-    for wmsg in warnings:
-        out.append("warning: %s" % wmsg)
-    out.append("wrote %s and %d figure(s) in %s" % (path, 1 + sum(len(v) for v in scen_figs.values()),
-                                                  fig_dir))
+                         fmt(x["timing_cells"].get((s, c), (None, None))[0])])
+    w = [max(len(str(v)) for v in col) for col in zip(hdr, *rows)]
+    out = ["  ".join(str(v).ljust(n) for v, n in zip(r, w)).rstrip() for r in [hdr] + rows]
+    if x["results"] is None:
+        out.append("claims: none in this bench file")
+    else:
+        out += report_claims.summary_lines(x["results"])
+    out += ["warning: %s" % m for m in x["warnings"]]
+    n_figs = 1 + sum(len(v) for v in x["scen_figs"].values() if v)
+    out.append("wrote %s and %d figure(s) in %s" % (path, n_figs, x["fig_dir"]))
+    return "\n".join(out) + "\n"
+
+
+def build(d):
+    x = load_inputs(d)
+    make_figures(d, x)
+    text = report_text(d, x)
+    path = os.path.join(d, "report.md")
+    tmp = path + ".tmp"
+    with open(tmp, "w", encoding="utf-8", newline="\n") as f:
+        f.write(text)
+    os.replace(tmp, path)
     try:
-        sys.stdout.write("\n".join(out) + "\n")
+        sys.stdout.write(stdout_text(x, path))
         sys.stdout.flush()
     except BrokenPipeError:   # e.g. piped into head
         pass

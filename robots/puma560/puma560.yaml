@@ -14,10 +14,16 @@ reflected_motor_inertia: true         # add G^2 Jm to A(q); the plant simulates 
 visual: {pedestal_height_m: 0.67}
 
 joints:
-  # range_deg: the Python toolbox's ranges (q1 +-160, q2 +-110, q3 +-135, q4 +-266, q5 +-100,
-  # q6 +-266), given in the standard-DH joint zeros, converted to AKB angles with
-  # q_AKB = q_std + [180, 180, 180, 0, 0, 180] deg. qz, qr and qstretch fall outside them on
-  # q1 (all three), q2 (qz, qstretch; qr only as -90 = 270 - 360) and q3 (qz): see the poses below.
+  # range_deg: the real arm's ranges as given in P. Corke's Robotics Toolbox for MATLAB,
+  # models/mdl_puma560.m, qlim (standard DH, from Wang & Chen, IEEE Trans. Robotics and
+  # Automation 7(4), 1991): q1 [-160, 160], q2 [-45, 225], q3 [-225, 45], q4 [-110, 170],
+  # q5 [-100, 100], q6 [-266, 266] deg, converted to AKB angles with
+  # q_AKB = q_std + [180, 180, 180, 0, 0, 180] deg (checked numerically: same wrist centres within
+  # 1.3 mm, the d4 difference 0.4331 / 0.4318 m; tests/scenarios). Written with the lower bound
+  # in (-360, 360] so that the shipped poses read inside without a wrap: q2 [135, 405] as
+  # [-225, 45]. Compare wrap-aware (q and q + 360 k are the same pose). q1 = 0 (AKB) is outside:
+  # the shipped scenarios start at q1 = 90 deg, 70 deg from either limit (turning the arm about
+  # z0 changes nothing in its dynamics: gravity is along z0). qz, qr, qstretch have q1 = 0.
   # The plant has no joint stops; ranges are used by the joint_limits potential and reported.
   # torque_limit_Nm: REPRESENTATIVE, widely repeated in PUMA 560 papers, origin not verified.
   # motor: AKB rotor inertia (motor side) and gear ratio (sign kept), reflected G^2 Jm.
@@ -34,7 +40,7 @@ joints:
     alpha_deg: -90.0
     a_m: 0.0
     d_m: 0.2435
-    range_deg: [70.0, 290.0]
+    range_deg: [-225.0, 45.0]
     torque_limit_Nm: 186.4
     motor: {inertia_kgm2: 409.0e-6, gear_ratio: 107.815}
     friction: {viscous_Nms_per_rad: 9.50, coulomb_pos_Nm: 13.6, coulomb_neg_Nm: 7.7}
@@ -42,7 +48,7 @@ joints:
     alpha_deg: 0.0
     a_m: 0.4318
     d_m: -0.0934
-    range_deg: [45.0, 315.0]
+    range_deg: [-45.0, 225.0]
     torque_limit_Nm: 89.4
     motor: {inertia_kgm2: 299.0e-6, gear_ratio: -53.7063}
     friction: {viscous_Nms_per_rad: 3.98, coulomb_pos_Nm: 7.1, coulomb_neg_Nm: 5.6}
@@ -50,7 +56,7 @@ joints:
     alpha_deg: 90.0
     a_m: -0.0203
     d_m: 0.4331
-    range_deg: [-266.0, 266.0]
+    range_deg: [-110.0, 170.0]
     torque_limit_Nm: 24.2
     motor: {inertia_kgm2: 35.0e-6, gear_ratio: 76.0364}
     friction: {viscous_Nms_per_rad: 0.41, coulomb_pos_Nm: 0.85, coulomb_neg_Nm: 1.29}
@@ -87,6 +93,6 @@ links:
   - {name: link6, mass_kg: 0.09, com_m: [0.0, 0.0, 0.032],     inertia_kgm2: [0.15e-3, 0.15e-3, 0.04e-3, 0, 0, 0]}
 
 poses_deg:
-  qz: [0, 0, 0, 0, 0, 0]        # L-shaped zero pose; q5 = 0: wrist lock. Outside ranges: q1 q2 q3.
-  qr: [0, -90, 90, 0, 0, 0]     # ready, arm up; wrist lock. Outside ranges: q1 (q2 as -90).
-  qstretch: [0, 0, 90, 0, 0, 0] # arm horizontal along x; wrist lock. Outside ranges: q1 q2.
+  qz: [0, 0, 0, 0, 0, 0]        # L-shaped zero pose; q5 = 0: wrist lock. Outside ranges: q1.
+  qr: [0, -90, 90, 0, 0, 0]     # ready, arm up; wrist lock. Outside ranges: q1.
+  qstretch: [0, 0, 90, 0, 0, 0] # arm horizontal along x; wrist lock. Outside ranges: q1.

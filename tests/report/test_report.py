@@ -1,5 +1,8 @@
 #!/usr/bin/python3
-"""Tests of scripts/report.py on a synthetic bench folder (unittest only)."""
+"""Tests of scripts/report.py and report_claims.py on a synthetic bench folder (unittest only).
+
+The synthetic numbers are chosen so that each verdict follows by hand from the criteria (the
+claims block below is what `opspace bench` writes to bench.json)."""
 
 import importlib.util
 import json
@@ -12,13 +15,17 @@ import tempfile
 import unittest
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-SCRIPT = os.path.normpath(os.path.join(HERE, "..", "..", "scripts", "report.py"))
+SCRIPTS = os.path.normpath(os.path.join(HERE, "..", "..", "scripts"))
+SCRIPT = os.path.join(SCRIPTS, "report.py")
 PYTHON = "/usr/bin/python3" if os.path.exists("/usr/bin/python3") else sys.executable
 
-SUMMARY_HEADER = ("scenario,controller,strategy,potentials,repeat,seed,status,failed_plugin,"
-                  "rms_pos_err_mm,max_pos_err_mm,final_pos_err_mm,rms_ori_err_deg,max_ori_err_deg,"
-                  "final_ori_err_deg,peak_cmd_torque_ratio,saturated_fraction,peak_torque_rate_Nm_s,"
-                  "peak_joint_speed_rad_s,time_singular_s,restarts,cycles")
+BASE_COLUMNS = ["scenario", "controller", "strategy", "potentials", "repeat", "seed", "status",
+                "failed_plugin", "rms_pos_err_mm", "max_pos_err_mm", "final_pos_err_mm",
+                "rms_ori_err_deg", "max_ori_err_deg", "final_ori_err_deg", "peak_cmd_torque_ratio",
+                "saturated_fraction", "peak_torque_rate_Nm_s", "peak_joint_speed_rad_s",
+                "time_singular_s", "restarts", "cycles"]
+NEW_COLUMNS = ["win_rms_pos_err_ref_mm", "win_rms_ori_err_ref_deg", "time_to_goal_s",
+               "goal_reached", "flags"]
 TIMING_HEADER = "scenario,controller,repeat,cycle_us_median,cycle_us_p99,heap_allocs_per_cycle,wall_s"
 TRACE_HEADER = ",".join(
     ["t"] + ["%s%d" % (v, i) for v in ("q", "qd", "tau_cmd", "tau_applied") for i in range(1, 7)]
@@ -26,79 +33,130 @@ TRACE_HEADER = ",".join(
        "pos_err_mm", "ori_err_deg", "head_m", "elbow_m", "wrist", "sigma_min", "host_singular",
        "mode", "active", "rows_removed", "restart"])
 LIMITS = [97.6, 186.4, 89.4, 24.2, 20.1, 21.3]
+REPEATS = 4
 
-# (scenario, controller) -> per repeat: (status, rms_pos, rms_ori, torque_ratio, time_singular)
-# row_collapse: wrist_feasible / nonsingular = 1.3/1.1 (pos) and 0.7/0.6 (ori) <= 1.5 -> claim 1
-# holds. osc_plain on wrist_feasible: ok, torque ratio 0.6, rms pos 2.0 < 5 x 1.3 -> claim 4
-# does not hold (wrist_feasible is required). Claims 2, 3 and 5 lack runs.
-RUNS = {
-    ("nonsingular", "osc_plain"): [("ok", 1.0, 0.5, 0.4, 0.0), ("crashed",)],
-    ("nonsingular", "row_collapse"): [("ok", 1.0, 0.5, 0.4, 0.0), ("ok", 1.2, 0.7, 0.5, 0.0)],
-    ("wrist_feasible", "osc_plain"): [("ok", 1.9, 0.9, 0.6, 0.3), ("ok", 2.1, 1.1, 0.6, 0.3)],
-    ("wrist_feasible", "row_collapse"): [("ok", 1.2, 0.6, 0.5, 0.3), ("ok", 1.4, 0.8, 0.5, 0.3)],
-}
-ROWS = 150
+CLAIMS = [
+    {"id": "feasible", "label": "Feasible path (Section 7)", "kind": "twin",
+     "scenario": "wrist_feasible", "twin": "wrist_feasible_twin",
+     "metrics": [{"name": "win_rms_pos_err_ref_mm", "floor": 1.0},
+                 {"name": "win_rms_ori_err_ref_deg", "floor": 0.5}],
+     "factor": 1.5, "controllers": ["row_collapse", "osc_plain", "dls", "missing_ctrl"]},
+    {"id": "escape", "label": "Wrist escape (Section 7.2)", "kind": "goal",
+     "scenario": "wrist_escape", "twin": "wrist_feasible_twin",
+     "metrics": [{"name": "final_pos_err_mm", "floor": 1.0}, {"name": "final_ori_err_deg", "floor": 0.5}],
+     "factor": 1.5, "controllers": ["row_collapse", "osc_plain"]},
+    {"id": "plain_fails", "label": "Plain OSC fails", "kind": "exceeds_twin",
+     "scenario": "wrist_feasible", "twin": "wrist_feasible_twin",
+     "metrics": [{"name": "win_rms_pos_err_ref_mm", "floor": 1.0}],
+     "factor": 1.5, "controllers": ["osc_plain"]},
+]
+
+
+def win_values(scen, ctrl, rep):
+    """(win pos mm, win ori deg, status) per run.
+    twin: 2.0 mm, 0.4 deg (floors: max(1.5 x 2, 1) = 3 mm, max(0.6, 0.5) = 0.6 deg).
+    row_collapse: 2.0..2.3 mm, 0.3 deg -> d < 0 clearly: holds.
+    osc_plain: 6.0..6.3 mm -> d > 0 clearly: does not hold (and plain_fails holds).
+    dls: 2.0, 4.0, 2.0, 4.0 mm -> mean d 0, interval across 0: inconclusive."""
+    if scen == "wrist_feasible_twin":
+        return 2.0, 0.4, "ok"
+    if ctrl == "row_collapse":
+        return 2.0 + 0.1 * rep, 0.3, "ok"
+    if ctrl == "osc_plain":
+        return 6.0 + 0.1 * rep, 0.3, "saturated"
+    return (2.0 if rep % 2 == 0 else 4.0), 0.3, "ok"
+
+
+def goal_values(ctrl, rep):
+    """(goal_reached, final pos mm, final ori deg): row_collapse reaches it every time;
+    osc_plain only in repeat 0 (3 of 4 fail: a majority, does not hold)."""
+    if ctrl == "row_collapse" or rep == 0:
+        return 1, 0.2, 0.1
+    return 0, 5.0, 12.0
 
 
 def g(v):
     return "%.7g" % v
 
 
-def write_bench(d):
+def run_row(scen, ctrl, rep, columns):
+    seed = 100 + rep   # the same for a scenario and its twin: paired
+    vals = {c: "" for c in columns}
+    vals.update({"scenario": scen, "controller": ctrl, "strategy": ctrl, "potentials": "",
+                 "repeat": str(rep), "seed": str(seed), "failed_plugin": ""})
+    wp, wo, status = win_values(scen, ctrl, rep)
+    reached, fp, fo = goal_values(ctrl, rep) if scen == "wrist_escape" else (1, 0.1, 0.05)
+    vals.update({"status": status, "rms_pos_err_mm": g(wp), "max_pos_err_mm": g(2 * wp),
+                 "final_pos_err_mm": g(fp), "rms_ori_err_deg": g(wo), "max_ori_err_deg": g(2 * wo),
+                 "final_ori_err_deg": g(fo), "peak_cmd_torque_ratio": "0.5", "saturated_fraction": "0",
+                 "peak_torque_rate_Nm_s": "100", "peak_joint_speed_rad_s": "0.9",
+                 "time_singular_s": "0.3", "restarts": "0", "cycles": "4000",
+                 "win_rms_pos_err_ref_mm": g(wp), "win_rms_ori_err_ref_deg": g(wo),
+                 "time_to_goal_s": g(3.0) if reached else "", "goal_reached": str(reached),
+                 "flags": status})
+    return ",".join(vals[c] for c in columns)
+
+
+def write_trace(path, sing_rows):
+    lines = [TRACE_HEADER]
+    for k in range(120):
+        sing = 1 if k in sing_rows else 0
+        e = 0.0 if k == 0 else 1.0 + math.sin(0.1 * k) + (2.0 if sing else 0.0)
+        tau = [LIMITS[i] * 0.5 * math.sin(0.05 * k + i) for i in range(6)]
+        vals = [0.1 * i for i in range(6)] + [0.0] * 6 + tau + tau + [0.5] * 12 + \
+            [e, 0.5 * e, 0.7, 0.3, 0.01 if sing else 0.7, 0.1]
+        lines.append(",".join(["%.4f" % (k * 0.001)] + [g(v) for v in vals])
+                     + ",%d,%s,%s,%d,0" % (sing, "collapse" if sing else "osc",
+                                           "wrist" if sing else "none", sing))
+    with open(path, "w") as f:
+        f.write("\n".join(lines) + "\n")
+
+
+SCENARIOS = ["wrist_feasible", "wrist_feasible_twin", "wrist_escape"]
+CTRLS = ["row_collapse", "osc_plain", "dls"]
+
+
+def write_bench(d, columns, scenarios_dir):
     os.makedirs(d)
-    summary = [SUMMARY_HEADER]
-    timing = [TIMING_HEADER]
-    for (scen, ctrl), reps in sorted(RUNS.items()):
-        for rep, spec in enumerate(reps):
-            pot = "" if ctrl == "osc_plain" else "wrist_escape+elbow_escape"
-            if spec[0] == "crashed":
-                summary.append("%s,%s,%s,%s,%d,%d,crashed,%s" % (scen, ctrl, ctrl, pot, rep, rep + 1,
-                                                                  "," * 13))
-                continue
-            status, rp, ro, tr, ts = spec
-            summary.append(",".join([scen, ctrl, ctrl, pot, str(rep), str(rep + 1), status, "",
-                                     g(rp), g(2 * rp), g(0.1 * rp), g(ro), g(2 * ro), g(0.1 * ro),
-                                     g(tr), "0", g(100 + 10 * rp), "0.9", g(ts), "0", "4000"]))
-            timing.append(",".join([scen, ctrl, str(rep), g(3.0 + rep), g(6.0 + rep), "0", "0.5"]))
-            rd = os.path.join(d, "runs", scen, ctrl, str(rep))
-            os.makedirs(rd)
-            lines = [TRACE_HEADER]
-            for k in range(ROWS):
-                t = k * 0.001
-                sing = 1 if scen == "wrist_feasible" and 50 <= k < 100 else 0
-                e = 0.0 if k == 0 else rp * (1 + math.sin(0.1 * k)) * (3.0 if sing else 1.0)
-                tau = [LIMITS[i] * tr * math.sin(0.05 * k + i) for i in range(6)]
-                vals = ([t] + [0.1 * i for i in range(6)] + [0.0] * 6 + tau + tau + [0.5] * 12
-                        + [e, 0.5 * e, 0.7, 0.3, 0.01 if sing else 0.7, 0.1])
-                lines.append(",".join(["%.4f" % t] + [g(v) for v in vals[1:]])
-                             + ",%d,%s,%s,%d,0" % (sing, "collapse" if sing else "osc",
-                                                   "wrist" if sing else "none", sing))
-            with open(os.path.join(rd, "trace.csv"), "w") as f:
-                f.write("\n".join(lines) + "\n")
+    summary, timing = [",".join(columns)], [TIMING_HEADER]
+    for scen in SCENARIOS:
+        for ctrl in CTRLS:
+            for rep in range(REPEATS):
+                summary.append(run_row(scen, ctrl, rep, columns))
+                timing.append(",".join([scen, ctrl, str(rep), "3", "6", "0", "0.5"]))
+                rd = os.path.join(d, "runs", scen, ctrl, str(rep))
+                os.makedirs(rd)
+                write_trace(os.path.join(rd, "trace.csv"),
+                            range(40, 80) if scen != "wrist_feasible_twin" else ())
+                with open(os.path.join(rd, "config.yaml"), "w") as f:
+                    f.write("base: %s\nstrategy: {name: %s}\nseed: %d\n"
+                            % (json.dumps(os.path.join(scenarios_dir, scen + ".yaml")), ctrl, 100 + rep))
     with open(os.path.join(d, "summary.csv"), "w") as f:
         f.write("\n".join(summary) + "\n")
     with open(os.path.join(d, "timing.csv"), "w") as f:
         f.write("\n".join(timing) + "\n")
-    bench = {"bench": "synthetic", "file": "configs/bench/synthetic.yaml", "repeats": 2,
-             "conditions": "friction, 5 % model error, encoder quantisation",
-             "torque_limits_Nm": LIMITS,
-             "scenarios": [{"name": "nonsingular", "description": "far from singularities",
-                            "reproduces": "A1/A2", "imperfections": {"plant_friction": True}},
-                           {"name": "wrist_feasible", "description": "through the wrist lock",
-                            "reproduces": "A3/A4", "imperfections": {"plant_friction": True}}],
-             "controllers": [{"label": "osc_plain", "strategy": "osc_plain", "potentials": [],
-                              "description": "plain OSC"},
-                             {"label": "row_collapse", "strategy": "row_collapse",
-                              "potentials": ["wrist_escape", "elbow_escape"],
-                              "description": "the paper's method"}],
-             "wall_s": 4.0}
+    bench = {"bench": "synthetic", "file": "configs/bench/synthetic.yaml", "repeats": REPEATS,
+             "conditions": "friction compensated, 5 % model error", "torque_limits_Nm": LIMITS,
+             "scenarios": [{"name": s, "description": "synthetic " + s, "reproduces": "A3/A4"}
+                           for s in SCENARIOS],
+             "controllers": [{"label": c, "strategy": c, "potentials": [], "description": c}
+                             for c in CTRLS],
+             "claims": CLAIMS, "wall_s": 4.0}
     with open(os.path.join(d, "bench.json"), "w") as f:
         json.dump(bench, f, indent=2)
 
 
-def read_bytes(path):
-    with open(path, "rb") as f:
-        return f.read()
+def write_scenarios(d):
+    """Scenario files with the realistic conditions in a base file, as configs/scenarios/ does."""
+    os.makedirs(d)
+    with open(os.path.join(d, "common.yaml"), "w") as f:
+        f.write("control: {rate_hz: 1000, friction_compensation: model}\n"
+                "imperfections: {plant_friction: true, plant_stiction: true,"
+                " model_friction_error_pct: 20, model_mass_error_pct: 5,"
+                " model_inertia_error_pct: 5, qd_estimator: encoder_difference}\n")
+    for s in SCENARIOS:
+        with open(os.path.join(d, s + ".yaml"), "w") as f:
+            f.write("base: common.yaml\nscenario: %s\n" % s)
 
 
 def run(d):
@@ -106,19 +164,26 @@ def run(d):
                           universal_newlines=True, timeout=120)
 
 
-def load_module():
-    spec = importlib.util.spec_from_file_location("opspace_report", SCRIPT)
+def load(name):
+    sys.path.insert(0, SCRIPTS)
+    spec = importlib.util.spec_from_file_location(name, os.path.join(SCRIPTS, name + ".py"))
     mod = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(mod)
     return mod
+
+
+def read_bytes(path):
+    with open(path, "rb") as f:
+        return f.read()
 
 
 class ReportOnSyntheticBench(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         cls.tmp = tempfile.mkdtemp(prefix="opspace_report_")
+        write_scenarios(os.path.join(cls.tmp, "scenarios"))
         cls.dir = os.path.join(cls.tmp, "bench")
-        write_bench(cls.dir)
+        write_bench(cls.dir, BASE_COLUMNS + NEW_COLUMNS, os.path.join(cls.tmp, "scenarios"))
         cls.first = run(cls.dir)
         with open(os.path.join(cls.dir, "report.md"), encoding="utf-8") as f:
             cls.report = f.read()
@@ -127,60 +192,65 @@ class ReportOnSyntheticBench(unittest.TestCase):
     def tearDownClass(cls):
         shutil.rmtree(cls.tmp, ignore_errors=True)
 
-    def claim_section(self, num):
-        start = self.report.index("### Claim %d:" % num)
-        end = self.report.find("\n### ", start + 1)
-        return self.report[start:end if end >= 0 else len(self.report)]
+    def row(self, claim, ctrl):
+        for ln in self.report.splitlines():
+            if ln.startswith("| %s | %s | " % (claim, ctrl)):
+                return ln
+        self.fail("no claims row %s/%s" % (claim, ctrl))
 
-    def test_runs_ok(self):
+    def test_runs_ok_and_claims_first(self):
         self.assertEqual(self.first.returncode, 0, self.first.stderr)
-        self.assertIn("claim 1 (", self.first.stdout)
-        self.assertIn("wrist_feasible  row_collapse", self.first.stdout)
-
-    def test_tables(self):
         r = self.report
-        self.assertTrue(r.startswith("# Benchmark report: synthetic\n"))
-        self.assertIn("## Conditions", r)
-        self.assertIn("friction, 5 % model error, encoder quantisation", r)
-        self.assertIn("### nonsingular", r)
-        self.assertIn("### wrist_feasible", r)
-        self.assertIn("| controller | n | status | rms pos (mm) |", r)
-        # mean ± sample std over 2 repeats: 1.0, 1.2 -> 1.1 ± 0.1414
-        self.assertIn("| row_collapse | 2/2 | 2 ok | 1.1 ± 0.1414 |", r)
-        # the crashed repeat is counted in n and status, not in the metrics
-        self.assertIn("| osc_plain | 1/2 | 1 crashed, 1 ok | 1 |", r)
-        self.assertIn("## Timing", r)
-        self.assertIn("| controller | runs | cycle median (us) |", r)
-        self.assertIn("| row_collapse | 4 | 3.5 | 7 | 0 | 2 |", r)
-        self.assertIn("(figures/overview.png)", r)
-        self.assertIn("(figures/wrist_feasible_errors.png)", r)
-        self.assertIn("(figures/nonsingular_torque.png)", r)
+        self.assertLess(r.index("## Claims"), r.index("## Conditions"))
+        self.assertLess(r.index("## Conditions"), r.index("## Results per scenario"))
+        self.assertIn("claim feasible, row_collapse: holds", self.first.stdout)
 
-    def test_claims(self):
-        self.assertIn("## Paper claims", self.report)
-        c1 = self.claim_section(1)
-        self.assertIn("Verdict: **holds**", c1)
-        self.assertIn("FEASIBLE_MAX_RMS_RATIO = 1.5", c1)
-        self.assertIn("wrist_feasible 1.3 vs nonsingular 1.1", c1)
-        c4 = self.claim_section(4)
-        self.assertIn("Verdict: **does not hold**", c4)
-        self.assertIn("PLAIN_RMS_POS_FACTOR = 5", c4)
-        self.assertIn("rms pos 2 mm > 5 x row_collapse 1.3 mm -> no", c4)
-        for num in (2, 3, 5):
-            self.assertIn("Verdict: **not evaluated (missing runs)**", self.claim_section(num))
-        self.assertIn("claim 1 (Feasible singular path (Section 7, A3/A4 vs A1/A2)): holds",
-                      self.first.stdout)
-        self.assertIn("): does not hold", self.first.stdout)
+    def test_twin_verdicts(self):
+        self.assertIn("| **holds** |", self.row("feasible", "row_collapse"))
+        self.assertIn("| **does not hold** |", self.row("feasible", "osc_plain"))
+        self.assertIn("| **inconclusive** |", self.row("feasible", "dls"))
+        # d for row_collapse pos: e - 3 = -1.0 .. -0.7, mean -0.85; twin 2 exactly
+        self.assertIn("win_rms_pos_err_ref_mm: run 2.15 [", self.row("feasible", "row_collapse"))
+        self.assertIn("twin 2 [2, 2], d -0.85 [", self.row("feasible", "row_collapse"))
 
-    def test_figures(self):
-        for name in ("overview", "nonsingular_errors", "nonsingular_torque", "wrist_feasible_errors",
-                     "wrist_feasible_torque"):
-            p = os.path.join(self.dir, "figures", name + ".png")
-            self.assertTrue(os.path.isfile(p), p)
-            with open(p, "rb") as f:
-                head = f.read(8)
-            self.assertEqual(head, b"\x89PNG\r\n\x1a\n")
-            self.assertGreater(os.path.getsize(p), 5000)
+    def test_missing_label_named(self):
+        self.assertIn("| **not evaluated** | missing: controller 'missing_ctrl'",
+                      self.row("feasible", "missing_ctrl"))
+
+    def test_goal_and_exceeds(self):
+        row = self.row("escape", "row_collapse")
+        self.assertIn("| **holds** |", row)
+        self.assertIn("4 of 4 repeats reach the goal", row)
+        self.assertIn("time to goal 3 [3, 3] s", row)
+        self.assertIn("| **does not hold** |", self.row("escape", "osc_plain"))
+        self.assertIn("| **holds** |", self.row("plain_fails", "osc_plain"))
+
+    def test_paired_ranking(self):
+        self.assertIn("controller minus row_collapse", self.report)
+        self.assertIn("| win_rms_pos_err_ref_mm | osc_plain | 4 [4, 4] | higher than row_collapse |",
+                      self.report)
+
+    def test_conditions(self):
+        r = self.report
+        self.assertIn("### What is compensated and what is not", r)
+        self.assertIn("friction COMPENSATED from the controller's model (viscous + Coulomb, 20 % "
+                      "seeded coefficient error)", r)
+        self.assertIn("stiction (breakaway) on, never compensated", r)
+        self.assertIn("the paper does not say how its platform treated friction", r)
+
+    def test_figures_twin_beside(self):
+        figs = os.path.join(self.dir, "figures")
+        self.assertTrue(os.path.isfile(os.path.join(figs, "wrist_feasible_errors.png")))
+        self.assertFalse(os.path.isfile(os.path.join(figs, "wrist_feasible_twin_errors.png")))
+        self.assertIn("right column of the error figure: the twin `wrist_feasible_twin`", self.report)
+        self.assertIn("Drawn beside wrist_feasible, wrist_escape in its figures.", self.report)
+        with open(os.path.join(figs, "wrist_feasible_errors.png"), "rb") as f:
+            self.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n")
+
+    def test_table_has_ci(self):
+        # row_collapse on wrist_feasible: 2.0, 2.1, 2.2, 2.3 -> mean 2.15, half-width
+        # t(0.975, 3) x s / 2 = 3.182 x 0.1291 / 2 = 0.2054
+        self.assertIn("| row_collapse | 4/4 | 4 ok | 2.15 ± 0.2054 |", self.report)
 
     def test_deterministic(self):
         figs = os.path.join(self.dir, "figures")
@@ -191,9 +261,7 @@ class ReportOnSyntheticBench(unittest.TestCase):
         with open(os.path.join(self.dir, "report.md"), encoding="utf-8") as f:
             self.assertEqual(f.read(), self.report)
         after = {n: read_bytes(os.path.join(figs, n)) for n in sorted(os.listdir(figs))}
-        self.assertEqual(sorted(after), sorted(before))
-        for n in before:
-            self.assertEqual(after[n], before[n], n)
+        self.assertEqual(after, before)
 
     def test_missing_summary(self):
         d = os.path.join(self.tmp, "no_summary")
@@ -205,62 +273,78 @@ class ReportOnSyntheticBench(unittest.TestCase):
         self.assertIn("summary.csv", r.stderr)
 
 
-class ClaimLogic(unittest.TestCase):
-    """The claim functions on in-memory runs: the other verdict directions."""
+class OlderSummary(unittest.TestCase):
+    """A summary.csv without the newer columns: a warning, the claims name the missing ones."""
+
+    def test_tolerates_missing_optional_columns(self):
+        tmp = tempfile.mkdtemp(prefix="opspace_report_old_")
+        try:
+            write_scenarios(os.path.join(tmp, "scenarios"))
+            d = os.path.join(tmp, "bench")
+            write_bench(d, BASE_COLUMNS, os.path.join(tmp, "scenarios"))
+            r = run(d)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertIn("warning: summary.csv has no column(s) rms_pos_err_ref_mm", r.stdout)
+            with open(os.path.join(d, "report.md"), encoding="utf-8") as f:
+                rep = f.read()
+            self.assertIn("missing: summary.csv column 'win_rms_pos_err_ref_mm', summary.csv column "
+                          "'win_rms_ori_err_ref_deg'", rep)
+            self.assertIn("missing: summary.csv column 'goal_reached'", rep)
+        finally:
+            shutil.rmtree(tmp, ignore_errors=True)
+
+
+class Criteria(unittest.TestCase):
+    """report_claims on in-memory runs: the directions the synthetic bench does not cover."""
 
     @classmethod
     def setUpClass(cls):
-        cls.m = load_module()
+        cls.m = load("report_claims")
 
-    def claims(self, rows):
-        m = self.m
-        runs = []
-        for scen, ctrl, vals in rows:
-            r = {"scenario": scen, "controller": ctrl, "repeat": 0, "status": vals.pop("status", "ok"),
-                 "failed_plugin": ""}
-            for k in m.METRICS:
-                r[k] = vals.get(k, 1.0)
-            runs.append(r)
-        groups = {}
-        for r in runs:
-            groups.setdefault((r["scenario"], r["controller"]), []).append(r)
-        cells = {k: m.Cell(v) for k, v in groups.items()}
-        scen = sorted(set(r["scenario"] for r in runs))
-        return {c["num"]: c for c in m.Claims(cells, scen).all()}
+    def runs(self, scen, ctrl, values, status="ok"):
+        return {r: {"scenario": scen, "controller": ctrl, "repeat": r, "seed": str(r),
+                    "status": status if not isinstance(status, list) else status[r], "m": v}
+                for r, v in enumerate(values)}
 
-    def test_wrist_escape_and_blend_hold(self):
-        rows = [("nonsingular", "row_collapse", {"max_ori_err_deg": 1.0, "restarts": 0, "time_singular_s": 0}),
-                ("wrist_escape", "row_collapse", {"max_ori_err_deg": 20.0, "final_ori_err_deg": 0.5,
-                                                  "final_pos_err_mm": 1.0, "restarts": 1,
-                                                  "peak_torque_rate_Nm_s": 1000.0}),
-                ("wrist_escape", "row_collapse_blend", {"peak_torque_rate_Nm_s": 300.0})]
-        c = self.claims(rows)
-        self.assertEqual(c[3]["verdict"], "holds")
-        self.assertEqual(c[5]["verdict"], "holds")
-        self.assertIn("ratio 0.3 -> lower", "\n".join(c[5]["lines"]))
+    def verdict(self, kind, run_vals, twin_vals, status="ok"):
+        spec = {"id": "x", "label": "x", "kind": kind, "scenario": "s", "twin": "t",
+                "metrics": [{"name": "m", "floor": 1.0}], "factor": 1.5, "controllers": ["c"]}
+        by = {("s", "c"): self.runs("s", "c", run_vals, status),
+              ("t", "c"): self.runs("t", "c", twin_vals)}
+        res = self.m.evaluate([spec], by, {"s", "t"}, {"c"}, {"m"})
+        return res[0]["rows"][0]
 
-    def test_wrist_escape_not_converged_and_blend_worse(self):
-        rows = [("nonsingular", "row_collapse", {"max_ori_err_deg": 1.0, "restarts": 0, "time_singular_s": 0}),
-                ("wrist_escape", "row_collapse", {"max_ori_err_deg": 20.0, "final_ori_err_deg": 5.0,
-                                                  "restarts": 1, "peak_torque_rate_Nm_s": 1000.0}),
-                ("wrist_escape", "row_collapse_blend", {"peak_torque_rate_Nm_s": 2000.0})]
-        c = self.claims(rows)
-        self.assertEqual(c[3]["verdict"], "does not hold")
-        self.assertEqual(c[5]["verdict"], "does not hold")
+    def test_failed_repeat_counts_against(self):
+        row = self.verdict("twin", [0.1, 0.1, 0.1], [1.0, 1.0, 1.0], ["ok", "diverged", "ok"])
+        self.assertEqual(row["verdict"], "does not hold")
+        self.assertEqual(row["metrics"][0]["bad_run"], [1])
 
-    def test_plain_fails_holds_with_status_and_torque(self):
-        rows = []
-        for s in ("wrist_feasible", "wrist_escape", "elbow_escape"):
-            rows.append((s, "osc_plain", {"status": "diverged" if s == "wrist_feasible" else "ok",
-                                          "peak_cmd_torque_ratio": 0.5 if s == "wrist_feasible" else 3.0}))
-        c = self.claims(rows)
-        # 3 of 5 singular scenarios hold (row_collapse absent does not matter here)
-        self.assertEqual(c[4]["verdict"], "holds")
+    def test_failed_run_counts_for_exceeds(self):
+        row = self.verdict("exceeds_twin", [0.1, 0.1, 0.1], [1.0, 1.0, 1.0], ["ok", "diverged", "ok"])
+        self.assertEqual(row["verdict"], "holds")
 
-    def test_plain_fails_undecided(self):
-        rows = [("wrist_feasible", "osc_plain", {"status": "saturated"})]
-        c = self.claims(rows)
-        self.assertEqual(c[4]["verdict"], "not evaluated (missing runs)")
+    def test_floor_applies(self):
+        # twin 0.1 -> 1.5 x 0.1 = 0.15 < floor 1: d = e - 1
+        self.assertEqual(self.verdict("twin", [0.9, 0.95, 0.92], [0.1] * 3)["verdict"], "holds")
+        self.assertEqual(self.verdict("twin", [1.1, 1.2, 1.15], [0.1] * 3)["verdict"], "does not hold")
+
+    def test_one_repeat_is_inconclusive(self):
+        self.assertEqual(self.verdict("twin", [0.1], [1.0])["verdict"], "inconclusive")
+
+    def test_t_quantiles(self):
+        try:
+            from scipy import stats
+        except ImportError:
+            self.skipTest("no scipy: the table is checked against its source only")
+        for df in (1, 2, 5, 9, 19, 30, 35, 50, 80, 200, 1000):
+            self.assertAlmostEqual(self.m.t975(df), float(stats.t.ppf(0.975, df)), delta=1.5e-3)
+
+    def test_mean_ci_closed_form(self):
+        mu, lo, hi = self.m.mean_ci([1.0, 2.0, 3.0])
+        # s = 1, t(0.975, 2) = 4.303: half-width 4.303 / sqrt(3) = 2.4843
+        self.assertAlmostEqual(mu, 2.0)
+        self.assertAlmostEqual(hi - mu, 4.303 / math.sqrt(3.0), places=9)
+        self.assertAlmostEqual(mu - lo, hi - mu, places=12)
 
 
 if __name__ == "__main__":

@@ -58,10 +58,44 @@ YamlNode overridesFor(const YamlNode& overrides, const BenchController& c) {
   return YamlNode(m, overrides.file(), overrides.path());
 }
 
+std::vector<std::string> namesOf(const BenchConfig& b, bool scenarios) {
+  std::vector<std::string> out;
+  if (scenarios)
+    for (const auto& s : b.scenarios) out.push_back(s.name);
+  else
+    for (const auto& c : b.controllers) out.push_back(c.label);
+  return out;
+}
+
+/// `claims:` (here) or `claims_from:` (the `claims:` of another bench file, one frozen list for
+/// several benches); a claim's twin draws its seeds by its scenario's name (paired repeats).
+void loadClaims(const YamlNode& root, const std::string& dir, BenchConfig& b) {
+  if (root.has("claims") && root.has("claims_from"))
+    root.at("claims_from").failMessage("give either claims or claims_from, not both");
+  std::optional<YamlNode> claims;
+  if (root.has("claims")) claims = root.at("claims");
+  if (root.has("claims_from")) {
+    const YamlNode from = root.at("claims_from");
+    const YamlNode other = YamlNode::loadFile(absolute(dir, from.asString()));
+    if (!other.has("claims")) from.fail("a bench file with a claims block", from.describe());
+    claims = other.at("claims");
+  }
+  if (!claims) return;
+  b.claims = parseClaims(*claims, namesOf(b, true), namesOf(b, false));
+  for (const BenchClaim& c : b.claims)
+    for (auto& s : b.scenarios)
+      if (s.name == c.twin) {
+        if (s.seed_name != s.name && s.seed_name != c.scenario)
+          claims->failMessage("twin '" + c.twin + "' is the twin of both '" + s.seed_name +
+                              "' and '" + c.scenario + "'");
+        s.seed_name = c.scenario;
+      }
+}
+
 }  // namespace
 
 unsigned long runSeed(const BenchConfig& bench, const BenchScenario& s, int repeat) {
-  const std::string h = hashText(s.name + "/" + std::to_string(repeat));
+  const std::string h = hashText(s.seed_name + "/" + std::to_string(repeat));
   return (bench.seed * 1000003ul + std::stoul(h.substr(0, 8), nullptr, 16)) % 2147483647ul;
 }
 
@@ -98,7 +132,7 @@ BenchConfig loadBench(const std::string& path) {
   const YamlNode root = YamlNode::loadFile(path);
   const std::string dir = fs::path(path).parent_path().string();
   root.requireOnlyKeys({"bench", "description", "conditions", "repeats", "seed", "scenarios",
-                        "controllers", "overrides"});
+                        "controllers", "overrides", "claims", "claims_from"});
   BenchConfig b;
   b.file = path;
   b.name = root.at("bench").asString();
@@ -136,6 +170,7 @@ BenchConfig loadBench(const std::string& path) {
     s.name = sc.name;
     s.description = sc.description;
     s.reproduces = reproducesOf(sc.description);
+    s.seed_name = s.name;
     for (const auto& other : b.scenarios)
       if (other.name == s.name) n.failMessage("duplicate scenario name '" + s.name + "'");
     b.scenarios.push_back(s);
@@ -157,6 +192,7 @@ BenchConfig loadBench(const std::string& path) {
     if (n.has("control")) c.control = n.at("control");
     b.controllers.push_back(c);
   }
+  loadClaims(root, dir, b);
 
   // Validate every run before the first one starts, each key at its line in this file: the
   // scenario, then the overrides, then the controller's blocks over it (as the run's `base:`

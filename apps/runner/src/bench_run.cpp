@@ -144,6 +144,8 @@ std::string benchJson(const BenchConfig& b, double wall_s) {
     w.endObject();
   }
   w.endArray();
+  w.key("claims");
+  writeClaimsJson(w, b.claims);
   w.key("wall_s").value(wall_s);
   w.endObject();
   return w.str();

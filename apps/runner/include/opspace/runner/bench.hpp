@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "opspace/runner/bench_claims.hpp"
 #include "opspace/yaml_node.hpp"
 
 namespace opspace {
@@ -25,6 +26,7 @@ struct BenchScenario {
   std::string file;        ///< Absolute path.
   std::string description;
   std::string reproduces;  ///< Paper figures, e.g. "A3/A4".
+  std::string seed_name;   ///< Seeds are drawn by this name: a claim's twin uses its scenario's.
 };
 
 struct BenchConfig {
@@ -36,6 +38,7 @@ struct BenchConfig {
   std::vector<BenchScenario> scenarios;
   std::vector<BenchController> controllers;
   std::optional<YamlNode> overrides;  ///< Scenario keys applied to every run (e.g. duration_s).
+  std::vector<BenchClaim> claims;     ///< `claims:`, or those of the file `claims_from:` names.
 };
 
 struct BenchOptions {
@@ -53,7 +56,8 @@ BenchConfig loadBench(const std::string& path);
 /// The YAML text of one run's scenario: base scenario + controller + seed + overrides.
 std::string runConfigText(const BenchConfig& bench, const BenchScenario& s,
                           const BenchController& c, int repeat);
-/// The seed of (scenario, repeat): the same for every controller (common random numbers).
+/// The seed of (scenario, repeat): the same for every controller (common random numbers), and
+/// for a claim's twin the same as for its scenario (paired repeats).
 unsigned long runSeed(const BenchConfig& bench, const BenchScenario& s, int repeat);
 
 /// Runs everything into options.out_dir (built in a staging folder, swapped in at the end).

@@ -1,0 +1,36 @@
+// The `claims:` block of a bench file: per paper claim, what scripts/report.py judges and how
+// (kind, scenario and its nonsingular twin, metrics with floors, factor, controllers). Read and
+// checked here, written to bench.json as given; the criteria themselves are in scripts/report.py
+// and docs/benchmark-claims.md.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "opspace/yaml_node.hpp"
+
+namespace opspace {
+
+class JsonWriter;
+
+struct BenchClaim {
+  std::string id;     ///< Short name (letters, digits, '_', '-').
+  std::string label;  ///< What the claim says, with its place in the paper.
+  std::string kind;   ///< "twin", "exceeds_twin" or "goal".
+  std::string scenario;
+  std::string twin;
+  std::vector<std::pair<std::string, double>> metrics;  ///< Summary column and its floor.
+  double factor = 1.5;
+  std::vector<std::string> controllers;
+};
+
+/// Reads `claims` (a sequence) of a bench file, checking each name against the bench's
+/// scenarios and controller labels. Throws ConfigError naming the line and key at fault.
+std::vector<BenchClaim> parseClaims(const YamlNode& claims, const std::vector<std::string>& scenarios,
+                                    const std::vector<std::string>& controllers);
+
+/// The claims as a JSON array (the bench.json key "claims").
+void writeClaimsJson(JsonWriter& w, const std::vector<BenchClaim>& claims);
+
+}  // namespace opspace

@@ -1,0 +1,8 @@
+# The ideal variant of ../head_escape_twin.yaml: exact controller model, no noise, no friction, hence
+# no friction compensation; metrics over the singular window of ideal/head_escape.yaml.
+base: ../head_escape_twin.yaml
+control:
+  rate_hz: 1000
+  gains: {kp_pos: 400, kv_pos: 40, kp_ori: 400, kv_ori: 40}
+imperfections: {}
+metrics: {window_from: head_escape.yaml}
