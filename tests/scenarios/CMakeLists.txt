@@ -1,0 +1,5 @@
+# The shipped scenarios test what they claim (issue 12, section 2): closed-loop runs of the ideal
+# variants, checked against the geometry of the path and the host detector.
+opspace_add_test(test_scenarios SOURCES test_scenarios.cpp LIBS opspace_runner opspace_alloc_counter)
+add_dependencies(test_scenarios opspace_osc_plain opspace_row_collapse opspace_wrist_escape
+                 opspace_head_escape opspace_elbow_escape)
