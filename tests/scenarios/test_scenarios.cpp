@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <string>
 #include <vector>
@@ -24,10 +25,10 @@ namespace {
 
 const char* const kSingular[] = {"wrist_feasible", "wrist_escape", "elbow_escape", "head_escape",
                                  "wrist_elbow"};
-const char* const kAll[] = {"nonsingular",        "wrist_feasible",  "wrist_feasible_twin",
-                            "wrist_escape",       "wrist_escape_twin", "elbow_escape",
-                            "elbow_escape_twin",  "head_escape",     "head_escape_twin",
-                            "wrist_elbow",        "wrist_elbow_twin"};
+const char* const kAll[] = {"nonsingular",       "wrist_feasible",    "wrist_feasible_twin",
+                            "wrist_escape",      "wrist_escape_twin", "elbow_escape",
+                            "elbow_escape_twin", "head_escape",       "head_escape_twin",
+                            "wrist_elbow",       "wrist_elbow_twin"};
 
 std::string file(const std::string& dir, const std::string& name) {
   return std::string(OPSPACE_SOURCE_DIR) + "/configs/scenarios/" + dir + name + ".yaml";
@@ -120,23 +121,27 @@ Vec3 standardDhWristCentre(const Vec6& q) {
   const double alpha[4] = {M_PI / 2, 0, -M_PI / 2, M_PI / 2};
   Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
   for (int i = 0; i < 4; ++i) {
-    const double ct = std::cos(q[i]), st = std::sin(q[i]), ca = std::cos(alpha[i]), sa = std::sin(alpha[i]);
+    const double ct = std::cos(q[i]), st = std::sin(q[i]), ca = std::cos(alpha[i]),
+                 sa = std::sin(alpha[i]);
     Eigen::Matrix4d A;
-    A << ct, -st * ca, st * sa, a[i] * ct, st, ct * ca, -ct * sa, a[i] * st, 0, sa, ca, d[i], 0, 0, 0, 1;
+    A << ct, -st * ca, st * sa, a[i] * ct, st, ct * ca, -ct * sa, a[i] * st, 0, sa, ca, d[i], 0, 0,
+        0, 1;
     T = T * A;
   }
   return T.block<3, 1>(0, 3);
 }
 
 TEST(JointRanges, AreTheMatlabToolboxRangesConverted) {
-  const double std_lim[6][2] = {{-160, 160}, {-45, 225}, {-225, 45}, {-110, 170}, {-100, 100}, {-266, 266}};
+  const double std_lim[6][2] = {{-160, 160}, {-45, 225},  {-225, 45},
+                                {-110, 170}, {-100, 100}, {-266, 266}};
   const double offset_deg[6] = {180, 180, 180, 0, 0, 180};
   const RobotDescription robot = loadScenario(file("", "nonsingular")).robot;
   for (int i = 0; i < 6; ++i) {
     const auto& j = robot.joints[static_cast<std::size_t>(i)];
     const double lo = j.q_min_rad * 180.0 / M_PI, hi = j.q_max_rad * 180.0 / M_PI;
     EXPECT_NEAR(hi - lo, std_lim[i][1] - std_lim[i][0], 1e-9) << "q" << i + 1;
-    EXPECT_NEAR(std::remainder(lo - (std_lim[i][0] + offset_deg[i]), 360.0), 0.0, 1e-9) << "q" << i + 1;
+    EXPECT_NEAR(std::remainder(lo - (std_lim[i][0] + offset_deg[i]), 360.0), 0.0, 1e-9)
+        << "q" << i + 1;
   }
   const Model model(robot);
   Vec6 off;
@@ -146,11 +151,11 @@ TEST(JointRanges, AreTheMatlabToolboxRangesConverted) {
     Vec6 q;
     for (int i = 0; i < 6; ++i) q[i] = std::sin(12.9898 * (k * 6 + i + 1)) * M_PI;  // spread, fixed
     worst = std::max(worst, (computeWristCentre(model, q + off) - standardDhWristCentre(q)).norm());
-    worst_unconverted =
-        std::max(worst_unconverted, (computeWristCentre(model, q) - standardDhWristCentre(q)).norm());
+    worst_unconverted = std::max(worst_unconverted,
+                                 (computeWristCentre(model, q) - standardDhWristCentre(q)).norm());
   }
-  EXPECT_LT(worst, 1.4e-3);            // the d4 difference, 1.3 mm
-  EXPECT_GT(worst_unconverted, 0.5);   // without the offsets the poses differ
+  EXPECT_LT(worst, 1.4e-3);           // the d4 difference, 1.3 mm
+  EXPECT_GT(worst_unconverted, 0.5);  // without the offsets the poses differ
 }
 
 /// The path's whole motion in {0}: displacement of the wrist centre and rotation vector.
@@ -167,10 +172,33 @@ Motion pathMotion(const Scenario& s) {
 
 struct Claimed {
   const char* name;
-  unsigned flags;   ///< Host flags it names.
-  bool starts;      ///< Starts at them (else passes through).
+  unsigned flags;        ///< Host flags it names.
+  bool starts;           ///< Starts at them (else passes through).
   bool rot_x4, x_B, y1;  ///< Lost directions its path needs.
 };
+
+void expectStartsAt(const Claimed& c, const Lost& l0, const Sample& first) {
+  EXPECT_EQ(first.host & c.flags, c.flags) << c.name;
+  const double m[3] = {l0.m.head_m, l0.m.elbow_m, l0.m.wrist};
+  const unsigned bit[3] = {kHeadLock, kElbowLock, kWristLock};
+  for (int i = 0; i < 3; ++i) {
+    if (c.flags & bit[i]) {
+      EXPECT_LT(std::abs(m[i]), 1e-5) << c.name << " measure " << i;
+    }
+  }
+}
+
+void expectNeeds(const Claimed& c, const Lost& l0, const Motion& m) {
+  if (c.rot_x4) {
+    EXPECT_GT(std::abs(m.rot.dot(l0.dirs.wrist_dir)), 0.99 * m.rot.norm()) << c.name;
+  }
+  if (c.x_B) {
+    EXPECT_GT(std::abs(m.dp.dot(l0.dirs.elbow_dir)), 0.99 * m.dp.norm()) << c.name;
+  }
+  if (c.y1) {
+    EXPECT_GT(std::abs(m.dp.dot(l0.dirs.head_dir)), 0.99 * m.dp.norm()) << c.name;
+  }
+}
 
 // Each singular scenario starts at (measures within 1e-5 of 0, host flags at t = 0) or passes
 // through the singularity it names, and its path's motion lies along the lost direction(s) it
@@ -190,16 +218,8 @@ TEST(Scenarios, SingularOnesMeetTheirSingularityAndNeedItsLostDirection) {
     bool met = false;
     for (const Sample& x : run) met = met || (x.host & c.flags) == c.flags;
     EXPECT_TRUE(met) << c.name << ": never flagged";
-    if (c.starts) {
-      EXPECT_EQ(run.front().host & c.flags, c.flags) << c.name;
-      if (c.flags & kWristLock) EXPECT_LT(std::abs(l0.m.wrist), 1e-5) << c.name;
-      if (c.flags & kElbowLock) EXPECT_LT(std::abs(l0.m.elbow_m), 1e-5) << c.name;
-      if (c.flags & kHeadLock) EXPECT_LT(std::abs(l0.m.head_m), 1e-5) << c.name;
-    }
-    const Motion m = pathMotion(s);
-    if (c.rot_x4) EXPECT_GT(std::abs(m.rot.dot(l0.dirs.wrist_dir)), 0.99 * m.rot.norm()) << c.name;
-    if (c.x_B) EXPECT_GT(std::abs(m.dp.dot(l0.dirs.elbow_dir)), 0.99 * m.dp.norm()) << c.name;
-    if (c.y1) EXPECT_GT(std::abs(m.dp.dot(l0.dirs.head_dir)), 0.99 * m.dp.norm()) << c.name;
+    if (c.starts) expectStartsAt(c, l0, run.front());
+    expectNeeds(c, l0, pathMotion(s));
   }
 }
 
@@ -217,7 +237,9 @@ TEST(Scenarios, WristFeasibleCrossesWithoutTheLostRotation) {
   const Vec3 w = traj.evaluate(run[k].t).twist.tail<3>();
   const double along_x4 = std::abs(w.dot(lostAt(model, run[k].q).dirs.wrist_dir));
   ::testing::Test::RecordProperty("crossing_t_s", std::to_string(run[k].t));
-  ::testing::Test::RecordProperty("omega_x4_rad_s", std::to_string(along_x4));
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", along_x4);
+  ::testing::Test::RecordProperty("omega_x4_rad_s", buf);
   EXPECT_LT(along_x4, 1e-6);
   EXPECT_GT(w.norm(), 0.05);  // it does turn there (about y4), 0.3 rad/s at the path's middle
   EXPECT_NE(run[k].host & kWristLock, 0u);

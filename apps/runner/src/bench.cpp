@@ -25,9 +25,13 @@ std::string absolute(const std::string& dir, const std::string& p) {
       .string();
 }
 
+// One line of flow YAML. The emitter keeps a parsed node's own style, so a block map (e.g. an
+// `overrides: control:` written as a block) is turned to flow first, else "key: " + it is invalid.
 std::string emit(const YAML::Node& n) {
+  YAML::Node flow = YAML::Clone(n);
+  flow.SetStyle(YAML::EmitterStyle::Flow);
   YAML::Emitter e;
-  e << YAML::Flow << n;
+  e << flow;
   return e.c_str();
 }
 

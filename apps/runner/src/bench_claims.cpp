@@ -28,7 +28,8 @@ BenchClaim parseClaim(const YamlNode& n, const std::vector<std::string>& scenari
       {"id", "label", "kind", "scenario", "twin", "metrics", "factor", "controllers"});
   BenchClaim c;
   c.id = n.at("id").asString();
-  if (!isName(c.id)) n.at("id").fail("an id of letters, digits, '_' and '-'", n.at("id").describe());
+  if (!isName(c.id))
+    n.at("id").fail("an id of letters, digits, '_' and '-'", n.at("id").describe());
   c.label = n.at("label").asString();
   const YamlNode kind = n.at("kind");
   c.kind = kind.asString();
@@ -58,7 +59,8 @@ BenchClaim parseClaim(const YamlNode& n, const std::vector<std::string>& scenari
 
 }  // namespace
 
-std::vector<BenchClaim> parseClaims(const YamlNode& claims, const std::vector<std::string>& scenarios,
+std::vector<BenchClaim> parseClaims(const YamlNode& claims,
+                                    const std::vector<std::string>& scenarios,
                                     const std::vector<std::string>& controllers) {
   if (!claims.isSequence() || claims.size() == 0)
     claims.fail("a non-empty sequence of claims", claims.describe());

@@ -27,7 +27,8 @@ struct BenchClaim {
 
 /// Reads `claims` (a sequence) of a bench file, checking each name against the bench's
 /// scenarios and controller labels. Throws ConfigError naming the line and key at fault.
-std::vector<BenchClaim> parseClaims(const YamlNode& claims, const std::vector<std::string>& scenarios,
+std::vector<BenchClaim> parseClaims(const YamlNode& claims,
+                                    const std::vector<std::string>& scenarios,
                                     const std::vector<std::string>& controllers);
 
 /// The claims as a JSON array (the bench.json key "claims").
