@@ -19,19 +19,19 @@ RunMetrics run(const std::string& scenario, const std::string& strategy, const s
   return r.metrics;
 }
 
-// Section 7, A3/A4: through q5 = 0 on a feasible path. The blended row collapse with the
-// scenario's escape potentials keeps the commanded torque within the limits and the errors
-// small; plain OSC exceeds the limits. (Measured, not asserted: the switched collapse commands
-// 3.3x the limits at the switch, and the blended one without potentials 2.0x.)
-TEST(PaperPaths, FeasibleWristCrossingRowCollapseWithinLimitsPlainOscNot) {
+// Section 7, A3/A4: through q5 = 0 on a feasible path (in the arm plane, turning about the
+// joint-5 axis: nothing needed about x of {4}). The blended row collapse with the scenario's
+// escape potentials keeps the commanded torque within the limits and the errors small. Plain
+// OSC is measured, not asserted: on this truly feasible path it stays within the limits too
+// (0.23 of them; the former path needed joint 1 at the crossing, which is what blew it up).
+TEST(PaperPaths, FeasibleWristCrossingRowCollapseWithinLimits) {
   const RunMetrics rc = run("wrist_feasible", "{name: row_collapse, params: {blend: true}}", "");
   EXPECT_EQ(rc.status, "ok");
   EXPECT_LT(rc.peak_cmd_torque_ratio, 1.0);
-  EXPECT_LT(rc.max_pos_err_mm, 2.0);  // measured 0.66 mm
-  EXPECT_LT(rc.max_ori_err_deg, 5.0); // measured 2.6 deg
+  EXPECT_LT(rc.max_pos_err_mm, 2.0);
+  EXPECT_LT(rc.max_ori_err_deg, 5.0);
   EXPECT_LT(rc.final_pos_err_mm, 0.1);
-  const RunMetrics plain = run("wrist_feasible", "{name: osc_plain}", "[]");
-  EXPECT_GT(plain.peak_cmd_torque_ratio, 1.0);  // measured 6.4
+  run("wrist_feasible", "{name: osc_plain}", "[]");  // recorded as a test property
 }
 
 // Section 7.2, A5/A6 (type 2): from wrist lock along the degenerate rotation, the collapse with

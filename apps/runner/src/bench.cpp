@@ -62,15 +62,6 @@ YamlNode overridesFor(const YamlNode& overrides, const BenchController& c) {
   return YamlNode(m, overrides.file(), overrides.path());
 }
 
-std::vector<std::string> namesOf(const BenchConfig& b, bool scenarios) {
-  std::vector<std::string> out;
-  if (scenarios)
-    for (const auto& s : b.scenarios) out.push_back(s.name);
-  else
-    for (const auto& c : b.controllers) out.push_back(c.label);
-  return out;
-}
-
 /// `claims:` (here) or `claims_from:` (the `claims:` of another bench file, one frozen list for
 /// several benches); a claim's twin draws its seeds by its scenario's name (paired repeats).
 void loadClaims(const YamlNode& root, const std::string& dir, BenchConfig& b) {
@@ -85,7 +76,7 @@ void loadClaims(const YamlNode& root, const std::string& dir, BenchConfig& b) {
     claims = other.at("claims");
   }
   if (!claims) return;
-  b.claims = parseClaims(*claims, namesOf(b, true), namesOf(b, false));
+  b.claims = parseClaims(*claims);
   for (const BenchClaim& c : b.claims)
     for (auto& s : b.scenarios)
       if (s.name == c.twin) {

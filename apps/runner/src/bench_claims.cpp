@@ -15,15 +15,14 @@ bool isName(const std::string& s) {
   });
 }
 
-std::string nameIn(const YamlNode& n, const std::vector<std::string>& names, const char* what) {
+std::string nameOf(const YamlNode& n, const char* what) {
   const std::string s = n.asString();
-  if (std::find(names.begin(), names.end(), s) == names.end())
-    n.fail(std::string("a ") + what + " of this bench", n.describe());
+  if (!isName(s))
+    n.fail(std::string("a ") + what + " (letters, digits, '_' and '-')", n.describe());
   return s;
 }
 
-BenchClaim parseClaim(const YamlNode& n, const std::vector<std::string>& scenarios,
-                      const std::vector<std::string>& controllers) {
+BenchClaim parseClaim(const YamlNode& n) {
   n.requireOnlyKeys(
       {"id", "label", "kind", "scenario", "twin", "metrics", "factor", "controllers"});
   BenchClaim c;
@@ -35,8 +34,8 @@ BenchClaim parseClaim(const YamlNode& n, const std::vector<std::string>& scenari
   c.kind = kind.asString();
   if (c.kind != "twin" && c.kind != "exceeds_twin" && c.kind != "goal")
     kind.fail("twin, exceeds_twin or goal", kind.describe());
-  c.scenario = nameIn(n.at("scenario"), scenarios, "scenario name");
-  c.twin = nameIn(n.at("twin"), scenarios, "scenario name");
+  c.scenario = nameOf(n.at("scenario"), "scenario name");
+  c.twin = nameOf(n.at("twin"), "scenario name");
   if (c.twin == c.scenario) n.at("twin").failMessage("the twin must be another scenario");
   const YamlNode metrics = n.at("metrics");
   if (!metrics.isSequence() || metrics.size() == 0)
@@ -53,20 +52,18 @@ BenchClaim parseClaim(const YamlNode& n, const std::vector<std::string>& scenari
   if (!ctrls.isSequence() || ctrls.size() == 0)
     ctrls.fail("a non-empty sequence of controller labels", ctrls.describe());
   for (std::size_t i = 0; i < ctrls.size(); ++i)
-    c.controllers.push_back(nameIn(ctrls.at(i), controllers, "controller label"));
+    c.controllers.push_back(nameOf(ctrls.at(i), "controller label"));
   return c;
 }
 
 }  // namespace
 
-std::vector<BenchClaim> parseClaims(const YamlNode& claims,
-                                    const std::vector<std::string>& scenarios,
-                                    const std::vector<std::string>& controllers) {
+std::vector<BenchClaim> parseClaims(const YamlNode& claims) {
   if (!claims.isSequence() || claims.size() == 0)
     claims.fail("a non-empty sequence of claims", claims.describe());
   std::vector<BenchClaim> out;
   for (std::size_t i = 0; i < claims.size(); ++i) {
-    BenchClaim c = parseClaim(claims.at(i), scenarios, controllers);
+    BenchClaim c = parseClaim(claims.at(i));
     for (const BenchClaim& other : out)
       if (other.id == c.id) claims.at(i).at("id").failMessage("duplicate claim id '" + c.id + "'");
     out.push_back(std::move(c));

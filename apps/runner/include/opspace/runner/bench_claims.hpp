@@ -25,11 +25,10 @@ struct BenchClaim {
   std::vector<std::string> controllers;
 };
 
-/// Reads `claims` (a sequence) of a bench file, checking each name against the bench's
-/// scenarios and controller labels. Throws ConfigError naming the line and key at fault.
-std::vector<BenchClaim> parseClaims(const YamlNode& claims,
-                                    const std::vector<std::string>& scenarios,
-                                    const std::vector<std::string>& controllers);
+/// Reads `claims` (a sequence) of a bench file. Throws ConfigError naming the line and key at
+/// fault. A scenario or controller the bench does not run is allowed (a bench may run part of
+/// the claims of `claims_from:`): the report names what each claim is missing.
+std::vector<BenchClaim> parseClaims(const YamlNode& claims);
 
 /// The claims as a JSON array (the bench.json key "claims").
 void writeClaimsJson(JsonWriter& w, const std::vector<BenchClaim>& claims);
