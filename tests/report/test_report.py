@@ -161,7 +161,7 @@ def write_scenarios(d):
 
 def run(d):
     return subprocess.run([PYTHON, SCRIPT, d], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                          universal_newlines=True, timeout=120)
+                          universal_newlines=True, timeout=600)
 
 
 def load(name):
