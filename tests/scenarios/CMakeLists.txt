@@ -3,5 +3,3 @@
 opspace_add_test(test_scenarios SOURCES test_scenarios.cpp LIBS opspace_runner opspace_alloc_counter)
 add_dependencies(test_scenarios opspace_osc_plain opspace_row_collapse opspace_wrist_escape
                  opspace_head_escape opspace_elbow_escape)
-# Each test runs its scenarios in closed loop (about 3 s of CPU per 4 s scenario).
-set_tests_properties(${test_scenarios_TESTS} PROPERTIES TIMEOUT 1500)
