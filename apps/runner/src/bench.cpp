@@ -1,6 +1,5 @@
 #include "opspace/runner/bench.hpp"
 
-#include <cctype>
 #include <sstream>
 #include <stdexcept>
 
@@ -8,6 +7,7 @@
 
 #include "opspace/error.hpp"
 #include "opspace/json_writer.hpp"
+#include "opspace/names.hpp"
 #include "opspace/plugin/host.hpp"
 #include "opspace/robot_model.hpp"
 #include "opspace/runner/validate.hpp"
@@ -87,6 +87,21 @@ void loadClaims(const YamlNode& root, const std::string& dir, BenchConfig& b) {
       }
 }
 
+/// A plugin block, or a sequence of them, with a path in `name:` made absolute against the bench
+/// file's folder `dir` (as the validation reads it): the run's config.yaml lives elsewhere.
+std::string emitPlugins(const YAML::Node& n, const std::string& dir) {
+  YAML::Node out = YAML::Clone(n);
+  auto resolve = [&](YAML::Node p) {
+    if (p.IsMap() && p["name"] && p["name"].IsScalar())
+      p["name"] = resolvePluginName(p["name"].as<std::string>(), dir);
+  };
+  if (out.IsSequence())
+    for (YAML::Node p : out) resolve(p);
+  else
+    resolve(out);
+  return emit(out);
+}
+
 }  // namespace
 
 unsigned long runSeed(const BenchConfig& bench, const BenchScenario& s, int repeat) {
@@ -116,8 +131,10 @@ std::string runConfigText(const BenchConfig& bench, const BenchScenario& s,
       }
       os << key << ": " << emit(bench.overrides->at(key).raw()) << "\n";
     }
-  os << "strategy: " << emit(c.strategy.raw()) << "\n";
-  os << "potentials: " << (c.potentials ? emit(c.potentials->raw()) : std::string("[]")) << "\n";
+  const std::string dir = fs::path(bench.file).parent_path().string();
+  os << "strategy: " << emitPlugins(c.strategy.raw(), dir) << "\n";
+  os << "potentials: " << (c.potentials ? emitPlugins(c.potentials->raw(), dir) : std::string("[]"))
+     << "\n";
   if (c.control) os << "control: " << emit(c.control->raw()) << "\n";
   os << "seed: " << runSeed(bench, s, repeat) << "\n";
   return os.str();
@@ -130,7 +147,7 @@ BenchConfig loadBench(const std::string& path) {
                         "controllers", "overrides", "claims", "claims_from"});
   BenchConfig b;
   b.file = path;
-  b.name = root.at("bench").asString();
+  b.name = checkedName(root.at("bench"));
   if (root.has("conditions")) b.conditions = root.at("conditions").asString();
   if (root.has("repeats")) {
     const YamlNode r = root.at("repeats");
@@ -176,10 +193,7 @@ BenchConfig loadBench(const std::string& path) {
   for (std::size_t i = 0; i < controllers.size(); ++i) {
     const YamlNode n = controllers.at(i);
     n.requireOnlyKeys({"label", "description", "strategy", "potentials", "control"});
-    BenchController c{n.at("label").asString(), "", n.at("strategy"), std::nullopt, std::nullopt};
-    for (const char ch : c.label)
-      if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-'))
-        n.at("label").fail("a label of letters, digits, '_' and '-'", n.at("label").describe());
+    BenchController c{checkedName(n.at("label")), "", n.at("strategy"), std::nullopt, std::nullopt};
     for (const auto& other : b.controllers)
       if (other.label == c.label) n.at("label").failMessage("duplicate controller label");
     if (n.has("description")) c.description = n.at("description").asString();
