@@ -26,9 +26,13 @@ std::string absolute(const std::string& dir, const std::string& p) {
       .string();
 }
 
+// One line of flow YAML. The emitter keeps a parsed node's own style, so a block map (e.g. an
+// `overrides: control:` written as a block) is turned to flow first, else "key: " + it is invalid.
 std::string emit(const YAML::Node& n) {
+  YAML::Node flow = YAML::Clone(n);
+  flow.SetStyle(YAML::EmitterStyle::Flow);
   YAML::Emitter e;
-  e << YAML::Flow << n;
+  e << flow;
   return e.c_str();
 }
 
@@ -59,6 +63,31 @@ YamlNode overridesFor(const YamlNode& overrides, const BenchController& c) {
   return YamlNode(m, overrides.file(), overrides.path());
 }
 
+/// `claims:` (here) or `claims_from:` (the `claims:` of another bench file, one frozen list for
+/// several benches); a claim's twin draws its seeds by its scenario's name (paired repeats).
+void loadClaims(const YamlNode& root, const std::string& dir, BenchConfig& b) {
+  if (root.has("claims") && root.has("claims_from"))
+    root.at("claims_from").failMessage("give either claims or claims_from, not both");
+  std::optional<YamlNode> claims;
+  if (root.has("claims")) claims = root.at("claims");
+  if (root.has("claims_from")) {
+    const YamlNode from = root.at("claims_from");
+    const YamlNode other = YamlNode::loadFile(absolute(dir, from.asString()));
+    if (!other.has("claims")) from.fail("a bench file with a claims block", from.describe());
+    claims = other.at("claims");
+  }
+  if (!claims) return;
+  b.claims = parseClaims(*claims);
+  for (const BenchClaim& c : b.claims)
+    for (auto& s : b.scenarios)
+      if (s.name == c.twin) {
+        if (s.seed_name != s.name && s.seed_name != c.scenario)
+          claims->failMessage("twin '" + c.twin + "' is the twin of both '" + s.seed_name +
+                              "' and '" + c.scenario + "'");
+        s.seed_name = c.scenario;
+      }
+}
+
 /// A plugin block, or a sequence of them, with a path in `name:` made absolute against the bench
 /// file's folder `dir` (as the validation reads it): the run's config.yaml lives elsewhere.
 std::string emitPlugins(const YAML::Node& n, const std::string& dir) {
@@ -77,7 +106,7 @@ std::string emitPlugins(const YAML::Node& n, const std::string& dir) {
 }  // namespace
 
 unsigned long runSeed(const BenchConfig& bench, const BenchScenario& s, int repeat) {
-  const std::string h = hashText(s.name + "/" + std::to_string(repeat));
+  const std::string h = hashText(s.seed_name + "/" + std::to_string(repeat));
   return (bench.seed * 1000003ul + std::stoul(h.substr(0, 8), nullptr, 16)) % 2147483647ul;
 }
 
@@ -116,7 +145,7 @@ BenchConfig loadBench(const std::string& path) {
   const YamlNode root = YamlNode::loadFile(path);
   const std::string dir = fs::path(path).parent_path().string();
   root.requireOnlyKeys({"bench", "description", "conditions", "repeats", "seed", "scenarios",
-                        "controllers", "overrides"});
+                        "controllers", "overrides", "claims", "claims_from"});
   BenchConfig b;
   b.file = path;
   b.name = checkedName(root.at("bench"));
@@ -150,6 +179,7 @@ BenchConfig loadBench(const std::string& path) {
     s.name = sc.name;
     s.description = sc.description;
     s.reproduces = reproducesOf(sc.description);
+    s.seed_name = s.name;
     for (const auto& other : b.scenarios)
       if (other.name == s.name) n.failMessage("duplicate scenario name '" + s.name + "'");
     b.scenarios.push_back(s);
@@ -168,6 +198,7 @@ BenchConfig loadBench(const std::string& path) {
     if (n.has("control")) c.control = n.at("control");
     b.controllers.push_back(c);
   }
+  loadClaims(root, dir, b);
 
   // Validate every run before the first one starts, each key at its line in this file: the
   // scenario, then the overrides, then the controller's blocks over it (as the run's `base:`
