@@ -113,7 +113,7 @@ void BM_Strategy(benchmark::State& st, const StrategyCase* c, const State* s) {
     computeAll(model, data, s->q, qd);
     const StrategyInput in{model, data, desired, gains, NullSpaceCompensation::kFull,
                            potential_ptrs.data(), potential_ptrs.size(), t, kDt};
-    strategy->compute(in, out);
+    decideAndCompute(*strategy, in, out);
     benchmark::DoNotOptimize(out.tau);
     benchmark::ClobberMemory();
     t += kDt;

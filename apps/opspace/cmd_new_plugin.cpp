@@ -94,8 +94,16 @@ class @CLASS@ final : public opspace::Strategy {
   // Before the run starts: forget what earlier cycles left (filters, hysteresis, counters).
   void reset() override {}
 
-  // Every control cycle: no allocation, no exception, no I/O. Write out.tau (N m, before the
-  // host's saturation) and the diagnostics the host records (mode, status, rows_removed, ...).
+  // Every control cycle, first, before the host evaluates the desired motion: update what this
+  // strategy keeps from the measured state (a detector, the active set, blend weights) and set
+  // decision.reanchor on the cycle a task row it had removed starts to regain weight; the host
+  // then restarts the reference at the measured pose and twist before compute (the paper's
+  // Section 8). No allocation, no exception. This one removes nothing, so it never re-anchors.
+  void decide(const opspace::DecisionInput& /*in*/,
+              opspace::StrategyDecision& /*decision*/) override {}
+
+  // Every control cycle, after decide: no allocation, no exception, no I/O. Write out.tau (N m,
+  // before the host's saturation) and the diagnostics the host records (mode, status, ...).
   void compute(const opspace::StrategyInput& in, opspace::StrategyOutput& out) override {
     const opspace::Vec6 f_star = opspace::computeTaskAccel(in.gains, in.data, in.desired);
     ws_.J = in.data.J_0;  // 6x6 Jacobian of the wrist centre in {0}, rows vx vy vz wx wy wz

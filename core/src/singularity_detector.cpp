@@ -50,7 +50,7 @@ SingularityDetector::SingularityDetector(const SingularityDetectorConfig& config
 }
 
 void SingularityDetector::reset() {
-  active_ = kNoSingularity;
+  active_ = full_weight_ = released_ = weight_released_ = kNoSingularity;
   exited_ = false;
 }
 
@@ -63,6 +63,7 @@ void SingularityDetector::update(const Model& model, const Data& data, Singulari
     next |= kElbowLock;
   if ((on & kWristLock) && latch(active_ & kWristLock, m.wrist, config_.wrist)) next |= kWristLock;
   exited_ = active_ != kNoSingularity && next == kNoSingularity;
+  released_ = active_ & ~next;
   active_ = next;
 
   computeDegenerateDirections(model, data, set);
@@ -70,6 +71,11 @@ void SingularityDetector::update(const Model& model, const Data& data, Singulari
   set.head_weight = (on & kHeadLock) ? singularityWeight(m.head_m, config_.head) : 0.0;
   set.elbow_weight = (on & kElbowLock) ? singularityWeight(m.elbow_m, config_.elbow) : 0.0;
   set.wrist_weight = (on & kWristLock) ? singularityWeight(m.wrist, config_.wrist) : 0.0;
+  const unsigned full = (set.head_weight >= 1.0 ? kHeadLock : 0u) |
+                        (set.elbow_weight >= 1.0 ? kElbowLock : 0u) |
+                        (set.wrist_weight >= 1.0 ? kWristLock : 0u);
+  weight_released_ = full_weight_ & ~full;
+  full_weight_ = full;
 }
 
 void addSingularityDetectorParams(ParamSchema& s) {

@@ -1,5 +1,6 @@
 // Task-space trajectories: straight lines and slerp with quintic timing, and the restart of the
-// paper's Section 8 (a quintic from the current pose and twist to the rest of the path).
+// paper's Section 8 (a quintic from the current pose, twist and acceleration to the rest of the
+// path).
 #include "opspace/trajectory.hpp"
 
 #include <algorithm>
@@ -35,6 +36,14 @@ Scaling initialVelocity(double tau) {
   const double t2 = tau * tau, t3 = t2 * tau;
   return {tau - 6.0 * t3 + 8.0 * t3 * tau - 3.0 * t3 * t2,
           1.0 - 18.0 * t2 + 32.0 * t3 - 15.0 * t3 * tau, -36.0 * tau + 96.0 * t2 - 60.0 * t3};
+}
+
+// Quintic Hermite basis of the initial acceleration: h(0) = h'(0) = 0, h''(0) = 1 and
+// h(1) = h'(1) = h''(1) = 0: h(tau) = tau^2 (1 - tau)^3 / 2.
+Scaling initialAcceleration(double tau) {
+  const double u = 1.0 - tau, u2 = u * u;
+  return {0.5 * tau * tau * u2 * u, tau * u2 * (1.0 - 2.5 * tau),
+          u * (1.0 - 8.0 * tau + 10.0 * tau * tau)};
 }
 
 // Coefficients of the left Jacobian of SO(3), J_l(theta) = I + A K + B K^2 (K = [theta]x,
@@ -180,7 +189,7 @@ TaskTarget Trajectory::evaluate(double t) const {
   const Vec3 theta_end = rotationLog(R0.transpose() * seg.to.linear());
 
   out.pose = Iso3::Identity();
-  if (seg.v0.isZero(0.0)) {
+  if (seg.v0.isZero(0.0) && seg.a0.isZero(0.0)) {
     // Straight line and slerp: w = R0 theta_end s' (J_l(s theta_end) theta_end = theta_end).
     out.pose.translation() = seg.from.translation() + q.s * dp;
     out.pose.linear() = R0 * rotationExp(q.s * theta_end);
@@ -192,17 +201,20 @@ TaskTarget Trajectory::evaluate(double t) const {
   }
 
   // Restart segment: quintics in position and in theta (R = R0 exp(theta)), starting with the
-  // velocities v0 and R0^T w0 at zero acceleration, ending at rest on seg.to.
-  const Scaling g = initialVelocity(tau);
-  const Vec3 v0 = seg.v0.head<3>();
+  // velocities v0, R0^T w0 and accelerations a0, R0^T w0' (at theta = 0, w = R0 theta' and
+  // w' = R0 theta''), ending at rest on seg.to.
+  const Scaling g = initialVelocity(tau), h = initialAcceleration(tau);
+  const Vec3 v0 = seg.v0.head<3>(), a0 = seg.a0.head<3>();
   const Vec3 wl0 = R0.transpose() * seg.v0.tail<3>();
-  out.pose.translation() = seg.from.translation() + q.s * dp + (T * g.s) * v0;
-  out.twist.head<3>() = (q.ds / T) * dp + g.ds * v0;
-  out.accel.head<3>() = (q.dds / (T * T)) * dp + (g.dds / T) * v0;
+  const Vec3 al0 = R0.transpose() * seg.a0.tail<3>();
+  const double T2 = T * T;
+  out.pose.translation() = seg.from.translation() + q.s * dp + (T * g.s) * v0 + (T2 * h.s) * a0;
+  out.twist.head<3>() = (q.ds / T) * dp + g.ds * v0 + (T * h.ds) * a0;
+  out.accel.head<3>() = (q.dds / T2) * dp + (g.dds / T) * v0 + h.dds * a0;
 
-  const Vec3 th = q.s * theta_end + (T * g.s) * wl0;
-  const Vec3 thd = (q.ds / T) * theta_end + g.ds * wl0;
-  const Vec3 thdd = (q.dds / (T * T)) * theta_end + (g.dds / T) * wl0;
+  const Vec3 th = q.s * theta_end + (T * g.s) * wl0 + (T2 * h.s) * al0;
+  const Vec3 thd = (q.ds / T) * theta_end + g.ds * wl0 + (T * h.ds) * al0;
+  const Vec3 thdd = (q.dds / T2) * theta_end + (g.dds / T) * wl0 + h.dds * al0;
   out.pose.linear() = R0 * rotationExp(th);
   // w (in R0's frame) = J_l(th) th', J_l = I + A K + B K^2; its derivative
   // J_l th'' + (A'/a)(th.th') th x th' + (B'/a)(th.th') th x (th x th') + B th' x (th x th').
@@ -220,7 +232,7 @@ TaskTarget Trajectory::evaluate(double t) const {
 }
 
 Trajectory Trajectory::restartedFrom(double t, const Iso3& pose, const Vec6& twist,
-                                     double min_duration_s) const {
+                                     const Vec6& accel, double min_duration_s) const {
   const double min_d = std::max(0.0, min_duration_s);
   Trajectory r;
   r.start_ = pose;
@@ -233,11 +245,15 @@ Trajectory Trajectory::restartedFrom(double t, const Iso3& pose, const Vec6& twi
   first.t0 = t;
   first.from = pose;
   first.v0 = twist;
+  first.a0 = accel;
   if (k == segments_.size()) {
     // Past the end: to the goal over min_duration_s.
     first.t1 = t + min_d;
     first.to = goal();
-    if (!(first.t1 > first.t0)) first.v0.setZero();  // zero length: a step to the goal
+    if (!(first.t1 > first.t0)) {  // zero length: a step to the goal
+      first.v0.setZero();
+      first.a0.setZero();
+    }
     r.segments_.push_back(first);
     return r;
   }

@@ -46,13 +46,15 @@ class TaskPriority final : public opspace::Strategy {
     fallback_kd_ = p.getDouble("fallback_kd");
   }
 
+  // Nothing is ever removed from the task: the reference is never re-anchored.
+  void decide(const opspace::DecisionInput& /*in*/, opspace::StrategyDecision& /*d*/) override {}
+
   // Every cycle; fixed-size Eigen only: no allocation.
   void compute(const opspace::StrategyInput& in, opspace::StrategyOutput& out) override {
     const opspace::Data& d = in.data;
     const opspace::Vec6 f_star = opspace::computeTaskAccel(in.gains, d, in.desired);
     out.rows_removed = 0;
     out.singularity_type = 0;
-    out.restart_trajectory = false;
 
     // Primary: wrist-centre position.
     const Mat36 Jp = d.J_0.topRows<3>();

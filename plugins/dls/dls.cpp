@@ -48,6 +48,9 @@ class Dls final : public opspace::Strategy {
     ws_.resize(6);
   }
 
+  // Nothing is ever removed from the task: the reference is never re-anchored.
+  void decide(const opspace::DecisionInput& /*in*/, opspace::StrategyDecision& /*d*/) override {}
+
   void compute(const opspace::StrategyInput& in, opspace::StrategyOutput& out) override {
     const opspace::Vec6 f_star = opspace::computeTaskAccel(in.gains, in.data, in.desired);
     const double sigma = opspace::computeJacobianSigmaMin(in.data, length_m_);
@@ -69,7 +72,6 @@ class Dls final : public opspace::Strategy {
     out.damping = damping_sq;
     out.rows_removed = 0;
     out.singularity_type = 0;
-    out.restart_trajectory = false;
     const opspace::SolveStatus status =
         opspace::computeTaskInertia(in.data, ws_, damping_sq, fallback_.rcond_min);
     opspace::finishOscCycle(in, ws_, status, f_star, fallback_, out);

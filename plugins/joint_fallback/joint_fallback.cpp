@@ -5,8 +5,9 @@
 //   tau = A (qdd_d - kv (q' - qd_d) - kp (q - q_t)) + b + g,
 // q_t = IK(desired pose at t) nearest (weighted, 2 pi wrapped) to the previous target (the
 // measured q on entry), qd_d = (q_t - q_t,prev) / dt (0 on entry and while the pose is
-// unreachable, when the last target is held), qdd_d = 0. On the switch back to OSC the host is
-// asked to restart the trajectory from the current pose (paper Section 8).
+// unreachable, when the last target is held), qdd_d = 0. The switch is decided before the torque
+// (decide); on the switch back to OSC the host is asked to re-anchor the reference at the
+// current pose and twist first (paper Section 8), so OSC resumes with zero task error.
 #include <cmath>
 
 #include "opspace/error.hpp"
@@ -60,25 +61,31 @@ class JointFallback final : public opspace::Strategy {
 
   void reset() override {
     detector_.reset();
-    joint_ = false;
+    singular_ = opspace::SingularitySet{};
+    joint_ = entry_ = false;
+    sigma_ = 0.0;
     q_target_.setZero();
   }
 
-  void compute(const opspace::StrategyInput& in, opspace::StrategyOutput& out) override {
-    const opspace::Data& data = in.data;
-    detector_.update(in.model, data, out.singular);
-    const double sigma = opspace::computeJacobianSigmaMin(data, length_m_);
+  void decide(const opspace::DecisionInput& in, opspace::StrategyDecision& decision) override {
+    detector_.update(in.model, in.data, singular_);
+    sigma_ = opspace::computeJacobianSigmaMin(in.data, length_m_);
     const bool was_joint = joint_;
-    joint_ = use_sigma_ ? sigma < (was_joint ? sigma_exit_ : sigma_enter_)
+    joint_ = use_sigma_ ? sigma_ < (was_joint ? sigma_exit_ : sigma_enter_)
                         : detector_.active() != opspace::kNoSingularity;
-    out.sigma_min = sigma;
+    entry_ = joint_ && !was_joint;
+    decision.reanchor = was_joint && !joint_;  // back to OSC: every task row returns
+  }
+
+  void compute(const opspace::StrategyInput& in, opspace::StrategyOutput& out) override {
+    out.singular = singular_;
+    out.sigma_min = sigma_;
     out.damping = 0.0;
     out.rows_removed = 0;
     out.singularity_type = opspace::singularityType(out.singular.active);
-    out.restart_trajectory = was_joint && !joint_;
     out.status = opspace::SolveStatus::kOk;
     if (joint_) {
-      jointSpace(in, out, !was_joint);
+      jointSpace(in, out, entry_);
     } else {
       operationalSpace(in, out);
     }
@@ -114,8 +121,9 @@ class JointFallback final : public opspace::Strategy {
 
   opspace::OscWorkspace ws_;
   opspace::SingularityDetector detector_;
-  bool use_sigma_ = false, joint_ = false;
-  double sigma_enter_ = 0.04, sigma_exit_ = 0.06, length_m_ = 0.5;
+  opspace::SingularitySet singular_;  // decide's detector state, used by compute
+  bool use_sigma_ = false, joint_ = false, entry_ = false;
+  double sigma_enter_ = 0.04, sigma_exit_ = 0.06, length_m_ = 0.5, sigma_ = 0.0;
   double kp_ = 400.0, kv_ = 40.0;
   opspace::OscFallback fallback_;
   opspace::Vec6 weights_ = opspace::Vec6::Ones(), q_target_ = opspace::Vec6::Zero();

@@ -18,6 +18,9 @@ class OscPlain final : public opspace::Strategy {
     ws_.resize(6);
   }
 
+  // Nothing is ever removed from the task: the reference is never re-anchored.
+  void decide(const opspace::DecisionInput& /*in*/, opspace::StrategyDecision& /*d*/) override {}
+
   void compute(const opspace::StrategyInput& in, opspace::StrategyOutput& out) override {
     const opspace::Vec6 f_star = opspace::computeTaskAccel(in.gains, in.data, in.desired);
     ws_.J = in.data.J_0;
@@ -26,7 +29,6 @@ class OscPlain final : public opspace::Strategy {
     out.mode = "osc";
     out.rows_removed = 0;
     out.singularity_type = 0;
-    out.restart_trajectory = false;
     const opspace::SolveStatus status =
         opspace::computeTaskInertia(in.data, ws_, 0.0, fallback_.rcond_min);
     opspace::finishOscCycle(in, ws_, status, f_star, fallback_, out);

@@ -13,7 +13,8 @@ ParamSchema RowCollapse::schema() {
   s.addDouble("blend_damping", 1.0, "", 1e-6, 1e6,
               "mu of the blend over the mean diagonal of the linear/angular block of J A^-1 J^T");
   s.addBool("restart_on_exit", true,
-            "Ask the host to restart the trajectory when the active set becomes empty (Sec. 8)");
+            "Ask the host to re-anchor the reference (Sec. 8) before a removed row regains "
+            "weight: a lock released (full or partial exit) or, with blend, a weight leaving 1");
   addOscFallbackParams(s);
   s.addBool("report_sigma_min", false,
             "Report sigma_min of the homogeneous collapsed J (k x k eigenvalues; else NaN)");
@@ -35,10 +36,19 @@ void RowCollapse::configure(const Params& p, const Model& /*model*/) {
 
 void RowCollapse::reset() {
   detector_.reset();
+  singular_ = SingularitySet{};
+}
+
+void RowCollapse::decide(const DecisionInput& in, StrategyDecision& decision) {
+  detector_.update(in.model, in.data, singular_);
+  // Switched, a row returns whole when its lock is released; blended, it starts to return when
+  // its weight leaves 1 (it fades in from there, against the re-anchored reference).
+  const unsigned returning = blend_ ? detector_.weightReleased() : detector_.released();
+  decision.reanchor = restart_on_exit_ && returning != kNoSingularity;
 }
 
 void RowCollapse::compute(const StrategyInput& in, StrategyOutput& out) {
-  detector_.update(in.model, in.data, out.singular);
+  out.singular = singular_;
   const SingularitySet& s = out.singular;
   unsigned treated = s.active;  // switched: remove the active rows at once (the paper)
   double mu_t = 0.0, mu_r = 0.0;
@@ -52,7 +62,6 @@ void RowCollapse::compute(const StrategyInput& in, StrategyOutput& out) {
   }
   computeCollapsedControl(in, spec_, ws_, fallback_, out);
   out.singularity_type = singularityType(treated);
-  out.restart_trajectory = restart_on_exit_ && detector_.exited();
   out.sigma_min = report_sigma_ ? collapsedSigmaMin(ws_, 0x7u, length_m_)
                                 : std::numeric_limits<double>::quiet_NaN();
 }

@@ -1,8 +1,8 @@
 // row_collapse: the paper's strategy (Sections 5-8). The PUMA detector of eq. 6 picks the active
 // singularities; their analytic degenerate directions (y of {1}, x_B, rotation about x of {4})
 // are removed from J_0, F* and J'q' in the rotated frame of eq. 12-13 (core/collapse.hpp); OSC
-// on the remaining rows, potentials through the null space of the collapsed J, and a trajectory
-// restart when the arm leaves the singular region (Section 8).
+// on the remaining rows, potentials through the null space of the collapsed J, and a re-anchor of
+// the reference, decided before the torque, when a removed row regains weight (Section 8).
 #pragma once
 
 #include "opspace/collapse.hpp"
@@ -15,10 +15,12 @@ class RowCollapse final : public Strategy {
   static ParamSchema schema();
   void configure(const Params& params, const Model& model) override;
   void reset() override;
+  void decide(const DecisionInput& in, StrategyDecision& decision) override;
   void compute(const StrategyInput& in, StrategyOutput& out) override;
 
  private:
   SingularityDetector detector_;
+  SingularitySet singular_;  // decide's detector state, used by compute
   CollapseSpec spec_;
   CollapseWorkspace ws_;
   bool blend_ = false, restart_on_exit_ = true, report_sigma_ = false;

@@ -22,7 +22,8 @@ ParamSchema SvdCollapse::schema() {
   s.addDouble("blend_damping", 1.0, "", 1e-6, 1e6,
               "mu of the blend over the mean diagonal of J_h A^-1 J_h^T");
   s.addBool("restart_on_exit", true,
-            "Ask the host to restart the trajectory when no direction is removed any more");
+            "Ask the host to re-anchor the reference (Sec. 8) before a removed direction "
+            "regains weight: fewer directions removed or, with blend, fewer of weight 1");
   addOscFallbackParams(s);
   addSingularityDetectorParams(s);  // out.singular (reported, read by the potentials)
   return s;
@@ -46,7 +47,8 @@ void SvdCollapse::configure(const Params& p, const Model& /*model*/) {
 
 void SvdCollapse::reset() {
   detector_.reset();
-  removed_ = 0;
+  singular_ = SingularitySet{};
+  removed_ = full_ = 0;
 }
 
 void SvdCollapse::decompose(const Data& data) {
@@ -66,19 +68,26 @@ void SvdCollapse::decompose(const Data& data) {
   }
 }
 
-void SvdCollapse::compute(const StrategyInput& in, StrategyOutput& out) {
-  detector_.update(in.model, in.data, out.singular);
+void SvdCollapse::decide(const DecisionInput& in, StrategyDecision& decision) {
+  detector_.update(in.model, in.data, singular_);
   decompose(in.data);
   // Hysteresis on the count of removed (smallest) directions: at least those below enter, at
   // most those not above exit.
-  int n_enter = 0, n_exit = 0;
+  int n_enter = 0, n_exit = 0, n_full = 0;
   for (int i = 0; i < 6; ++i) {
     n_enter += sigma_[i] < th_.enter ? 1 : 0;
     n_exit += sigma_[i] <= th_.exit ? 1 : 0;
+    n_full += singularityWeight(sigma_[i], th_) >= 1.0 ? 1 : 0;
   }
-  const int before = removed_;
+  const int removed_before = removed_, full_before = full_;
   removed_ = std::clamp(removed_, n_enter, n_exit);
+  full_ = n_full;
+  const bool returning = blend_ ? full_ < full_before : removed_ < removed_before;
+  decision.reanchor = restart_on_exit_ && returning;
+}
 
+void SvdCollapse::compute(const StrategyInput& in, StrategyOutput& out) {
+  out.singular = singular_;
   spec_.T.noalias() = U_.transpose() * H_;  // rows u_i^T H: the rotated homogeneous task
   spec_.mu.setZero();
   for (int i = 0; i < 6; ++i)
@@ -90,7 +99,6 @@ void SvdCollapse::compute(const StrategyInput& in, StrategyOutput& out) {
   }
   computeCollapsedControl(in, spec_, ws_, fallback_, out);
   out.singularity_type = singularityType(out.singular.active);  // PUMA names, reporting only
-  out.restart_trajectory = restart_on_exit_ && before > 0 && removed_ == 0;
   const int last_kept = 5 - out.rows_removed;
   out.sigma_min = last_kept >= 0 ? sigma_[last_kept] : 0.0;
 }

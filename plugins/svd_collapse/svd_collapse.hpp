@@ -8,6 +8,8 @@
 // Gamma = (TJ)^T (T M T^T)^-1 T f = J^T M^-1 f for any invertible T: exactly osc_plain.
 // decomposition = inertia uses the eigenvectors of J_h A^-1 J_h^T instead (the directions of
 // small task-space mobility), with "singular values" sqrt(lambda_i trace(A) / 6).
+// Section 8: decide() asks the host to re-anchor the reference when the count of removed
+// directions falls (switched) or the count of weight-1 directions falls (blended).
 #pragma once
 
 #include <Eigen/Eigenvalues>
@@ -23,9 +25,10 @@ class SvdCollapse final : public Strategy {
   static ParamSchema schema();
   void configure(const Params& params, const Model& model) override;
   void reset() override;
+  void decide(const DecisionInput& in, StrategyDecision& decision) override;
   void compute(const StrategyInput& in, StrategyOutput& out) override;
 
-  /// Singular values (descending) and left singular vectors of the last compute().
+  /// Singular values (descending) and left singular vectors of the last decide().
   const Vec6& sigma() const { return sigma_; }
   const Mat6& U() const { return U_; }
   int removed() const { return removed_; }
@@ -34,6 +37,7 @@ class SvdCollapse final : public Strategy {
   void decompose(const Data& data);
 
   SingularityDetector detector_;  // reporting only: out.singular for the potentials
+  SingularitySet singular_;       // decide's detector state, used by compute
   Eigen::JacobiSVD<Mat6> svd_;
   Eigen::SelfAdjointEigenSolver<Mat6> eig_;
   CollapseSpec spec_;
@@ -41,7 +45,8 @@ class SvdCollapse final : public Strategy {
   Mat6 H_ = Mat6::Identity(), U_ = Mat6::Identity();
   Vec6 sigma_ = Vec6::Zero();
   SingularityThresholds th_{0.04, 0.06};
-  int removed_ = 0;
+  int removed_ = 0;  // switched: directions removed (hysteresis on the count)
+  int full_ = 0;     // blended: directions of weight 1 (sigma <= sigma_enter)
   bool inertia_ = false, blend_ = false, restart_on_exit_ = true;
   double blend_damping_ = 1.0;
   OscFallback fallback_;

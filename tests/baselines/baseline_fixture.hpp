@@ -30,6 +30,7 @@ struct Scene {
   TaskGains gains;
   NullSpaceCompensation compensation = NullSpaceCompensation::kFull;
   double t = 0.0, dt = 1e-3;
+  mutable bool reanchored = false;  ///< The last run's decision asked for a re-anchor.
 
   void setState(const Vec6& q, const Vec6& qd) { computeAll(model, data, q, qd); }
   StrategyInput input() const {
@@ -37,7 +38,7 @@ struct Scene {
   }
   StrategyOutput run(Strategy& s) const {
     StrategyOutput out;
-    s.compute(input(), out);
+    reanchored = decideAndCompute(s, input(), out);
     return out;
   }
 };

@@ -154,9 +154,9 @@ TEST(Dls, ComputeDoesNotAllocate) {
     offsetTarget(s);
     const StrategyInput in = s.input();
     StrategyOutput out;
-    dls->compute(in, out);  // warm up
+    decideAndCompute(*dls, in, out);  // warm up
     const auto before = allocationCount();
-    for (int k = 0; k < 100; ++k) dls->compute(in, out);
+    for (int k = 0; k < 100; ++k) decideAndCompute(*dls, in, out);
     EXPECT_EQ(allocationCount(), before) << "q5 = " << q5;
   }
 }

@@ -48,9 +48,10 @@ TEST(JointFallback, EqualsOscPlainAwayFromSingularities) {
     s.setState(test::randomRegularQ(rng, model(), 0.08, 0.06, 0.2), test::randomVec6(rng, 1.0));
     test::randomTask(rng, s);
     s.compensation = n % 2 ? NullSpaceCompensation::kFull : NullSpaceCompensation::kTaskOnly;
-    const StrategyOutput a = s.run(*jf), b = s.run(*plain);
+    const StrategyOutput a = s.run(*jf);
+    EXPECT_FALSE(s.reanchored);
+    const StrategyOutput b = s.run(*plain);
     ASSERT_STREQ(a.mode, "osc");
-    EXPECT_FALSE(a.restart_trajectory);
     EXPECT_EQ(a.singular.active, kNoSingularity);
     worst = std::max(worst, test::relDiff(a.tau, b.tau));
   }
@@ -73,7 +74,7 @@ TEST(JointFallback, JointModeInsideWristLockAndRestartOnExit) {
   ASSERT_STREQ(out.mode, "joint");
   EXPECT_TRUE(out.singular.active & kWristLock);
   EXPECT_EQ(out.singularity_type, 2);
-  EXPECT_FALSE(out.restart_trajectory);
+  EXPECT_FALSE(s.reanchored);
   EXPECT_LT(test::relDiff(out.tau, computedTorque(s.data, q_star, Vec6::Zero())), 1e-9);
   // Next cycle: the target moves by delta, qd_d = delta / dt.
   const Vec6 delta = Vec6::Constant(1e-4);
@@ -95,9 +96,10 @@ TEST(JointFallback, JointModeInsideWristLockAndRestartOnExit) {
   s.setState(wristQ(0.5), qd);
   out = s.run(*jf);
   ASSERT_STREQ(out.mode, "osc");
-  EXPECT_TRUE(out.restart_trajectory);
+  EXPECT_TRUE(s.reanchored);
   EXPECT_LT(test::relDiff(out.tau, s.run(*plain).tau), 1e-9);
-  EXPECT_FALSE(s.run(*jf).restart_trajectory);
+  s.run(*jf);
+  EXPECT_FALSE(s.reanchored);
   // From OSC, |S5| = 0.13 does not enter.
   s.setState(wristQ(std::asin(0.13)), qd);
   EXPECT_STREQ(s.run(*jf).mode, "osc");
@@ -117,7 +119,7 @@ TEST(JointFallback, SigmaMinDetector) {
   s.setState(wristQ(0.8), Vec6::Zero());
   const StrategyOutput out = s.run(*jf);
   EXPECT_STREQ(out.mode, "osc");
-  EXPECT_TRUE(out.restart_trajectory);
+  EXPECT_TRUE(s.reanchored);
 }
 
 TEST(JointFallback, ComputeDoesNotAllocate) {
@@ -130,12 +132,12 @@ TEST(JointFallback, ComputeDoesNotAllocate) {
   singular.desired.pose = poseOf(wristQ(2e-4));
   const StrategyInput a = regular.input(), b = singular.input();
   StrategyOutput out;
-  jf->compute(a, out);  // warm up both paths
-  jf->compute(b, out);
+  decideAndCompute(*jf, a, out);  // warm up both paths
+  decideAndCompute(*jf, b, out);
   const auto before = allocationCount();
-  for (int k = 0; k < 100; ++k) jf->compute(a, out);
-  for (int k = 0; k < 100; ++k) jf->compute(b, out);
-  for (int k = 0; k < 100; ++k) jf->compute(k % 2 ? a : b, out);  // switching both ways
+  for (int k = 0; k < 100; ++k) decideAndCompute(*jf, a, out);
+  for (int k = 0; k < 100; ++k) decideAndCompute(*jf, b, out);
+  for (int k = 0; k < 100; ++k) decideAndCompute(*jf, k % 2 ? a : b, out);  // switching both ways
   EXPECT_EQ(allocationCount(), before);
   EXPECT_STREQ(out.mode, "osc");
 }

@@ -15,6 +15,7 @@ class TestCrash final : public opspace::Strategy {
     ws_.resize(6);
   }
 
+  void decide(const opspace::DecisionInput&, opspace::StrategyDecision&) override {}
   void compute(const opspace::StrategyInput& in, opspace::StrategyOutput& out) override {
     if (++calls_ > 10) std::abort();
     const opspace::Vec6 f_star = opspace::computeTaskAccel(in.gains, in.data, in.desired);
@@ -24,7 +25,6 @@ class TestCrash final : public opspace::Strategy {
     out.mode = "osc";
     out.rows_removed = 0;
     out.singularity_type = 0;
-    out.restart_trajectory = false;
     out.status = opspace::computeTaskInertia(in.data, ws_, 0.0, 1e-12);
     if (out.status != opspace::SolveStatus::kOk) {
       out.mode = "singular_hold";

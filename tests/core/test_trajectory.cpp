@@ -270,7 +270,7 @@ TEST(Trajectory, EvaluateDoesNotAllocate) {
     GTEST_SKIP() << "operator new is not counted here (link opspace_alloc_counter)";
   const Fixture f = bigRotationTrajectory(0.5);
   const Vec6 tw = (Vec6() << 0.1, 0.2, 0.0, 1.0, 0.0, -0.5).finished();
-  const Trajectory r = f.traj.restartedFrom(1.0, f.start, tw, 0.3);
+  const Trajectory r = f.traj.restartedFrom(1.0, f.start, tw, Vec6::Zero(), 0.3);
   double sum = 0.0;
   const auto before = allocationCount();
   for (double t = -1.0; t < 6.0; t += 0.01) {
@@ -287,6 +287,7 @@ TEST(Trajectory, EvaluateDoesNotAllocate) {
 struct OffPath {
   Iso3 pose;
   Vec6 twist;
+  Vec6 accel;
 };
 
 OffPath offPathState(const Trajectory& tr, double t, std::mt19937& rng) {
@@ -295,24 +296,26 @@ OffPath offPathState(const Trajectory& tr, double t, std::mt19937& rng) {
   s.pose = makePose(x.pose.translation() + Vec3(0.05, -0.08, 0.03),
                     x.pose.linear() * angleAxis(0.7, randomUnit(rng)));
   s.twist << 0.3, -0.2, 0.25, 1.2, -0.8, 1.5;
+  s.accel << 0.9, 1.4, -0.6, -2.5, 3.0, 1.1;
   return s;
 }
 
-TEST(TrajectoryRestart, StartsAtTheGivenPoseWithTheGivenTwist) {
+TEST(TrajectoryRestart, StartsAtTheGivenPoseTwistAndAcceleration) {
   const Fixture f = bigRotationTrajectory(0.5);
   std::mt19937 rng(31);
   for (double t : {0.9, 1.7, 2.5, 3.1, 4.5}) {
     const OffPath s = offPathState(f.traj, t, rng);
-    const Trajectory r = f.traj.restartedFrom(t, s.pose, s.twist, 0.5);
+    const Trajectory r = f.traj.restartedFrom(t, s.pose, s.twist, s.accel, 0.5);
     EXPECT_DOUBLE_EQ(r.startTime(), t);
     const TaskTarget x = r.evaluate(t);
     EXPECT_LT((x.pose.matrix() - s.pose.matrix()).norm(), 1e-14);
     EXPECT_LT((x.twist - s.twist).norm(), 1e-13);
-    EXPECT_LT(x.accel.norm(), 1e-12);  // zero initial acceleration
-    // Finite differences just after t (the initial acceleration is zero, so the twist changes
-    // only at second order: jerk * dt^2 / 2).
+    EXPECT_LT((x.accel - s.accel).norm(), 1e-12);
+    // Finite differences just after t, independent of the analytic derivatives: the twist
+    // grows as accel dt (up to jerk dt^2 / 2), the acceleration is the given one.
     const double dt = 1e-4, h = 1e-6;
-    EXPECT_LT((fdTwist(r, t + dt, h) - s.twist).norm(), 1e-5) << "t " << t;
+    EXPECT_LT((fdTwist(r, t + dt, h) - (s.twist + dt * s.accel)).norm(), 1e-5) << "t " << t;
+    EXPECT_LT((fdAccel(r, t + 2 * h, h) - s.accel).norm(), 1e-3) << "t " << t;
   }
 }
 
@@ -323,7 +326,7 @@ TEST(TrajectoryRestart, TwistAndAccelMatchFiniteDifferences) {
   for (double t0 : {0.6, 1.95, 2.6, 3.3}) {
     OffPath s = offPathState(f.traj, t0, rng);
     s.twist.tail<3>() *= 2.0;  // fast rotation, not along the remaining rotation
-    const Trajectory r = f.traj.restartedFrom(t0, s.pose, s.twist, 0.7);
+    const Trajectory r = f.traj.restartedFrom(t0, s.pose, s.twist, s.accel, 0.7);
     std::uniform_real_distribution<double> ut(t0 + 2 * h, r.endTime());
     for (int k = 0; k < 200; ++k) {
       const double t = ut(rng);
@@ -342,7 +345,10 @@ TEST(TrajectoryRestart, SmallRotationRestartMatchesFiniteDifferences) {
   Vec6 tw;
   tw << 0.1, 0.0, -0.1, 0.05, -0.08, 0.02;
   const Iso3 cur = makePose(Vec3(0.2, 0.1, 0.45), start.linear() * angleAxis(0.02, Vec3::UnitX()));
-  const Trajectory r = tr.restartedFrom(0.3, cur, tw, 0.2);
+  Vec6 ac;
+  ac << -0.2, 0.3, 0.1, 0.04, 0.1, -0.06;
+  const Trajectory r = tr.restartedFrom(0.3, cur, tw, ac, 0.2);
+  EXPECT_LT((r.evaluate(0.3).accel - ac).norm(), 1e-14);
   const double h = 1e-5;
   for (double t = 0.3 + 2 * h; t < 1.0; t += 0.013) {
     const TaskTarget x = r.evaluate(t);
@@ -357,7 +363,7 @@ TEST(TrajectoryRestart, EndsAtTheOriginalGoalAtTheOriginalEndTime) {
   // t = 2.3 lies in segment 1 ([2.0, 2.8]); 0.2 s of minimum duration fits in it.
   const double t = 2.3;
   const OffPath s = offPathState(f.traj, t, rng);
-  const Trajectory r = f.traj.restartedFrom(t, s.pose, s.twist, 0.2);
+  const Trajectory r = f.traj.restartedFrom(t, s.pose, s.twist, s.accel, 0.2);
   EXPECT_DOUBLE_EQ(r.endTime(), f.traj.endTime());
   EXPECT_TRUE(r.goal().isApprox(f.traj.goal(), 0.0));
   // Reaches waypoint 1 at its original time, at rest.
@@ -365,6 +371,7 @@ TEST(TrajectoryRestart, EndsAtTheOriginalGoalAtTheOriginalEndTime) {
   EXPECT_LT((w1.pose.translation() - f.wps[1].pose.translation()).norm(), 1e-10);
   EXPECT_LT(angleBetween(w1.pose.linear(), f.wps[1].pose.linear()), 1e-10);
   EXPECT_LT(w1.twist.norm(), 1e-9);
+  EXPECT_LT((w1.accel - f.traj.evaluate(2.8 - 1e-12).accel).norm(), 1e-8);  // both at rest
   // The rest of the original trajectory follows unchanged.
   for (double tt = 2.8; tt <= f.traj.endTime() + 0.5; tt += 0.05) {
     const TaskTarget a = r.evaluate(tt), b = f.traj.evaluate(tt);
@@ -382,7 +389,7 @@ TEST(TrajectoryRestart, HonoursMinDurationPastTheEnd) {
   std::mt19937 rng(34);
   const double t = f.traj.endTime() + 1.0, min_d = 0.8;
   const OffPath s = offPathState(f.traj, t, rng);
-  const Trajectory r = f.traj.restartedFrom(t, s.pose, s.twist, min_d);
+  const Trajectory r = f.traj.restartedFrom(t, s.pose, s.twist, s.accel, min_d);
   EXPECT_DOUBLE_EQ(r.endTime(), t + min_d);
   EXPECT_LT((r.evaluate(t).twist - s.twist).norm(), 1e-13);
   const TaskTarget mid = r.evaluate(t + 0.5 * min_d);
@@ -394,7 +401,7 @@ TEST(TrajectoryRestart, HonoursMinDurationPastTheEnd) {
   EXPECT_TRUE(r.evaluate(t + min_d).pose.isApprox(f.traj.goal(), 0.0));
 
   // Zero minimum past the end: the goal at once (no division by zero).
-  const Trajectory r0 = f.traj.restartedFrom(t, s.pose, s.twist, 0.0);
+  const Trajectory r0 = f.traj.restartedFrom(t, s.pose, s.twist, s.accel, 0.0);
   EXPECT_DOUBLE_EQ(r0.endTime(), t);
   EXPECT_TRUE(r0.evaluate(t).pose.isApprox(f.traj.goal(), 0.0));
   EXPECT_TRUE(r0.evaluate(t - 0.1).pose.isApprox(s.pose, 0.0));
@@ -405,7 +412,7 @@ TEST(TrajectoryRestart, HonoursMinDurationInTheLastSegment) {
   std::mt19937 rng(35);
   const double t = f.traj.endTime() - 0.1, min_d = 0.6;
   const OffPath s = offPathState(f.traj, t, rng);
-  const Trajectory r = f.traj.restartedFrom(t, s.pose, s.twist, min_d);
+  const Trajectory r = f.traj.restartedFrom(t, s.pose, s.twist, s.accel, min_d);
   EXPECT_DOUBLE_EQ(r.endTime(), t + min_d);
   const TaskTarget e = r.evaluate(t + min_d - 1e-12);
   EXPECT_LT((e.pose.translation() - f.traj.goal().translation()).norm(), 1e-10);
@@ -418,7 +425,7 @@ TEST(TrajectoryRestart, MinDurationInAMiddleSegmentDelaysTheLaterWaypoints) {
   // Segment 1 ends at 2.8; restarting at 2.7 with 0.5 s minimum delays everything by 0.4 s.
   const double t = 2.7, min_d = 0.5, delay = 0.4;
   const OffPath s = offPathState(f.traj, t, rng);
-  const Trajectory r = f.traj.restartedFrom(t, s.pose, s.twist, min_d);
+  const Trajectory r = f.traj.restartedFrom(t, s.pose, s.twist, s.accel, min_d);
   EXPECT_NEAR(r.endTime(), f.traj.endTime() + delay, 1e-12);
   const TaskTarget w1 = r.evaluate(t + min_d - 1e-12);
   EXPECT_LT((w1.pose.translation() - f.wps[1].pose.translation()).norm(), 1e-10);
@@ -434,7 +441,7 @@ TEST(TrajectoryRestart, PoseIsContinuousAtTheRestartInstant) {
   std::mt19937 rng(37);
   const double t = 1.2;
   const OffPath s = offPathState(f.traj, t, rng);
-  const Trajectory r = f.traj.restartedFrom(t, s.pose, s.twist, 0.3);
+  const Trajectory r = f.traj.restartedFrom(t, s.pose, s.twist, s.accel, 0.3);
   // Before t: the restart pose at rest.
   EXPECT_TRUE(r.evaluate(t - 1e-3).pose.isApprox(s.pose, 0.0));
   for (double dt : {1e-3, 1e-6, 1e-9}) {
@@ -452,7 +459,7 @@ TEST(TrajectoryRestart, ZeroTwistRestartIsAStraightRestToRestSegment) {
   std::mt19937 rng(38);
   const double t = 1.0;
   const OffPath s = offPathState(f.traj, t, rng);
-  const Trajectory r = f.traj.restartedFrom(t, s.pose, Vec6::Zero(), 0.3);
+  const Trajectory r = f.traj.restartedFrom(t, s.pose, Vec6::Zero(), Vec6::Zero(), 0.3);
   const Vec3 p0 = s.pose.translation(), d = f.wps[0].pose.translation() - p0;
   for (int i = 1; i < 20; ++i) {
     const double tau = i / 20.0;
@@ -465,25 +472,45 @@ TEST(TrajectoryRestart, RestartOfARestartKeepsTheGoal) {
   const Fixture f = bigRotationTrajectory(0.5);
   std::mt19937 rng(39);
   const OffPath s1 = offPathState(f.traj, 1.0, rng);
-  const Trajectory r1 = f.traj.restartedFrom(1.0, s1.pose, s1.twist, 0.3);
+  const Trajectory r1 = f.traj.restartedFrom(1.0, s1.pose, s1.twist, s1.accel, 0.3);
   const TaskTarget x = r1.evaluate(1.4);
-  const Trajectory r2 = r1.restartedFrom(1.4, x.pose, x.twist, 0.3);
+  const Trajectory r2 = r1.restartedFrom(1.4, x.pose, x.twist, x.accel, 0.3);
   EXPECT_DOUBLE_EQ(r2.endTime(), f.traj.endTime());
   EXPECT_TRUE(r2.goal().isApprox(f.traj.goal(), 0.0));
-  // Restarting on the trajectory's own state is continuous in pose and twist.
+  // Restarting on the trajectory's own state is continuous in pose, twist and acceleration.
   const TaskTarget y = r2.evaluate(1.4);
   EXPECT_LT((y.pose.matrix() - x.pose.matrix()).norm(), 1e-14);
   EXPECT_LT((y.twist - x.twist).norm(), 1e-14);
+  EXPECT_LT((y.accel - x.accel).norm(), 1e-12);  // no step in the feed-forward
   const double h = 1e-5;
   for (double t = 1.4 + 2 * h; t < r2.endTime(); t += 0.037) {
     EXPECT_LT((r2.evaluate(t).twist - fdTwist(r2, t, h)).norm(), 1e-7) << t;
   }
 }
 
+TEST(TrajectoryRestart, RestartOnTheOwnStateReproducesTheOriginal) {
+  // Within a segment the original is a quintic in time (p0 + s(t) dp; R0 exp(s(t) theta), i.e.
+  // theta = (s(t) - s(t0)) theta_end from the restart pose): the unique quintic with the same
+  // pose, twist and acceleration at t0 and at the segment's end. So a restart on the original's
+  // own state (zero tracking error) must leave the reference unchanged.
+  const Fixture f = bigRotationTrajectory(0.5);
+  for (double t0 : {0.6, 1.3, 2.15, 3.4}) {
+    const TaskTarget x = f.traj.evaluate(t0);
+    const Trajectory r = f.traj.restartedFrom(t0, x.pose, x.twist, x.accel, 0.0);
+    for (double t = t0; t <= f.traj.endTime() + 0.1; t += 0.0123) {
+      const TaskTarget a = r.evaluate(t), b = f.traj.evaluate(t);
+      EXPECT_LT((a.pose.translation() - b.pose.translation()).norm(), 1e-12) << t0 << " " << t;
+      EXPECT_LT(angleBetween(a.pose.linear(), b.pose.linear()), 1e-9) << t0 << " " << t;
+      EXPECT_LT((a.twist - b.twist).norm(), 1e-9) << t0 << " " << t;
+      EXPECT_LT((a.accel - b.accel).norm(), 1e-8) << t0 << " " << t;
+    }
+  }
+}
+
 TEST(TrajectoryRestart, BeforeTheStartHeadsForTheFirstWaypoint) {
   const Fixture f = bigRotationTrajectory(0.5);
   const Vec6 tw = (Vec6() << 0.1, 0.0, 0.0, 0.0, 0.0, 0.2).finished();
-  const Trajectory r = f.traj.restartedFrom(0.0, f.start, tw, 0.1);
+  const Trajectory r = f.traj.restartedFrom(0.0, f.start, tw, Vec6::Zero(), 0.1);
   EXPECT_DOUBLE_EQ(r.endTime(), f.traj.endTime());
   const TaskTarget w0 = r.evaluate(2.0 - 1e-12);
   EXPECT_LT((w0.pose.translation() - f.wps[0].pose.translation()).norm(), 1e-10);

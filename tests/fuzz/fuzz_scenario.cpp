@@ -60,7 +60,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     // The paper's restart (Section 8), half way and after the end, as the runner makes it.
     for (const double t : {0.5 * tr.endTime(), tr.endTime() + 1.0}) {
       const TaskTarget at = finiteAt(tr, t, "the");
-      const Trajectory r = tr.restartedFrom(t, at.pose, at.twist, s.restart_min_duration_s);
+      const Trajectory r =
+          tr.restartedFrom(t, at.pose, at.twist, at.accel, s.restart_min_duration_s);
       for (const double u : {t, t + 0.5 * s.restart_min_duration_s, r.endTime()})
         finiteAt(r, u, "a restarted");
     }

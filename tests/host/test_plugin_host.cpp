@@ -53,7 +53,7 @@ class Host : public ::testing::Test {
     const StrategyInput in{model,   data, target, gains, NullSpaceCompensation::kFull,
                            nullptr, 0,    0.0,    1e-3};
     StrategyOutput out;
-    s.compute(in, out);
+    decideAndCompute(s, in, out);
     return out;
   }
 

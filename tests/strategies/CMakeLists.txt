@@ -17,3 +17,12 @@ target_include_directories(test_strategies PRIVATE ${STRATEGY_TEST_INCLUDES})
 opspace_add_test(test_strategies_alloc SOURCES test_alloc.cpp ${STRATEGY_TEST_SOURCES}
   LIBS opspace_core opspace_alloc_counter)
 target_include_directories(test_strategies_alloc PRIVATE ${STRATEGY_TEST_INCLUDES})
+
+# The host's Section 8 order (opspace_runner's runControlCycle) with the strategies compiled in,
+# and once end to end through the closed loop (which loads the plugins from the build tree).
+opspace_add_test(test_reanchor SOURCES test_reanchor.cpp ${STRATEGY_TEST_SOURCES}
+  LIBS opspace_runner)
+target_include_directories(test_reanchor PRIVATE ${STRATEGY_TEST_INCLUDES})
+# Its own program: no strategy compiled in beside the loaded plugin libraries.
+opspace_add_test(test_reanchor_loop SOURCES test_reanchor_loop.cpp LIBS opspace_runner)
+add_dependencies(test_reanchor_loop opspace_row_collapse opspace_wrist_escape)

@@ -40,13 +40,14 @@ TEST(Allocation, CollapseStrategiesComputeWithoutAllocating) {
   for (auto& [name, s] : strategies) {
     SCOPED_TRACE(name);
     StrategyOutput out;
-    s->compute(cycles[0]->input(), out);  // warm-up
+    decideAndCompute(*s, cycles[0]->input(), out);  // warm-up
     int singular = 0;
     const std::uint64_t before = allocationCount();
     for (int i = 0; i < 100; ++i) {  // regular, singular, in the ramps, entering and leaving
       const Cycle& c = *cycles[static_cast<std::size_t>(i) % cycles.size()];
-      s->compute(c.input(i % 2 ? NullSpaceCompensation::kFull : NullSpaceCompensation::kTaskOnly),
-                 out);
+      decideAndCompute(
+          *s, c.input(i % 2 ? NullSpaceCompensation::kFull : NullSpaceCompensation::kTaskOnly),
+          out);
       singular += out.rows_removed > 0 ? 1 : 0;
     }
     const std::uint64_t after = allocationCount();

@@ -84,9 +84,9 @@ TEST(RowCollapse, RestartOnceOnLeavingTheSingularRegion) {
     q[4] = std::asin(s5);
     Cycle c(q, Vec6::Zero());
     StrategyOutput out;
-    s->compute(c.input(), out);
-    restarts += out.restart_trajectory ? 1 : 0;
-    if (out.restart_trajectory) {
+    const bool reanchor = decideAndCompute(*s, c.input(), out);
+    restarts += reanchor ? 1 : 0;
+    if (reanchor) {
       EXPECT_EQ(s5, 0.2);
     }
     modes += std::string(out.mode) + " ";
@@ -98,8 +98,7 @@ TEST(RowCollapse, RestartOnceOnLeavingTheSingularRegion) {
     q[4] = std::asin(s5);
     Cycle c(q, Vec6::Zero());
     StrategyOutput out;
-    no_restart->compute(c.input(), out);
-    EXPECT_FALSE(out.restart_trajectory);
+    EXPECT_FALSE(decideAndCompute(*no_restart, c.input(), out));
   }
 }
 
@@ -112,8 +111,8 @@ TEST(SvdCollapse, HysteresisOnSigmaAndRestartOnExit) {
     q[4] = q5;
     Cycle c(q, Vec6::Zero());
     StrategyOutput out;
-    s->compute(c.input(), out);
-    seq += std::to_string(out.rows_removed) + (out.restart_trajectory ? "r " : " ");
+    const bool reanchor = decideAndCompute(*s, c.input(), out);
+    seq += std::to_string(out.rows_removed) + (reanchor ? "r " : " ");
     if (q5 == 0.12) {  // sigma_min between the thresholds after removal: still removed
       EXPECT_GT(svd.sigma()[5], 0.04);
       EXPECT_LT(svd.sigma()[5], 0.06);
@@ -136,7 +135,7 @@ std::vector<Vec6> torquePath(Strategy& s, double q5_from, double q5_to, int step
     c.target.pose.linear() =
         Eigen::AngleAxisd(0.1, Vec3::UnitX()).toRotationMatrix() * c.target.pose.linear();
     StrategyOutput out;
-    s.compute(c.input(), out);
+    decideAndCompute(s, c.input(), out);
     taus.push_back(out.tau);
     if (modes) modes->push_back(out.mode);
   }

@@ -32,15 +32,15 @@ TEST(Equivalence, AwayFromSingularitiesEveryCollapseIsOscPlain) {
                         std::uniform_real_distribution<double>(50, 800)(rng), 20.0};
     for (auto comp : {NullSpaceCompensation::kFull, NullSpaceCompensation::kTaskOnly}) {
       StrategyOutput ref;
-      plain->compute(c.input(comp), ref);
+      decideAndCompute(*plain, c.input(comp), ref);
       ASSERT_EQ(ref.status, SolveStatus::kOk);
       for (auto& [name, s] : strategies) {
         StrategyOutput out;
-        s->compute(c.input(comp), out);
+        const bool reanchor = decideAndCompute(*s, c.input(comp), out);
         SCOPED_TRACE(name + " trial " + std::to_string(trial));
         EXPECT_STREQ(out.mode, "osc");
         EXPECT_EQ(out.rows_removed, 0);
-        EXPECT_FALSE(out.restart_trajectory);
+        EXPECT_FALSE(reanchor);
         const double rel = (out.tau - ref.tau).norm() / ref.tau.norm();
         worst = std::max(worst, rel);
         EXPECT_LT(rel, 1e-9) << out.tau.transpose() << "\n" << ref.tau.transpose();
@@ -73,8 +73,8 @@ TEST(Equivalence, SvdRemovesThePumaDirections) {
           Overrides{{"decomposition", decomposition}, {"length_m", L}});
       auto& svd = static_cast<strategies::SvdCollapse&>(*svd_ptr);
       StrategyOutput out_row, out_svd;
-      row->compute(c.input(), out_row);
-      svd.compute(c.input(), out_svd);
+      decideAndCompute(*row, c.input(), out_row);
+      decideAndCompute(svd, c.input(), out_svd);
       const int n = out_svd.rows_removed;
       std::printf("[ svd vs analytic ] %-7s %-12s removed %d (row_collapse %d), sigma =",
                   decomposition.c_str(), pose.name.c_str(), n, out_row.rows_removed);

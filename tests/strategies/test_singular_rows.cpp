@@ -84,7 +84,7 @@ TEST(SingularRows, RowCollapseReportsTheRemovedRows) {
     Cycle c(pose.q, Vec6::Zero());
     auto s = makeStrategy<strategies::RowCollapse>({{"report_sigma_min", true}});
     StrategyOutput out;
-    s->compute(c.input(), out);
+    decideAndCompute(*s, c.input(), out);
     EXPECT_EQ(out.rows_removed, singularityCount(pose.expected));
     EXPECT_STREQ(out.mode, "collapsed");
     EXPECT_EQ(out.singularity_type, (pose.expected & (kHeadLock | kWristLock)) ? 2 : 1);

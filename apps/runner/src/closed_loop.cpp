@@ -13,6 +13,7 @@
 #include "opspace/osc.hpp"
 #include "opspace/plugin/host.hpp"
 #include "opspace/robot_model.hpp"
+#include "opspace/runner/control_cycle.hpp"
 #include "opspace/runner/trace.hpp"
 #include "opspace/runner/validate.hpp"
 #include "opspace/sim/plant.hpp"
@@ -120,7 +121,14 @@ RunResult runScenario(const Scenario& s, const RunOptions& o) {
   plant.setState(s.q0, s.qd0);
 
   const Trajectory original = buildTrajectory(s);
-  Trajectory current = original;
+  Trajectory current = original;  // the reference in use: re-anchored by runControlCycle
+  ControlSettings control;
+  control.gains = s.gains;
+  control.compensation = s.compensation;
+  control.potentials = potential_ptrs.data();
+  control.num_potentials = potential_ptrs.size();
+  control.dt = s.dt();
+  control.restart_min_duration_s = s.restart_min_duration_s;
   strategy->reset();
   for (auto& p : potentials) p->reset();
   Sensors sensors(s.imperfections, s.seed);
@@ -145,28 +153,29 @@ RunResult runScenario(const Scenario& s, const RunOptions& o) {
     // read
     const Vec6 q_true = plant.q(), qd_true = plant.qd();
     sensors.read(q_true, qd_true, q_meas, qd_meas);
-    const TaskTarget desired = current.evaluate(t);
 
-    // compute (timed, allocation-counted: the model update and the strategy)
-    StrategyOutput out;
+    // compute (timed, allocation-counted: the model update, the strategy's decide and compute;
+    // not the host's re-anchor between them, which allocates a new segment list)
     const std::uint64_t a0 = counting ? allocationCount() : 0;
     for (auto& c : checked) c.startCycle();
     const auto c0 = Clock::now();
     computeAll(model, data, q_meas, qd_meas);
-    if (!safe_mode) {
-      const StrategyInput in{model, data, desired, s.gains, s.compensation,
-                             potential_ptrs.data(), potential_ptrs.size(), t, dt};
-      try {
-        strategy->compute(in, out);
-      } catch (const std::exception& e) {
-        fail(m, "failed", strategy.record.name, std::string("compute threw: ") + e.what());
-      } catch (...) {
-        fail(m, "failed", strategy.record.name, "compute threw a non-standard exception");
-      }
-    }
     const auto c1 = Clock::now();
     if (counting) allocs += allocationCount() - a0;
-    const double us = std::chrono::duration<double, std::micro>(c1 - c0).count();
+    ControlCycle cc;
+    if (!safe_mode) {
+      runControlCycle(*strategy, model, data, control, t, counting, current, cc);
+      if (cc.threw)
+        fail(m, "failed", strategy.record.name, std::string(cc.threw) + " threw: " + cc.what);
+    } else {
+      cc.desired = current.evaluate(t);
+    }
+    if (counting) allocs += cc.allocs;
+    const double us = std::chrono::duration<double, std::micro>(c1 - c0).count() + cc.us;
+    const TaskTarget& desired = cc.desired;
+    StrategyOutput& out = cc.out;
+    const bool reanchored = cc.reanchored;
+    if (reanchored) ++m.restarts;
     cycle_us.push_back(us);
     for (const auto& c : checked)
       if (c.failed()) fail(m, c.status(), c.name(), c.what());
@@ -181,10 +190,6 @@ RunResult runScenario(const Scenario& s, const RunOptions& o) {
       out.tau = computeSafeHoldTorque(data, s.safety.fallback_kd_per_s);
     }
     any_singular_solve = any_singular_solve || out.status == SolveStatus::kSingular;
-    if (out.restart_trajectory && !safe_mode) {
-      current = current.restartedFrom(t, data.T_0c, data.twist_0, s.restart_min_duration_s);
-      ++m.restarts;
-    }
 
     // saturate
     const Vec6 tau_sat = out.tau.cwiseMax(-limits).cwiseMin(limits);
@@ -226,7 +231,7 @@ RunResult runScenario(const Scenario& s, const RunOptions& o) {
       r.mode = out.mode;
       r.active = out.singular.active;
       r.rows_removed = out.rows_removed;
-      r.restart = out.restart_trajectory;
+      r.restart = reanchored;
       trace.add(r);
     }
 

@@ -49,10 +49,18 @@ class SingularityDetector {
   unsigned active() const { return active_; }
   /// True on the one update at which the active set went from non-empty to empty (Section 8).
   bool exited() const { return exited_; }
+  /// Bits active before the last update and not after it: a full or a partial exit (one of two
+  /// locks released while the other stays), the cycle a switched row regains its weight.
+  unsigned released() const { return released_; }
+  /// Bits whose blend weight was 1 at the previous update and is below 1 now: the cycle a blended
+  /// row starts to come back (its weight keeps falling to 0 over the next cycles).
+  unsigned weightReleased() const { return weight_released_; }
 
  private:
   SingularityDetectorConfig config_;
   unsigned active_ = kNoSingularity;
+  unsigned full_weight_ = kNoSingularity;  ///< Bits whose weight was 1 at the last update.
+  unsigned released_ = kNoSingularity, weight_released_ = kNoSingularity;
   bool exited_ = false;
 };
 

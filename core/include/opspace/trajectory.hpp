@@ -30,11 +30,13 @@ class Trajectory {
   double endTime() const;
   const Iso3& goal() const;
 
-  /// Paper Section 8: a new trajectory from the current pose and twist (at time t) to the same
-  /// final goal, ending at the original end time, or after `min_duration_s` if less remains.
-  /// The first segment is a quintic that matches the current twist (velocity) at t; the rest of
-  /// the original waypoints that lie after t are kept.
-  Trajectory restartedFrom(double t, const Iso3& pose, const Vec6& twist,
+  /// Paper Section 8: a new trajectory from the current pose, twist and acceleration (at time t)
+  /// to the same final goal, ending at the original end time, or after `min_duration_s` if less
+  /// remains. The first segment is a quintic (in position, and in theta with R = R0 exp(theta))
+  /// that matches pose, twist and acceleration at t and the original's pose, twist and
+  /// acceleration at its end (a waypoint, at rest); the rest of the original waypoints that lie
+  /// after t are kept.
+  Trajectory restartedFrom(double t, const Iso3& pose, const Vec6& twist, const Vec6& accel,
                            double min_duration_s) const;
 
  private:
@@ -42,6 +44,7 @@ class Trajectory {
     double t0 = 0.0, t1 = 0.0;
     Iso3 from = Iso3::Identity(), to = Iso3::Identity();
     Vec6 v0 = Vec6::Zero();  ///< Initial twist (restart segments only).
+    Vec6 a0 = Vec6::Zero();  ///< Initial acceleration [v'; w'] (restart segments only).
   };
   std::vector<Segment> segments_;
   Iso3 start_ = Iso3::Identity();

@@ -38,6 +38,7 @@ class TestGood final : public opspace::Strategy {
     for (int i = 0; i < 3; ++i) offset_[i] = o[static_cast<std::size_t>(i)];
   }
 
+  void decide(const opspace::DecisionInput&, opspace::StrategyDecision&) override {}
   void compute(const opspace::StrategyInput& in, opspace::StrategyOutput& out) override {
     out.tau = gain_ * in.data.g;
     out.tau.head<3>() += offset_;

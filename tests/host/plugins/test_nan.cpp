@@ -9,6 +9,7 @@ class TestNan final : public opspace::Strategy {
  public:
   static opspace::ParamSchema schema() { return {}; }
   void configure(const opspace::Params&, const opspace::Model&) override {}
+  void decide(const opspace::DecisionInput&, opspace::StrategyDecision&) override {}
   void compute(const opspace::StrategyInput&, opspace::StrategyOutput& out) override {
     out.tau.setConstant(std::numeric_limits<double>::quiet_NaN());
     out.mode = "nan";

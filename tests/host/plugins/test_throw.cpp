@@ -9,6 +9,7 @@ class TestThrow final : public opspace::Strategy {
  public:
   static opspace::ParamSchema schema() { return {}; }
   void configure(const opspace::Params&, const opspace::Model&) override {}
+  void decide(const opspace::DecisionInput&, opspace::StrategyDecision&) override {}
   void compute(const opspace::StrategyInput&, opspace::StrategyOutput&) override {
     throw std::runtime_error("test_throw: compute failed");
   }

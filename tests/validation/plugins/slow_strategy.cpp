@@ -17,6 +17,7 @@ class TestSlow final : public opspace::Strategy {
   void configure(const opspace::Params& p, const opspace::Model&) override {
     sleep_us_ = p.getInt("sleep_us");
   }
+  void decide(const opspace::DecisionInput&, opspace::StrategyDecision&) override {}
   void compute(const opspace::StrategyInput& in, opspace::StrategyOutput& out) override {
     out.tau = in.data.g;
     out.mode = "slow";

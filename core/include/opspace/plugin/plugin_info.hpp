@@ -6,8 +6,10 @@
 #include "opspace/plugin/parameters.hpp"
 
 /// Bumped on any change of the Strategy / NullSpacePotential / StrategyInput layouts.
+/// 2: Strategy::decide (the re-anchor decided before compute); StrategyOutput::restart_trajectory
+/// removed.
 #ifndef OPSPACE_INTERFACE_VERSION
-#define OPSPACE_INTERFACE_VERSION 1
+#define OPSPACE_INTERFACE_VERSION 2
 #endif
 
 #define OPSPACE_STR_(x) #x

@@ -1,5 +1,6 @@
-// Singularity-handling strategy plugins: from the model workspace and the desired task motion to
-// joint torques, plus diagnostics the host records every cycle.
+// Singularity-handling strategy plugins: each cycle a decision from the measured state (what is
+// treated as singular, whether the reference must be re-anchored), then from the model workspace
+// and the desired task motion to joint torques, plus diagnostics the host records.
 #pragma once
 
 #include <cstddef>
@@ -20,36 +21,64 @@ enum class NullSpaceCompensation { kFull, kTaskOnly };
 
 struct StrategyInput {
   const Model& model;
-  const Data& data;          ///< computeAll done at the measured state.
+  const Data& data;  ///< computeAll done at the measured state.
   const TaskTarget& desired;
   const TaskGains& gains;
   NullSpaceCompensation compensation;
   NullSpacePotential* const* potentials;  ///< The configured potentials, in config order.
   std::size_t num_potentials;
-  double t;  ///< Time since the start of the run (s).
-  double dt; ///< Control period (s).
+  double t;   ///< Time since the start of the run (s).
+  double dt;  ///< Control period (s).
 };
 
 struct StrategyOutput {
-  Vec6 tau = Vec6::Zero();        ///< Commanded joint torques (N m), before host saturation.
-  const char* mode = "osc";       ///< Static string naming the control mode this cycle.
-  SingularitySet singular;        ///< What the strategy treats as singular (its own detector).
+  Vec6 tau = Vec6::Zero();   ///< Commanded joint torques (N m), before host saturation.
+  const char* mode = "osc";  ///< Static string naming the control mode this cycle.
+  SingularitySet singular;   ///< What the strategy treats as singular (its own detector).
   int rows_removed = 0;
-  int singularity_type = 0;       ///< 0 none, 1 or 2 (Khatib's types; 2 if any type 2 is active).
-  double sigma_min = 0.0;         ///< Smallest singular value of the (homogeneous) J it used.
-  double damping = 0.0;           ///< lambda^2 used (damped strategies).
-  bool restart_trajectory = false;///< Ask the host to restart the trajectory (paper Section 8).
+  int singularity_type = 0;  ///< 0 none, 1 or 2 (Khatib's types; 2 if any type 2 is active).
+  double sigma_min = 0.0;    ///< Smallest singular value of the (homogeneous) J it used.
+  double damping = 0.0;      ///< lambda^2 used (damped strategies).
   SolveStatus status = SolveStatus::kOk;
 };
 
-/// Lifecycle: configure (the only place that may allocate), reset (before each run), compute
-/// (every cycle; must not allocate). Each run is its own process with its own instances.
+/// What decide() sees: the measured state only (the desired motion is not evaluated yet).
+struct DecisionInput {
+  const Model& model;
+  const Data& data;  ///< computeAll done at the measured state.
+  double t;          ///< Time since the start of the run (s).
+  double dt;         ///< Control period (s).
+};
+
+/// What a strategy decides before the host evaluates the desired motion.
+struct StrategyDecision {
+  /// Paper Section 8: restart the reference at t from the pose and twist of data (with the
+  /// outgoing desired acceleration) before compute(). Set it on the cycle a removed task row
+  /// starts to regain weight: a full or partial exit from the singular set, or a blended row's
+  /// weight leaving 1. The host re-anchors first, so that row's PD error is zero when it returns.
+  bool reanchor = false;
+};
+
+/// Lifecycle: configure (the only place that may allocate), reset (before each run), then every
+/// cycle decide (updates the strategy's own state: active set, weights) and compute (the torque
+/// from that state and the desired motion; the host may re-anchor the reference in between).
+/// decide and compute must not allocate. Each run is its own process with its own instances.
 class Strategy {
  public:
   virtual ~Strategy() = default;
   virtual void configure(const Params& params, const Model& model) = 0;
   virtual void reset() {}
+  virtual void decide(const DecisionInput& in, StrategyDecision& decision) = 0;
   virtual void compute(const StrategyInput& in, StrategyOutput& out) = 0;
 };
+
+/// One cycle for callers with no reference to re-anchor (tests, benchmarks): decide at in's
+/// measured state, then compute with in.desired as given. Returns the decision's re-anchor.
+inline bool decideAndCompute(Strategy& s, const StrategyInput& in, StrategyOutput& out) {
+  StrategyDecision d;
+  s.decide(DecisionInput{in.model, in.data, in.t, in.dt}, d);
+  s.compute(in, out);
+  return d.reanchor;
+}
 
 }  // namespace opspace

@@ -1,0 +1,159 @@
+// Paper Section 8 as the host does it (runControlCycle): the strategy decides, the host
+// re-anchors the reference, then the torque is computed. Tested on the mechanism, not on a
+// torque bound: on the cycle a removed row regains weight the reference has been restarted at
+// the pose and twist of the controller's model, so the PD error (x - x_d, x' - x_d') of every
+// row is zero, and the feed-forward x_d'' is the outgoing one. Scripted joint paths (no plant):
+// the arm moves away from the reference while rows are removed, as it does in the singular
+// region, so without the re-anchor the PD error would be large there.
+#include <gtest/gtest.h>
+
+#include "opspace/runner/control_cycle.hpp"
+#include "strategy_fixture.hpp"
+
+namespace opspace::test {
+namespace {
+
+constexpr double kDt = 1e-3;
+
+/// A cycle of a scripted run, as the checks need it.
+struct Step {
+  double t = 0.0;
+  bool reanchored = false;
+  int rows_removed = 0;
+  double wrist_weight = 0.0;
+  double pos_err = 0.0, ori_err = 0.0, vel_err = 0.0;  ///< |x - x_d| (m, rad), |x' - x_d'|
+  double accel_step = 0.0;  ///< |x_d'' seen by compute - x_d'' of the outgoing reference at t|
+};
+
+/// Runs the strategy through q(t) = q0 + t qd for `duration` s against a straight-line reference
+/// from a pose 3 cm and 0.1 rad off the start to a goal further off; returns every cycle.
+std::vector<Step> scriptedRun(Strategy& s, const Vec6& q0, const Vec6& qd, double duration) {
+  const Model& m = pumaModel();
+  Data data(m);
+  computeAll(m, data, q0, qd);
+  Iso3 start = data.T_0c, goal = data.T_0c;
+  start.translation() += Vec3(0.03, -0.02, 0.01);
+  start.linear() = start.linear() * Eigen::AngleAxisd(0.1, Vec3::UnitY()).toRotationMatrix();
+  goal.translation() += Vec3(-0.1, 0.05, 0.08);
+  Trajectory current(start, {{goal, duration}});
+  ControlSettings c;
+  c.gains = TaskGains{400.0, 40.0, 400.0, 40.0};
+  c.dt = kDt;
+  c.restart_min_duration_s = 0.3;
+  s.reset();
+  std::vector<Step> steps;
+  for (int k = 0; k * kDt < duration; ++k) {
+    const double t = k * kDt;
+    computeAll(m, data, q0 + t * qd, qd);
+    const Vec6 outgoing_accel = current.evaluate(t).accel;
+    ControlCycle cc;
+    runControlCycle(s, m, data, c, t, false, current, cc);
+    EXPECT_EQ(cc.threw, nullptr) << cc.what;
+    Step st;
+    st.t = t;
+    st.reanchored = cc.reanchored;
+    st.rows_removed = cc.out.rows_removed;
+    st.wrist_weight = cc.out.singular.wrist_weight;
+    const Vec6 e = computeTaskError(data.T_0c, cc.desired.pose);
+    st.pos_err = e.head<3>().norm();
+    st.ori_err = e.tail<3>().norm();
+    st.vel_err = (data.twist_0 - cc.desired.twist).norm();
+    st.accel_step = (cc.desired.accel - outgoing_accel).norm();
+    steps.push_back(st);
+  }
+  return steps;
+}
+
+/// Checks every re-anchor cycle (zero PD error, no step in x_d'') and returns their indices.
+std::vector<std::size_t> reanchors(const std::vector<Step>& steps) {
+  std::vector<std::size_t> at;
+  for (std::size_t k = 0; k < steps.size(); ++k) {
+    if (!steps[k].reanchored) continue;
+    at.push_back(k);
+    SCOPED_TRACE("re-anchor at t = " + std::to_string(steps[k].t));
+    EXPECT_LT(steps[k].pos_err, 1e-12);
+    EXPECT_LT(steps[k].ori_err, 1e-12);
+    EXPECT_LT(steps[k].vel_err, 1e-12);
+    EXPECT_LT(steps[k].accel_step, 1e-12);
+  }
+  return at;
+}
+
+/// Cycles at which the switched strategy put a removed row back (rows_removed fell).
+std::vector<std::size_t> rowsReturned(const std::vector<Step>& steps) {
+  std::vector<std::size_t> at;
+  for (std::size_t k = 1; k < steps.size(); ++k)
+    if (steps[k].rows_removed < steps[k - 1].rows_removed) at.push_back(k);
+  return at;
+}
+
+// Wrist lock at q5 = 0, q5 leaving at 0.2 rad/s with the other joints moving: the lock is
+// released at |S5| = 0.17 (q5 = 0.171 rad, t = 0.85 s).
+Vec6 wristStart() {
+  return singularPoses()[2].q;
+}
+Vec6 wristExitSpeed() {
+  return (Vec6() << 0.05, -0.04, 0.06, 0.3, 0.2, -0.25).finished();
+}
+
+TEST(Reanchor, RowCollapseFullExitHasZeroErrorOnTheReturnCycle) {
+  auto s = makeStrategy<strategies::RowCollapse>();
+  const std::vector<Step> steps = scriptedRun(*s, wristStart(), wristExitSpeed(), 1.2);
+  const std::vector<std::size_t> returned = rowsReturned(steps);
+  ASSERT_EQ(returned.size(), 1u);
+  EXPECT_EQ(reanchors(steps), returned);  // on the cycle the row returns, not one later
+  // Without the re-anchor the returning row would see the drift of the singular region.
+  auto off = makeStrategy<strategies::RowCollapse>({{"restart_on_exit", false}});
+  const std::vector<Step> old = scriptedRun(*off, wristStart(), wristExitSpeed(), 1.2);
+  EXPECT_TRUE(reanchors(old).empty());
+  EXPECT_GT(old[returned[0]].pos_err, 1e-2);
+}
+
+TEST(Reanchor, RowCollapsePartialExitReanchorsWhenOneOfTwoLocksLeaves) {
+  // Wrist and elbow locked; the wrist leaves at t = 0.85 s while the elbow stays locked until
+  // |elbow_m| = 0.05 m (q3 0.115 rad from the stretch at 0.05 rad/s: t = 2.3 s).
+  auto s = makeStrategy<strategies::RowCollapse>();
+  Vec6 qd = wristExitSpeed();
+  qd[2] = 0.05;
+  const std::vector<Step> steps = scriptedRun(*s, singularPoses()[3].q, qd, 2.6);
+  EXPECT_EQ(steps.front().rows_removed, 2);
+  const std::vector<std::size_t> returned = rowsReturned(steps);
+  ASSERT_EQ(returned.size(), 2u);
+  EXPECT_EQ(steps[returned[0]].rows_removed, 1);  // the partial exit
+  EXPECT_EQ(steps[returned[1]].rows_removed, 0);
+  EXPECT_EQ(reanchors(steps), returned);
+}
+
+TEST(Reanchor, RowCollapseBlendReanchorsWhenTheWeightStartsToFall) {
+  // Blended, the wrist row starts to come back when w leaves 1 at |S5| = wrist_enter = 0.10
+  // (t = 0.50 s) and is fully back at 0.17: the re-anchor is at the first cycle with w < 1.
+  auto s = makeStrategy<strategies::RowCollapse>({{"blend", true}});
+  const std::vector<Step> steps = scriptedRun(*s, wristStart(), wristExitSpeed(), 1.2);
+  std::size_t falls = 0;
+  while (falls < steps.size() && steps[falls].wrist_weight >= 1.0) ++falls;
+  ASSERT_GT(falls, 0u);
+  ASSERT_LT(falls, steps.size());
+  EXPECT_GT(steps[falls].wrist_weight, 0.99);  // the row has barely started to return
+  EXPECT_EQ(reanchors(steps), std::vector<std::size_t>{falls});
+}
+
+TEST(Reanchor, SvdCollapseSwitchedAndBlended) {
+  for (bool blend : {false, true}) {
+    SCOPED_TRACE(blend ? "blend" : "switched");
+    auto s = makeStrategy<strategies::SvdCollapse>({{"blend", blend}});
+    const std::vector<Step> steps = scriptedRun(*s, wristStart(), wristExitSpeed(), 1.2);
+    const std::vector<std::size_t> at = reanchors(steps);
+    ASSERT_EQ(at.size(), 1u);
+    if (!blend) EXPECT_EQ(at, rowsReturned(steps));
+  }
+}
+
+TEST(Reanchor, NoDecisionNoReanchorAndReferenceUntouched) {
+  auto s = makeOscPlain();
+  const std::vector<Step> steps = scriptedRun(*s, wristStart(), wristExitSpeed(), 1.2);
+  EXPECT_TRUE(reanchors(steps).empty());
+  for (const Step& st : steps) EXPECT_EQ(st.accel_step, 0.0);
+}
+
+}  // namespace
+}  // namespace opspace::test
