@@ -141,10 +141,13 @@ TEST(Reanchor, SvdCollapseSwitchedAndBlended) {
   for (bool blend : {false, true}) {
     SCOPED_TRACE(blend ? "blend" : "switched");
     auto s = makeStrategy<strategies::SvdCollapse>({{"blend", blend}});
-    const std::vector<Step> steps = scriptedRun(*s, wristStart(), wristExitSpeed(), 1.2);
+    // sigma_min of the homogeneous J passes sigma_exit = 0.06 later than |S5| passes 0.17.
+    const std::vector<Step> steps = scriptedRun(*s, wristStart(), wristExitSpeed(), 2.5);
     const std::vector<std::size_t> at = reanchors(steps);
     ASSERT_EQ(at.size(), 1u);
-    if (!blend) EXPECT_EQ(at, rowsReturned(steps));
+    if (!blend) {
+      EXPECT_EQ(at, rowsReturned(steps));
+    }
   }
 }
 
