@@ -148,7 +148,7 @@ TEST_F(Host, Directory) {
 TEST_F(Host, OtherInterfaceVersionNamesBoth) {
   const std::string e = findError({dir("bad")}, "test_iface");
   EXPECT_HAS(e, "plugin 'test_iface' (" + lib("bad", "test_iface") + ")");
-  EXPECT_HAS(e, "interface version 999, host expects 1");
+  EXPECT_HAS(e, "interface version 999, host expects " + std::to_string(hostInterfaceVersion()));
 }
 
 TEST_F(Host, OtherAbiTagNamesBoth) {
