@@ -11,6 +11,7 @@
 #include "opspace/runner/bench.hpp"
 #include "opspace/runner/bench_out.hpp"
 #include "opspace/runner/children.hpp"
+#include "option_checks.hpp"
 #include "view_frames.hpp"
 
 namespace opspace::cli {
@@ -82,7 +83,8 @@ void registerBenchCommand(CLI::App& app) {
                   "Output folder: new, empty or a bench's (it holds a marker listing what the "
                   "bench wrote); replaced whole when the bench is complete")
       ->capture_default_str();
-  cmd->add_option("-j,--jobs", o->jobs, "Runs at a time (default: all cores)")->check(CLI::Range(0, 256));
+  cmd->add_option("-j,--jobs", o->jobs, "Runs at a time (default: all cores)")
+      ->check(integerIn(0, 256));
   cmd->add_flag("--no-report", o->no_report, "Write the tables only, not report.md and figures");
   cmd->add_flag("--snapshots", o->snapshots,
                 "Render each scenario's start and singular moment into OUT/figures (default: on "

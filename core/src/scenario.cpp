@@ -1,5 +1,6 @@
 #include "opspace/scenario.hpp"
 
+#include <climits>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -25,6 +26,9 @@ constexpr double kMaxSpeed_deg_s = 1e4;
 // Shortest segment of a trajectory (a waypoint's or a restart's): the targets' accelerations go
 // as 1 / T^2, which is 0 / 0 at t = 0 once T^2 underflows (duration_s: 1e-300).
 constexpr double kMinSegment_s = 1e-3;
+// Finest encoder resolution: q / quantum must stay finite (5e-324 made it infinite); 1e-9 rad is
+// finer than a 32-bit absolute encoder (2 pi / 2^32 = 1.5e-9 rad).
+constexpr double kMinQuantum_rad = 1e-9;
 
 std::string resolvePath(const std::string& dir, const std::string& p) {
   if (p.empty() || p[0] == '/') return p;
@@ -116,15 +120,19 @@ void readImperfections(const YamlNode& n, Imperfections& im) {
   if (n.has("model_inertia_error_pct"))
     im.model_inertia_error_pct = n.at("model_inertia_error_pct").asDoubleIn(0.0, 90.0);
   if (n.has("q_noise_std_rad")) im.q_noise_std_rad = n.at("q_noise_std_rad").asDoubleIn(0.0, 0.1);
-  if (n.has("q_quantum_rad")) im.q_quantum_rad = n.at("q_quantum_rad").asDoubleIn(0.0, 0.1);
+  if (n.has("q_quantum_rad")) {
+    const YamlNode q = n.at("q_quantum_rad");
+    im.q_quantum_rad = q.asDoubleIn(0.0, 0.1);
+    if (im.q_quantum_rad != 0.0 && im.q_quantum_rad < kMinQuantum_rad) {
+      std::ostringstream os;
+      os << "0 (no quantisation) or a resolution in [" << kMinQuantum_rad << ", 0.1]";
+      q.fail(os.str(), q.describe());
+    }
+  }
   if (n.has("qd_noise_std_rad_s"))
     im.qd_noise_std_rad_s = n.at("qd_noise_std_rad_s").asDoubleIn(0.0, 10.0);
-  if (n.has("control_delay_cycles")) {
-    const YamlNode d = n.at("control_delay_cycles");
-    const long v = d.asInt();
-    if (v < 0 || v > 100) d.fail("an integer in [0, 100]", d.describe());
-    im.control_delay_cycles = static_cast<int>(v);
-  }
+  if (n.has("control_delay_cycles"))
+    im.control_delay_cycles = static_cast<int>(n.at("control_delay_cycles").asIntIn(0, 100));
 }
 
 void readControl(const YamlNode& n, Scenario& s) {
@@ -151,6 +159,25 @@ void readControl(const YamlNode& n, Scenario& s) {
   }
 }
 
+void readGoal(const YamlNode& n, GoalConfig& g) {
+  n.requireOnlyKeys({"pos_floor_mm", "ori_floor_deg", "settle_s"});
+  if (n.has("pos_floor_mm")) g.pos_floor_mm = positive(n.at("pos_floor_mm"), 1e5);
+  if (n.has("ori_floor_deg")) g.ori_floor_deg = positive(n.at("ori_floor_deg"), 180.0);
+  if (n.has("settle_s")) g.settle_s = n.at("settle_s").asDoubleIn(0.0, 1e4);
+}
+
+void readMetrics(const YamlNode& n, const std::string& dir, MetricsConfig& m) {
+  n.requireOnlyKeys({"window_from"});
+  if (!n.has("window_from")) return;
+  const YamlNode w = n.at("window_from");
+  const std::string given = w.asString();
+  m.window_from = resolvePath(dir, given);
+  m.node = w;
+  if (given.empty() || !boost::filesystem::is_regular_file(m.window_from))
+    w.fail("a scenario file (relative to this file)",
+           "'" + given + "'" + (given.empty() ? "" : ", not a file: " + m.window_from));
+}
+
 }  // namespace
 
 long Scenario::cycles() const { return std::lround(duration_s * rate_hz); }
@@ -160,7 +187,7 @@ namespace {
 const std::initializer_list<const char*> kScenarioKeys = {
     "base",     "scenario",   "description", "robot",       "initial",       "trajectory",
     "control",  "strategy",   "potentials",  "plugin_dirs", "duration_s",    "seed",
-    "imperfections", "plant", "safety"};
+    "imperfections", "plant", "safety", "goal", "metrics"};
 
 // Control periods of one run at most: the run keeps one trace row (~1 kB) per period in memory.
 constexpr double kMaxCycles = 1e6;
@@ -245,12 +272,7 @@ void applyScenarioKeys(const YamlNode& root, const std::string& dir, Scenario& s
     }
   }
   if (root.has("duration_s")) s.duration_s = positive(root.at("duration_s"), 1e4);
-  if (root.has("seed")) {
-    const YamlNode seed = root.at("seed");
-    const long v = seed.asInt();
-    if (v < 0) seed.fail("an integer >= 0", seed.describe());
-    s.seed = static_cast<unsigned long>(v);
-  }
+  if (root.has("seed")) s.seed = static_cast<unsigned long>(root.at("seed").asIntIn(0, LONG_MAX));
   if (root.has("imperfections")) {
     s.imperfections = Imperfections{};  // a block replaces the base's block whole
     readImperfections(root.at("imperfections"), s.imperfections);
@@ -274,6 +296,14 @@ void applyScenarioKeys(const YamlNode& root, const std::string& dir, Scenario& s
       s.safety.fallback_kd_per_s = p.at("fallback_kd_per_s").asDoubleIn(0.0, 1e3);
     if (p.has("compute_budget_us"))
       s.safety.compute_budget_us = p.at("compute_budget_us").asDoubleIn(0.0, 1e6);
+  }
+  if (root.has("goal")) {
+    s.goal = GoalConfig{};  // a block replaces the base's block whole
+    readGoal(root.at("goal"), s.goal);
+  }
+  if (root.has("metrics")) {
+    s.metrics = MetricsConfig{};
+    readMetrics(root.at("metrics"), dir, s.metrics);
   }
 }
 
@@ -450,6 +480,12 @@ std::string canonicalText(const Scenario& s) {
      << " delay=" << im.control_delay_cycles << "\n";
   os << "rotor=" << s.plant.rotor_mount << " accuracy=" << s.plant.integrator_accuracy
      << " kd=" << s.safety.fallback_kd_per_s << " budget=" << s.safety.compute_budget_us << "\n";
+  os << "goal=" << s.goal.pos_floor_mm << "," << s.goal.ori_floor_deg << ",";
+  if (s.goal.settle_s)
+    os << *s.goal.settle_s;
+  else
+    os << "derived";
+  os << " window_from=" << s.metrics.window_from << "\n";
   return os.str();
 }
 
