@@ -13,6 +13,7 @@
 #include "opspace/osc.hpp"
 #include "opspace/plugin/host.hpp"
 #include "opspace/robot_model.hpp"
+#include "opspace/runner/control_cycle.hpp"
 #include "opspace/runner/validate.hpp"
 #include "opspace/sim/plant.hpp"
 #include "run_files.hpp"
@@ -103,7 +104,14 @@ RunResult runScenario(const Scenario& s, const RunOptions& o) {
   plant.setState(s.q0, s.qd0);
 
   const Trajectory original = buildTrajectory(s);
-  Trajectory current = original;
+  Trajectory current = original;  // the reference in use: re-anchored by runControlCycle
+  ControlSettings control;
+  control.gains = s.gains;
+  control.compensation = s.compensation;
+  control.potentials = potential_ptrs.data();
+  control.num_potentials = potential_ptrs.size();
+  control.dt = s.dt();
+  control.restart_min_duration_s = s.restart_min_duration_s;
   strategy->reset();
   for (auto& p : potentials) p->reset();
   Sensors sensors(s.imperfections, s.seed, s.dt());
@@ -130,29 +138,34 @@ RunResult runScenario(const Scenario& s, const RunOptions& o) {
     // read
     const Vec6 q_true = plant.q(), qd_true = plant.qd();
     sensors.read(q_true, qd_true, q_meas, qd_meas);
-    const TaskTarget desired = current.evaluate(t);
 
-    // compute (timed, allocation-counted: the model update and the strategy)
-    StrategyOutput out;
+    // compute (timed, allocation-counted: the model update, the strategy's decide and compute;
+    // not the host's re-anchor between them, which allocates a new segment list)
     const std::uint64_t a0 = counting ? allocationCount() : 0;
     for (auto& c : checked) c.startCycle();
     const auto c0 = Clock::now();
     computeAll(model, data, q_meas, qd_meas);
-    if (!safe_mode) {
-      const StrategyInput in{model, data, desired, s.gains, s.compensation,
-                             potential_ptrs.data(), potential_ptrs.size(), t, dt};
-      try {
-        strategy->compute(in, out);
-      } catch (const std::exception& e) {
-        fail(m, kRunFailed, strategy.record.name, std::string("compute threw: ") + e.what());
-      } catch (...) {
-        fail(m, kRunFailed, strategy.record.name, "compute threw a non-standard exception");
-      }
-      if (compensate) out.tau += friction.torque(out.tau, data, qd_meas);
-    }
     const auto c1 = Clock::now();
     if (counting) allocs += allocationCount() - a0;
-    const double us = std::chrono::duration<double, std::micro>(c1 - c0).count();
+    ControlCycle cc;
+    if (!safe_mode) {
+      runControlCycle(*strategy, model, data, control, t, counting, current, cc);
+      if (cc.threw) {
+        fail(m, kRunFailed, strategy.record.name, std::string(cc.threw) + " threw: " + cc.what);
+      } else if (compensate) {  // controller-side friction compensation, timed with the compute
+        const auto f0 = Clock::now();
+        cc.out.tau += friction.torque(cc.out.tau, data, qd_meas);
+        cc.us += std::chrono::duration<double, std::micro>(Clock::now() - f0).count();
+      }
+    } else {
+      cc.desired = current.evaluate(t);
+    }
+    if (counting) allocs += cc.allocs;
+    const double us = std::chrono::duration<double, std::micro>(c1 - c0).count() + cc.us;
+    const TaskTarget& desired = cc.desired;
+    StrategyOutput& out = cc.out;
+    const bool reanchored = cc.reanchored;
+    if (reanchored) ++m.restarts;
     cycle_us.push_back(us);
     for (const auto& c : checked)
       if (c.failed()) fail(m, c.status(), c.name(), c.what());
@@ -165,11 +178,6 @@ RunResult runScenario(const Scenario& s, const RunOptions& o) {
       out = StrategyOutput{};
       out.mode = "safe_hold";
       out.tau = computeSafeHoldTorque(data, s.safety.fallback_kd_per_s);
-    }
-    const bool reanchored = out.restart_trajectory && !safe_mode;
-    if (reanchored) {
-      current = current.restartedFrom(t, data.T_0c, data.twist_0, s.restart_min_duration_s);
-      ++m.restarts;
     }
 
     // saturate
