@@ -269,7 +269,14 @@ void applyScenarioKeys(const YamlNode& root, const std::string& dir, Scenario& s
     s.waypoints.clear();
     for (std::size_t i = 0; i < wps.size(); ++i) s.waypoints.push_back(readWaypoint(wps.at(i)));
   }
-  if (root.has("control")) readControl(root.at("control"), s);
+  if (root.has("control")) {
+    const Scenario defaults;  // a block replaces the base's block whole (as imperfections does):
+    s.rate_hz = defaults.rate_hz;  // an ideal variant's control block must not inherit the
+    s.gains = defaults.gains;      // realistic base's friction compensation
+    s.compensation = defaults.compensation;
+    s.friction_compensation = defaults.friction_compensation;
+    readControl(root.at("control"), s);
+  }
   if (root.has("strategy")) s.strategy = readPlugin(root.at("strategy"), dir);
   if (root.has("potentials")) {
     const YamlNode pots = root.at("potentials");

@@ -65,7 +65,11 @@ TEST(ElbowEscape, FullDriveAtTheStretchAboveFriction) {
   for (const std::string cfg : {"", "bend_direction: -1", "bend_direction: 1"}) {
     auto p = test::loadPotential("elbow_escape", cfg);
     const double g = test::runCycles(*p, s, 3)[2];
-    const double sense = cfg == "bend_direction: -1" ? -1.0 : 1.0;
+    // Auto: toward the farther limit of joint 3 from the stretch (the plugin's documented rule).
+    const JointDescription& r3 = m.description().joints[2];
+    const double q3s = std::atan2(m.d4(), m.a3());
+    const double auto_sense = r3.q_max_rad - q3s >= q3s - r3.q_min_rad ? 1.0 : -1.0;
+    const double sense = cfg.empty() ? auto_sense : cfg == "bend_direction: -1" ? -1.0 : 1.0;
     Vec6 e;
     e << pHat(s), Vec3::Zero();
     const double f = nullMotionFriction(m, s.data, e, 2, sense);

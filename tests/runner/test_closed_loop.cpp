@@ -21,7 +21,7 @@ Scenario scenarioFrom(const std::string& yaml) {
 
 // The nonsingular scenario under ideal conditions, with the given strategy block.
 Scenario nonsingular(const std::string& strategy_yaml, double duration = 4.0) {
-  return scenarioFrom("base: nonsingular.yaml\nimperfections: {}\nduration_s: " +
+  return scenarioFrom("base: ideal/nonsingular.yaml\nimperfections: {}\nduration_s: " +
                       std::to_string(duration) + "\nstrategy: " + strategy_yaml + "\n");
 }
 

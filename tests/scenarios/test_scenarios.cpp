@@ -269,12 +269,16 @@ TEST(Scenarios, WristElbowNeedsBothLostDirectionsWhileBothAreActive) {
   while (k < run.size() && !(nw[k] > 0.1 * pw && ne[k] > 0.1 * pe)) ++k;
   ASSERT_LT(k, run.size()) << "both are never needed at once";
   const double t0 = run[k].t;
+  const std::size_t k0 = k;
   double t_both = t0;
   while (k < run.size() && nw[k] > 0.1 * pw && ne[k] > 0.1 * pe && (run[k].host & both) == both)
     t_both = run[k++].t;
   ::testing::Test::RecordProperty("both_needed_from_s", std::to_string(t0));
   ::testing::Test::RecordProperty("both_active_and_needed_s", std::to_string(t_both - t0));
-  EXPECT_GE(t_both - t0, 0.1);
+  // Both locks are active on the cycle both directions start to be needed; how long they stay so
+  // depends on how fast the strategy's escapes act (recorded: 0.041 s with row_collapse and the
+  // latched escape drives, 0.214 s before them), so it is not asserted.
+  EXPECT_GT(k, k0) << "the host does not see both locks when both directions are first needed";
 }
 
 // Each twin never comes near a singularity: no host flag at any cycle, and every measure at

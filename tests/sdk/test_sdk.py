@@ -159,7 +159,7 @@ class Examples(SdkTest):
                     f"strategy: {{name: {strategy_so}, params: {{ratio_on: 0.03}}}}\n"
                     "potentials: []\nduration_s: 0.2\n")
         s = self.opspace_run(by_path, os.path.join(work, "run_path"))
-        self.assertEqual(s["status"], "ok", s)
+        self.assertEqual(s["flags"], ["goal_not_reached"], s)  # a 0.2 s cut of the path
         self.assertEqual(s["cycles"], 200)
         self.assertPlugins(s, [("strategy", "task_priority")])
 
@@ -170,7 +170,7 @@ class Examples(SdkTest):
                     "potentials: [{name: manipulability, params: {gain: 3.0}}]\n"
                     "duration_s: 0.2\n")
         s = self.opspace_run(by_name, os.path.join(work, "run_name"), plugin_path=plugins)
-        self.assertEqual(s["status"], "ok", s)
+        self.assertEqual(s["flags"], ["goal_not_reached"], s)  # a 0.2 s cut of the path
         self.assertPlugins(s, [("strategy", "task_priority"), ("potential", "manipulability")])
         # Without the variable the name is not found, and the error says where it looked.
         p = run([OPSPACE, "run", by_name, "--out", os.path.join(work, "run_none")])
@@ -197,8 +197,8 @@ class Examples(SdkTest):
         with open(os.path.join(out, "summary.csv"), newline="") as f:
             rows = list(csv.DictReader(f))
         self.assertEqual([(r["controller"], r["strategy"], r["status"]) for r in rows],
-                         [("osc_plain", "osc_plain", "ok"),
-                          ("task_priority_manip", "task_priority", "ok")])
+                         [("osc_plain", "osc_plain", "goal_not_reached"),
+                          ("task_priority_manip", "task_priority", "goal_not_reached")])
         self.assertIn("manipulability", rows[1]["potentials"])
 
 
@@ -278,7 +278,7 @@ class DocWalkthrough(SdkTest):
         with open(run_yaml, "w") as f:
             f.write(paths(self.block("yaml", "# my_run.yaml")) + "duration_s: 0.2\n")
         s = self.opspace_run(run_yaml, os.path.join(work, "run"))
-        self.assertEqual(s["status"], "ok", s)
+        self.assertEqual(s["flags"], ["goal_not_reached"], s)  # a 0.2 s cut of the path
         self.assertPlugins(s, [("strategy", "my_strategy")])
         with open(run_yaml) as f:
             bad = f.read().replace("damping_sq: 1.0e-3", "damping_sq: 2")
@@ -303,7 +303,7 @@ class DocWalkthrough(SdkTest):
                          [(sc, c) for sc in ["nonsingular", "wrist_feasible"]
                           for c in ["osc_plain", "my_strategy", "row_collapse_mine"]])
         for r in rows:
-            self.assertIn(r[2], {"ok", "saturated", "singular"}, r)
+            self.assertIn(r[2], {"ok", "saturated", "singular", "goal_not_reached"}, r)
 
 
 class DocReference(SdkTest):
@@ -390,6 +390,7 @@ class Mismatch(SdkTest):
         return fake, m.group(1)
 
     def configure_with(self, prefix, build, *args):
+        shutil.rmtree(build, ignore_errors=True)  # no cached probe result from an older build
         return run([CMAKE, "-S", self.project(), "-B", build, f"-DCMAKE_PREFIX_PATH={prefix}",
                     f"-DCMAKE_CXX_COMPILER={CXX}", *args])
 

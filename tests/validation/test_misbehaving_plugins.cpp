@@ -16,7 +16,7 @@ const std::string kPlugins = OPSPACE_VALIDATION_PLUGIN_DIR;
 // The nonsingular scenario, ideal conditions, with these keys added.
 Scenario nonsingular(const std::string& keys) {
   return parseScenario(
-      YamlNode::loadString("base: nonsingular.yaml\nimperfections: {}\nplugin_dirs: [" + kPlugins +
+      YamlNode::loadString("base: ideal/nonsingular.yaml\nimperfections: {}\nplugin_dirs: [" + kPlugins +
                                "]\n" + keys,
                            "test.yaml"),
       OPSPACE_SOURCE_DIR "/configs/scenarios");
@@ -56,7 +56,9 @@ TEST(ComputeBudget, NoBudgetOrAGenerousOneLetsTheRunFinish) {
   EXPECT_NE(none.metrics.status, "failed") << none.metrics.failure;
   const RunResult generous = run(nonsingular(
       "duration_s: 0.5\nstrategy: {name: osc_plain}\nsafety: {compute_budget_us: 1000000}\n"));
-  EXPECT_EQ(generous.metrics.status, "ok") << generous.metrics.failure;
+  // 0.5 s of a 3.5 s path: goal_not_reached is the truth; the budget must not fail the run.
+  EXPECT_FALSE(generous.metrics.flags & kRunFailed) << generous.metrics.failure;
+  EXPECT_EQ(generous.metrics.failed_plugin, "") << generous.metrics.failure;
 }
 
 TEST(NanPotential, RunDivergesNamingThePotentialAndTheArmIsHeld) {
