@@ -24,7 +24,7 @@ import textwrap
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import report_claims  # noqa: E402  (beside this file)
-from report_claims import mean_ci  # noqa: E402
+from report_claims import fmt, mean_ci  # noqa: E402  (fmt: one float format for both)
 
 DEFAULT_TORQUE_LIMITS_NM = [97.6, 186.4, 89.4, 24.2, 20.1, 21.3]
 
@@ -63,19 +63,6 @@ class InputError(Exception):
 # ---------------------------------------------------------------------------------------------
 # Formatting
 # ---------------------------------------------------------------------------------------------
-def fmt(v):
-    """Fixed float format: 4 significant digits, no negative zero, 'n/a' for None."""
-    if v is None:
-        return "n/a"
-    if isinstance(v, float) and math.isnan(v):
-        return "nan"
-    if isinstance(v, float) and math.isinf(v):
-        return "inf" if v > 0 else "-inf"
-    if v == 0:
-        return "0"
-    return "%.4g" % v
-
-
 def md_cell(s):
     return str(s).replace("|", "\\|").replace("\n", " ")
 

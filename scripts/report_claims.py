@@ -68,6 +68,7 @@ def mean_ci(vals):
 
 
 def fmt(v):
+    """Fixed float format: 4 significant digits, no negative zero, 'n/a' for None."""
     if v is None:
         return "n/a"
     if isinstance(v, float) and math.isnan(v):
