@@ -1,2 +1,3 @@
 add_subdirectory(runner)
+add_subdirectory(sweep)
 add_subdirectory(opspace)

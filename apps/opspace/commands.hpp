@@ -14,6 +14,7 @@ void registerBenchCommand(CLI::App& app);
 void registerNewPluginCommand(CLI::App& app);
 void registerValidateCommand(CLI::App& app);
 void registerSnapshotCommand(CLI::App& app);
+void registerSweepCommand(CLI::App& app);
 
 /// "q1 q2 ..." or "q1,q2,..." to a vector of exactly n numbers; throws ConfigError naming opt.
 std::vector<double> parseNumbers(const std::string& text, std::size_t n, const std::string& opt);

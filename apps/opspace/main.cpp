@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   opspace::cli::registerNewPluginCommand(app);
   opspace::cli::registerValidateCommand(app);
   opspace::cli::registerSnapshotCommand(app);
+  opspace::cli::registerSweepCommand(app);
   opspace::cli::checkNumericOptions(app);
   try {
     app.parse(argc, argv);
