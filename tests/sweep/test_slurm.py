@@ -91,7 +91,8 @@ class SlurmSweep(unittest.TestCase):
     def start(cls):
         t = cls.tmp
         munge = pwd.getpwnam("munge")
-        os.makedirs(f"{t}/munge", mode=0o700)
+        os.makedirs(f"{t}/munge")
+        os.chmod(f"{t}/munge", 0o755)  # munged: "execute permissions for all required"
         os.chown(f"{t}/munge", munge.pw_uid, munge.pw_gid)
         for d in ("state", "spool"):
             os.makedirs(f"{t}/{d}")

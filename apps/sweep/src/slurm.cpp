@@ -1,7 +1,10 @@
 #include "opspace/sweep/slurm.hpp"
 
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
+
+#include <unistd.h>
 
 #include <boost/filesystem.hpp>
 
@@ -33,10 +36,23 @@ std::string header(const SweepMeta& m, const SlurmOptions& o, const std::string&
   return h + "set -euo pipefail\n";
 }
 
+/// `name` on PATH (spawnChild runs a path), or `name` itself.
+std::string onPath(const std::string& name) {
+  const char* path = std::getenv("PATH");
+  std::string dirs = path ? path : "/usr/bin:/bin";
+  for (std::size_t b = 0, e; b <= dirs.size(); b = e + 1) {
+    e = dirs.find(':', b);
+    if (e == std::string::npos) e = dirs.size();
+    const std::string f = dirs.substr(b, e - b) + "/" + name;
+    if (e > b && ::access(f.c_str(), X_OK) == 0) return f;
+  }
+  return name;
+}
+
 /// sbatch ARGS; returns the job id it prints (--parsable: "ID" or "ID;cluster").
 std::string sbatch(const SweepMeta& m, std::vector<std::string> args) {
   const std::string out = m.dir + "/slurm/sbatch.out";
-  args.insert(args.begin(), {"sbatch", "--parsable"});
+  args.insert(args.begin(), {onPath("sbatch"), "--parsable"});
   const int rc = runChild(args, out);
   std::ifstream in(out);
   std::string line, all;
