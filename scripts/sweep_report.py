@@ -74,9 +74,10 @@ def metric_figure(d, spec, axes, runs, controllers):
                     vals = [r[m] for r in runs if r["controller"] == c and r[a] == v
                             and r["scenario"] == spec["scenario"] and not rc.failed(r)
                             and r[m] is not None]
-                    mean, low, high = rc.mean_ci(vals)
-                    if mean is None:
+                    ci = rc.mean_ci(vals)
+                    if ci is None or ci[0] is None:
                         continue
+                    mean, low, high = ci
                     xs.append(v)
                     ys.append(mean)
                     lo.append(mean - (low if low is not None else mean))
@@ -86,7 +87,8 @@ def metric_figure(d, spec, axes, runs, controllers):
             ax.set_xlabel(a)
             ax.set_ylabel(m)
             ax.grid(alpha=0.3)
-    grid[0][0].legend(fontsize=7)
+    if grid[0][0].get_legend_handles_labels()[0]:
+        grid[0][0].legend(fontsize=7)
     fig.suptitle("%s: %s (mean, 95 %% interval)" % (spec["id"], spec["scenario"]), fontsize=9)
     fig.tight_layout()
     name = "figures/%s_metrics.png" % spec["id"]

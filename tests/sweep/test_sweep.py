@@ -187,7 +187,8 @@ class RunAndMerge(SweepTest):
         sweep("run", b, "--shard", "0", "--of", "3")
         self.assertEqual(sweep("missing", b, "--of", "3").stdout.strip(), "")
         self.assertIn("60 done, 0 failed, 0 missing", sweep("status", b).stdout)
-        sweep("merge", b, "--no-report")
+        sweep("merge", b)
+        self.check_report(b, points=3)
         sa, sb = summary(a), summary(b)
         self.assertEqual(sa, sb)
         self.assertEqual(len(sa), 61)
@@ -205,6 +206,18 @@ class RunAndMerge(SweepTest):
             self.assertEqual(types["model_mass_error_pct"], "INTEGER")
             self.assertEqual(types["rms_pos_err_mm"], "REAL")
         self.assertEqual(rows[0], rows[1])
+
+    def check_report(self, d, points):
+        with open(os.path.join(d, "report.md")) as f:
+            md = f.read()
+        # the bench's claims (claims_from paper.yaml), judged at every point
+        for claim in ("feasible_wrist", "plain_osc_fails"):
+            self.assertIn(f"## {claim}", md)
+            self.assertTrue(os.path.exists(os.path.join(d, "figures", f"{claim}_metrics.png")))
+        rows = re.findall(r"^\| (osc_plain|row_collapse) \| (\d+) \| (\d+) \| (\d+) \|$", md, re.M)
+        self.assertEqual(len(rows), 3)  # feasible_wrist: 2 controllers, plain_osc_fails: 1
+        for r in rows:
+            self.assertEqual(sum(int(x) for x in r[1:]), points, r)
 
     def test_incomplete_merge_says_so(self):
         d = os.path.join(self.tmp, "d")
