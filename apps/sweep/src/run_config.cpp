@@ -1,5 +1,7 @@
 #include "opspace/sweep/run_config.hpp"
 
+#include <algorithm>
+
 #include <boost/filesystem.hpp>
 
 #include "opspace/error.hpp"
@@ -71,6 +73,14 @@ RunBuilder::RunBuilder(const SweepConfig& s) : sweep_(s), bench_dir_(benchDir(s)
       base_.back().push_back(n);
     }
   }
+  for (const Axis& a : s.axes) {
+    const std::string top = split(a.path).front();
+    if (std::find(tops_.begin(), tops_.end(), top) == tops_.end()) tops_.push_back(top);
+  }
+  for (const auto& row : base_) {
+    resolved_.emplace_back();
+    for (const YAML::Node& n : row) resolved_.back().push_back(resolve(n));
+  }
 }
 
 YAML::Node RunBuilder::config(std::size_t si, std::size_t ci,
@@ -91,6 +101,16 @@ YAML::Node RunBuilder::config(std::size_t si, std::size_t ci,
 
 Scenario RunBuilder::resolve(const YAML::Node& config) const {
   return parseScenario(YamlNode(config, sweep_.file, ""), bench_dir_);
+}
+
+Scenario RunBuilder::resolve(std::size_t si, std::size_t ci, const YAML::Node& config) const {
+  Scenario s = resolved_[si][ci];
+  YAML::Node keys(YAML::NodeType::Map);
+  for (const std::string& top : tops_) keys[top] = config[top];
+  const YamlNode root(keys, sweep_.file, "");
+  applyScenarioKeys(root, bench_dir_, s);
+  checkMergedScenario(s, root);
+  return s;
 }
 
 const std::string& RunBuilder::fileHash(const std::string& path) {

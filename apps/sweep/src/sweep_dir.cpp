@@ -167,7 +167,10 @@ long planSweep(const SweepConfig& s, const std::string& dir) {
       for (std::size_t si = 0; si < s.bench.scenarios.size(); ++si)
         for (std::size_t ci = 0; ci < s.bench.controllers.size(); ++ci) {
           YAML::Node config = b.config(si, ci, points[p]);
-          Scenario sc = b.resolve(config);
+          Scenario sc = b.resolve(si, ci, config);
+          if (p == 0 && canonicalText(sc) != canonicalText(b.resolve(config)))
+            throw std::logic_error("sweep plan: the resolved scenario of " + configText(config) +
+                                   " differs from its config's");
           for (int r = 0; r < s.bench.repeats; ++r) {
             sc.seed = runSeed(s.bench, s.bench.scenarios[si], r);
             config["seed"] = sc.seed;

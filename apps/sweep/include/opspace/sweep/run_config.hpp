@@ -26,6 +26,9 @@ class RunBuilder {
   YAML::Node config(std::size_t si, std::size_t ci, const std::vector<YAML::Node>& point) const;
   /// The resolved scenario of a config; errors name the sweep file (and the value's line).
   Scenario resolve(const YAML::Node& config) const;
+  /// The same for a config of (si, ci): the axes' blocks applied over that pair's resolved
+  /// scenario, each whole, as parsing the config does (without reading its base files again).
+  Scenario resolve(std::size_t si, std::size_t ci, const YAML::Node& config) const;
   /// hashText of the run's content: every resolved value (canonicalText without paths), the
   /// robot file's bytes, each plugin's name, version and library bytes, the window sibling's.
   std::string runId(const Scenario& s);
@@ -33,7 +36,9 @@ class RunBuilder {
  private:
   const SweepConfig& sweep_;
   std::string bench_dir_;
-  std::vector<std::vector<YAML::Node>> base_;  ///< [si][ci]: the bench's run config, parsed.
+  std::vector<std::vector<YAML::Node>> base_;    ///< [si][ci]: the bench's run config, parsed.
+  std::vector<std::vector<Scenario>> resolved_;  ///< [si][ci]: base_ resolved.
+  std::vector<std::string> tops_;                ///< The axes' top-level keys.
   std::map<std::string, std::string> file_hash_;
   std::map<std::string, std::string> plugin_id_;
   const std::string& fileHash(const std::string& path);
