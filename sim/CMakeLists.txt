@@ -8,6 +8,9 @@ add_library(opspace_sim STATIC
   src/rotor_coupler.cpp
   src/viewer.cpp
   src/x11_tools.cpp
+  src/engine.cpp
+  src/mujoco_model.cpp
+  src/mujoco_plant.cpp
 )
 add_library(opspace::sim ALIAS opspace_sim)
 target_include_directories(opspace_sim PUBLIC
@@ -16,6 +19,12 @@ target_include_directories(opspace_sim PUBLIC
 # SYSTEM: Simbody's own headers are not held to our warning flags.
 target_include_directories(opspace_sim SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})
 target_link_libraries(opspace_sim PUBLIC opspace_core PRIVATE ${Simbody_LIBRARIES} opspace_warnings)
+# MuJoCo 2.2.2, the second engine (Debian: libmujoco-dev). Its CMake package names a folder that
+# Debian does not ship (/usr/include/libqhull_r), so header and library are found directly.
+find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)
+find_library(MUJOCO_LIBRARY mujoco REQUIRED)
+target_include_directories(opspace_sim SYSTEM PRIVATE ${MUJOCO_INCLUDE_DIR})
+target_link_libraries(opspace_sim PRIVATE ${MUJOCO_LIBRARY})
 # Debian's Simbody 3.7 changes class layout under NDEBUG (docs/toolchain.md): never define it here.
 target_compile_options(opspace_sim PRIVATE -UNDEBUG)
 

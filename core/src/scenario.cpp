@@ -309,12 +309,25 @@ void applyScenarioKeys(const YamlNode& root, const std::string& dir, Scenario& s
   }
   if (root.has("plant")) {
     const YamlNode p = root.at("plant");
-    p.requireOnlyKeys({"rotor_mount", "integrator_accuracy"});
+    p.requireOnlyKeys({"engine", "rotor_mount", "integrator_accuracy"});
+    if (p.has("engine")) {
+      const YamlNode e = p.at("engine");
+      s.plant.engine = e.asString();
+      if (s.plant.engine != "simbody" && s.plant.engine != "mujoco")
+        e.fail("'simbody' or 'mujoco'", e.describe());
+    }
     if (p.has("rotor_mount")) {
       const YamlNode m = p.at("rotor_mount");
       s.plant.rotor_mount = m.asString();
       if (s.plant.rotor_mount != "ground" && s.plant.rotor_mount != "parent")
         m.fail("'ground' or 'parent'", m.describe());
+    }
+    // MuJoCo has no rotor body on the parent link (docs/plant.md, "MuJoCo"): refused at the key
+    // of this block that makes the pair, wherever the other was set.
+    if (s.plant.engine == "mujoco" && s.plant.rotor_mount == "parent") {
+      const YamlNode k = p.at(p.has("rotor_mount") ? "rotor_mount" : "engine");
+      k.fail("rotor_mount 'ground' with engine 'mujoco' (MuJoCo has no parent-mounted rotor)",
+             "engine 'mujoco' with rotor_mount 'parent'");
     }
     if (p.has("integrator_accuracy"))
       s.plant.integrator_accuracy = p.at("integrator_accuracy").asDoubleIn(1e-10, 1e-2);
@@ -533,6 +546,7 @@ std::string canonicalText(const Scenario& s) {
        << " friction_compensation=" << static_cast<int>(s.friction_compensation) << "\n";
   os << "rotor=" << s.plant.rotor_mount << " accuracy=" << s.plant.integrator_accuracy
      << " kd=" << s.safety.fallback_kd_per_s << " budget=" << s.safety.compute_budget_us << "\n";
+  if (s.plant.engine != "simbody") os << "engine=" << s.plant.engine << "\n";  // as above
   os << "goal=" << s.goal.pos_floor_mm << "," << s.goal.ori_floor_deg << ",";
   if (s.goal.settle_s)
     os << *s.goal.settle_s;

@@ -1,2 +1,3 @@
 opspace_add_test(test_plant SOURCES test_plant.cpp LIBS opspace_sim)
 opspace_add_test(test_plant_vs_model SOURCES test_plant_vs_model.cpp LIBS opspace_sim)
+opspace_add_test(test_cross_engine SOURCES test_cross_engine.cpp LIBS opspace_sim)

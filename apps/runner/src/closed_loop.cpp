@@ -15,7 +15,7 @@
 #include "opspace/robot_model.hpp"
 #include "opspace/runner/control_cycle.hpp"
 #include "opspace/runner/validate.hpp"
-#include "opspace/sim/plant.hpp"
+#include "opspace/sim/engine.hpp"
 #include "run_files.hpp"
 #include "run_log.hpp"
 #include "sensors.hpp"
@@ -100,7 +100,8 @@ RunResult runScenario(const Scenario& s, const RunOptions& o) {
   po.rotor_mount = s.plant.rotor_mount == "parent" ? sim::RotorMount::kParent : sim::RotorMount::kGround;
   po.control_period_s = s.dt();
   po.integrator_accuracy = s.plant.integrator_accuracy;
-  sim::Plant plant(s.robot, po);
+  const auto plant_ptr = sim::makePlant(sim::engineFromName(s.plant.engine), s.robot, po);
+  sim::PlantEngine& plant = *plant_ptr;
   plant.setState(s.q0, s.qd0);
 
   const Trajectory original = buildTrajectory(s);

@@ -1,0 +1,25 @@
+// The MuJoCo model of the arm, written as MJCF text from a RobotDescription and compiled through
+// MuJoCo's virtual file system (MuJoCo 2.2.2 has no mjSpec). Plant internals.
+#pragma once
+
+#include <string>
+
+#include <mujoco/mujoco.h>
+
+#include "opspace/robot_description.hpp"
+#include "opspace/sim/plant.hpp"
+
+namespace opspace::sim {
+
+/// MJCF of the chain: body i+1 at ^{i}T_{i+1}(q = 0) = Rx(alpha) Tx(a) Tz(d) on its parent, a
+/// hinge about its own z, the link's mass, centre of mass and inertia (about the centre of mass,
+/// axes of {i}); armature G^2 Jm when the description enables it; no geoms, contacts off.
+/// A zero mass (AKB link 1) becomes kTinyMassKg on the joint axis, as in the Simbody plant.
+/// Integrator RK4 at `timestep_s`; gravity the description's.
+std::string mujocoModelXml(const RobotDescription& description, const PlantOptions& options,
+                           double timestep_s);
+
+/// Compiles MJCF text held in memory; throws std::invalid_argument with MuJoCo's message.
+mjModel* compileMujocoModel(const std::string& xml);
+
+}  // namespace opspace::sim
