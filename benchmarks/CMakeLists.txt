@@ -1,9 +1,11 @@
 # opspace_perf: Google Benchmark timings of the model update and of each strategy's compute,
-# at a regular and a singular (wrist lock) state, with heap allocations per iteration.
+# at a regular and a singular (wrist lock) state, with heap allocations per iteration; the plant
+# engines' control period and an ideal 4 s run in each (perf_engines.cpp).
 find_package(benchmark REQUIRED)
 
-add_executable(opspace_perf perf_main.cpp)
+add_executable(opspace_perf perf_main.cpp perf_engines.cpp)
 target_link_libraries(opspace_perf PRIVATE opspace_core opspace_alloc_counter opspace_warnings)
+target_link_libraries(opspace_perf PRIVATE opspace_runner)  # perf_engines.cpp: plants and runs
 if(TARGET benchmark::benchmark_main)
   target_link_libraries(opspace_perf PRIVATE benchmark::benchmark benchmark::benchmark_main)
 else()

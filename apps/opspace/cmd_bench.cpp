@@ -1,4 +1,4 @@
-// `opspace bench [BENCH.yaml] [--out DIR] [--jobs N]`: the comparative benchmark.
+// `opspace bench [BENCH.yaml] [--out DIR] [--jobs N] [--engine E]`: the comparative benchmark.
 #include <climits>
 #include <cstdio>
 #include <string>
@@ -21,6 +21,7 @@ struct BenchCmdOptions {
   std::string config = dataPath("configs/bench/paper.yaml");
   std::string out = "results/latest";
   int jobs = 0;
+  std::string engine;  ///< "": each scenario's plant.engine.
   bool no_report = false;
   bool snapshots = false, no_snapshots = false;
 };
@@ -35,7 +36,7 @@ std::string selfExe() {
 
 void runBenchCmd(const BenchCmdOptions& o) {
   checkBenchOutDir(benchOutDir(o.out));           // before loading: refused folders fail at once
-  const BenchConfig bench = loadBench(o.config);  // validates every run first
+  const BenchConfig bench = loadBench(o.config, o.engine);  // validates every run first
   const bool want_snapshots = o.snapshots || (!o.no_snapshots && !o.no_report);
   const std::string snapshots_off = want_snapshots ? snapshotProblem() : "";
   if (o.snapshots && !snapshots_off.empty()) throw ConfigError("--snapshots: " + snapshots_off);
@@ -85,6 +86,9 @@ void registerBenchCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("-j,--jobs", o->jobs, "Runs at a time (default: all cores)")
       ->check(integerIn(0, 256));
+  cmd->add_option("--engine", o->engine,
+                  "Plant engine of every run, over the scenarios' plant.engine (docs/mujoco-plant.md)")
+      ->check(CLI::IsMember({"simbody", "mujoco"}));
   cmd->add_flag("--no-report", o->no_report, "Write the tables only, not report.md and figures");
   cmd->add_flag("--snapshots", o->snapshots,
                 "Render each scenario's start and singular moment into OUT/figures (default: on "

@@ -322,7 +322,7 @@ void applyScenarioKeys(const YamlNode& root, const std::string& dir, Scenario& s
       if (s.plant.rotor_mount != "ground" && s.plant.rotor_mount != "parent")
         m.fail("'ground' or 'parent'", m.describe());
     }
-    // MuJoCo has no rotor body on the parent link (docs/plant.md, "MuJoCo"): refused at the key
+    // MuJoCo has no rotor body on the parent link (docs/mujoco-plant.md): refused at the key
     // of this block that makes the pair, wherever the other was set.
     if (s.plant.engine == "mujoco" && s.plant.rotor_mount == "parent") {
       const YamlNode k = p.at(p.has("rotor_mount") ? "rotor_mount" : "engine");

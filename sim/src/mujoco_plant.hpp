@@ -1,4 +1,4 @@
-// The MuJoCo plant (docs/plant.md, "MuJoCo"): the arm of mujoco_model.hpp advanced by fixed-step
+// The MuJoCo plant (docs/mujoco-plant.md): the arm of mujoco_model.hpp advanced by fixed-step
 // RK4, the joint friction of joint_friction.hpp applied by mjcb_passive at every RK4 stage.
 #pragma once
 

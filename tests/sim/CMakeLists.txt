@@ -1,3 +1,6 @@
 opspace_add_test(test_plant SOURCES test_plant.cpp LIBS opspace_sim)
 opspace_add_test(test_plant_vs_model SOURCES test_plant_vs_model.cpp LIBS opspace_sim)
 opspace_add_test(test_cross_engine SOURCES test_cross_engine.cpp LIBS opspace_sim)
+opspace_add_test(test_cross_engine_run SOURCES test_cross_engine_run.cpp LIBS opspace_runner)
+add_dependencies(test_cross_engine_run opspace_row_collapse opspace_wrist_escape
+                 opspace_head_escape opspace_elbow_escape)

@@ -118,9 +118,8 @@ void expectSameNextStates(const PlantOptions& base, double speed, unsigned seed)
     EXPECT_LE(diff, 2.0 * std::max(e_sb, e_mj) + 1e-13)
         << "state " << k << ": Simbody " << e_sb << ", MuJoCo RK4 " << e_mj;
     worst = std::max(worst, diff / (2.0 * std::max(e_sb, e_mj) + 1e-13));
-    std::printf("k %zu diff %.3g e_sb %.3g e_mj %.3g\n", k, diff, e_sb, e_mj);
   }
-  std::printf("largest difference / bound: %.3g\n", worst);
+  std::printf("largest difference / bound over the states: %.3g\n", worst);
 }
 
 TEST(CrossEngine, SameHeldTorquesGiveTheSameNextStateIdeal) {

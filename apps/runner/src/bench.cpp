@@ -103,6 +103,16 @@ std::string emitPlugins(const YAML::Node& n, const std::string& dir) {
   return emit(out);
 }
 
+// `--engine`: as a plant.engine key over the scenario, refused where MuJoCo cannot follow.
+void applyEngineOverride(const std::string& engine, Scenario& sc) {
+  if (engine != "simbody" && engine != "mujoco")
+    throw ConfigError("--engine: expected simbody or mujoco, got '" + engine + "'");
+  if (engine == "mujoco" && sc.plant.rotor_mount == "parent")
+    throw ConfigError("--engine mujoco: expected plant.rotor_mount 'ground', got 'parent' (MuJoCo "
+                      "has no parent-mounted rotor)");
+  sc.plant.engine = engine;
+}
+
 }  // namespace
 
 unsigned long runSeed(const BenchConfig& bench, const BenchScenario& s, int repeat) {
@@ -130,8 +140,16 @@ std::string runConfigText(const BenchConfig& bench, const BenchScenario& s,
         os << "]\n";
         continue;
       }
+      if (key == "plant" && !bench.engine_override.empty()) {
+        YAML::Node plant = YAML::Clone(bench.overrides->at(key).raw());
+        plant["engine"] = bench.engine_override;
+        os << "plant: " << emit(plant) << "\n";
+        continue;
+      }
       os << key << ": " << emit(bench.overrides->at(key).raw()) << "\n";
     }
+  if (!bench.engine_override.empty() && !(bench.overrides && bench.overrides->has("plant")))
+    os << "plant: {engine: " << bench.engine_override << "}\n";
   const std::string dir = fs::path(bench.file).parent_path().string();
   os << "strategy: " << emitPlugins(c.strategy.raw(), dir) << "\n";
   os << "potentials: " << (c.potentials ? emitPlugins(c.potentials->raw(), dir) : std::string("[]"))
@@ -141,13 +159,14 @@ std::string runConfigText(const BenchConfig& bench, const BenchScenario& s,
   return os.str();
 }
 
-BenchConfig loadBench(const std::string& path) {
+BenchConfig loadBench(const std::string& path, const std::string& engine) {
   const YamlNode root = YamlNode::loadFile(path);
   const std::string dir = fs::path(path).parent_path().string();
   root.requireOnlyKeys({"bench", "description", "conditions", "repeats", "seed", "scenarios",
                         "controllers", "overrides", "claims", "claims_from"});
   BenchConfig b;
   b.file = path;
+  b.engine_override = engine;
   b.name = checkedName(root.at("bench"));
   if (root.has("conditions")) b.conditions = root.at("conditions").asString();
   if (root.has("repeats")) {
@@ -211,6 +230,8 @@ BenchConfig loadBench(const std::string& path) {
       try {
         Scenario sc = base;
         if (b.overrides) applyScenarioKeys(overridesFor(*b.overrides, c), dir, sc);
+        if (!engine.empty()) applyEngineOverride(engine, sc);
+        b.engine = b.engine.empty() || b.engine == sc.plant.engine ? sc.plant.engine : "mixed";
         const YamlNode keys = controllerKeys(c, b.file, ci);
         applyScenarioKeys(keys, dir, sc);
         sc.seed = runSeed(b, s, 0);

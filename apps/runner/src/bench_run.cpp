@@ -133,6 +133,7 @@ std::string benchJson(const BenchConfig& b, double wall_s) {
     w.endObject();
   }
   w.endArray();
+  w.key("engine").value(b.engine);
   w.key("claims");
   writeClaimsJson(w, b.claims);
   w.key("wall_s").value(wall_s);

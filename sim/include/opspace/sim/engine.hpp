@@ -1,5 +1,5 @@
 // The simulator behind a run: Simbody (the reference, opspace/sim/plant.hpp) or MuJoCo
-// (docs/plant.md, "MuJoCo"). Both take the same description and options and expose the same
+// (docs/mujoco-plant.md). Both take the same description and options and expose the same
 // plant: joint-torque actuation held for one control period (zero-order hold), saturated at the
 // description's torque limits. SimTK- and MuJoCo-free.
 #pragma once

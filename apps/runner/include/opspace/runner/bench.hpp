@@ -40,6 +40,8 @@ struct BenchConfig {
   std::vector<BenchController> controllers;
   std::optional<YamlNode> overrides;  ///< Scenario keys applied to every run (e.g. duration_s).
   std::vector<BenchClaim> claims;     ///< `claims:`, or those of the file `claims_from:` names.
+  std::string engine_override;        ///< `opspace bench --engine`: every run's plant.engine.
+  std::string engine;                 ///< The plant engine of every run, or "mixed".
 };
 
 struct BenchOptions {
@@ -55,7 +57,8 @@ struct BenchOptions {
 
 /// Loads and validates a bench file, and every run it defines (scenario keys and plugin
 /// parameters, through the plugin host), before anything runs. Throws ConfigError/PluginError.
-BenchConfig loadBench(const std::string& path);
+/// A non-empty `engine` ("simbody", "mujoco") overrides every run's plant.engine.
+BenchConfig loadBench(const std::string& path, const std::string& engine = "");
 
 /// The YAML text of one run's scenario: base scenario + controller + seed + overrides.
 std::string runConfigText(const BenchConfig& bench, const BenchScenario& s,
