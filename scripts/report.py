@@ -1,10 +1,12 @@
 #!/usr/bin/python3
 """Report for a benchmark folder written by `opspace bench`.
 
-Usage: python3 scripts/report.py DIR
+Usage: python3 scripts/report.py DIR [--second-engine DIR2]
 
 Reads DIR/summary.csv, DIR/timing.csv, DIR/bench.json, DIR/runs/<scenario>/<controller>/<repeat>/
-trace.csv and config.yaml; writes DIR/report.md and DIR/figures/*.png, and prints a compact table
+trace.csv and config.yaml; with --second-engine, DIR2's summary.csv and bench.json too (the same
+bench file run in another plant engine: its claim verdicts beside DIR's, differences flagged);
+writes DIR/report.md and DIR/figures/*.png, and prints a compact table
 and the claim verdicts to stdout. The claims (labels, scenarios, twins, metrics, floors, factors,
 controllers) come from the bench file's `claims:` block via bench.json; their criteria are in
 scripts/report_claims.py. The output depends only on the inputs: scenarios and controllers are
@@ -837,7 +839,7 @@ def report_text(d, x):
           "runs/*/*/*/{trace.csv,config.yaml}.", ""]
     for w in x["warnings"]:
         L += ["> Warning: %s" % w, ""]
-    L += md_claims(x) + md_conditions(x)
+    L += md_claims(x) + x.get("engine_md", []) + md_conditions(x)
     L += ["## Overview", "", "![overview](figures/%s)" % x["overview"], "", "## Results per scenario", ""]
     for s in x["scenarios"]:
         L += md_scenario(x, s)
@@ -863,14 +865,29 @@ def stdout_text(x, path):
         out.append("claims: none in this bench file")
     else:
         out += report_claims.summary_lines(x["results"])
+    out += ["claim %s, %s: verdict differs in the second engine" % k
+            for k in x.get("engine_differ", [])]
     out += ["warning: %s" % m for m in x["warnings"]]
     n_figs = 1 + sum(len(v) for v in x["scen_figs"].values() if v)
     out.append("wrote %s and %d figure(s) in %s" % (path, n_figs, x["fig_dir"]))
     return "\n".join(out) + "\n"
 
 
-def build(d):
+def second_engine(x, d2):
+    """The claims of bench folder d2 (another engine) beside x's, in x["engine_md"]."""
+    x2 = load_inputs(d2)
+    if x2["bench"].get("file") != x["bench"].get("file"):
+        x["warnings"].append("--second-engine %s is a bench of another file (%s)"
+                             % (d2, x2["bench"].get("file")))
+    x["engine_md"], x["engine_differ"] = report_claims.engine_comparison(
+        x["results"], x["bench"].get("engine", "?"), x2["results"],
+        x2["bench"].get("engine", "?"), md_table)
+
+
+def build(d, d2=None):
     x = load_inputs(d)
+    if d2 is not None:
+        second_engine(x, d2)
     make_figures(d, x)
     text = report_text(d, x)
     path = os.path.join(d, "report.md")
@@ -887,15 +904,21 @@ def build(d):
 
 
 def main(argv):
-    if len(argv) != 2 or argv[1] in ("-h", "--help"):
-        sys.stderr.write("usage: report.py DIR\n")
+    args = argv[1:]
+    d2 = None
+    if len(args) == 3 and args[1] == "--second-engine":
+        d2 = args.pop()
+        args.pop()
+    if len(args) != 1 or args[0] in ("-h", "--help"):
+        sys.stderr.write("usage: report.py DIR [--second-engine DIR2]\n")
         return 2
-    d = argv[1]
-    if not os.path.isdir(d):
-        sys.stderr.write("report.py: error: %s is not a directory\n" % d)
-        return 2
+    d = args[0]
+    for p in [d] + ([d2] if d2 is not None else []):
+        if not os.path.isdir(p):
+            sys.stderr.write("report.py: error: %s is not a directory\n" % p)
+            return 2
     try:
-        return build(d)
+        return build(d, d2)
     except InputError as e:
         sys.stderr.write("report.py: error: %s\n" % e)
         return 2

@@ -343,3 +343,31 @@ def summary_lines(results):
         for row in res["rows"]:
             out.append("claim %s, %s: %s" % (res["spec"]["id"], row["controller"], row["verdict"]))
     return out
+
+
+# ---------------------------------------------------------------------------------------------
+# Second engine (report.py DIR --second-engine DIR2)
+# ---------------------------------------------------------------------------------------------
+def engine_comparison(results, engine, other_results, other_engine, md_table):
+    """Each claim's verdict in this bench beside a second bench of the same file in another
+    plant engine; a verdict that differs is flagged: a claim that holds in one simulator only is
+    suspect. Returns (markdown lines, [differing (claim, controller)])."""
+    other = {(res["spec"]["id"], row["controller"]): row["verdict"]
+             for res in other_results or [] for row in res["rows"]}
+    rows, differ = [], []
+    for res in results or []:
+        for row in res["rows"]:
+            key = (res["spec"]["id"], row["controller"])
+            v2 = other.get(key, NOT_EVALUATED)
+            flag = "" if v2 == row["verdict"] else "**DIFFERS**"
+            if flag:
+                differ.append(key)
+            rows.append([key[0], key[1], row["verdict"], v2, flag])
+    L = ["## Claims in a second engine", "",
+         "The same claims judged from a second bench folder whose runs used plant engine `%s` "
+         "(this folder: `%s`; docs/mujoco-plant.md). %d of %d verdicts differ." % (
+             other_engine, engine, len(differ), len(rows)), ""]
+    L.append(md_table(["claim", "controller", "verdict (%s)" % engine, "verdict (%s)" % other_engine,
+                       "differs"], rows))
+    L.append("")
+    return L, differ
