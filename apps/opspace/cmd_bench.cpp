@@ -87,7 +87,7 @@ void registerBenchCommand(CLI::App& app) {
   cmd->add_option("-j,--jobs", o->jobs, "Runs at a time (default: all cores)")
       ->check(integerIn(0, 256));
   cmd->add_option("--engine", o->engine,
-                  "Plant engine of every run, over the scenarios' plant.engine (docs/mujoco-plant.md)")
+                  "Plant engine of every run, over plant.engine (docs/mujoco-plant.md)")
       ->check(CLI::IsMember({"simbody", "mujoco"}));
   cmd->add_flag("--no-report", o->no_report, "Write the tables only, not report.md and figures");
   cmd->add_flag("--snapshots", o->snapshots,

@@ -1,3 +1,4 @@
 # scripts/report.py on a small synthetic bench folder (Debian's python3 + python3-matplotlib).
 add_test(NAME report_script COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_report.py)
 set_tests_properties(report_script PROPERTIES TIMEOUT 900)
+add_test(NAME report_engines COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_report_engines.py)

@@ -108,8 +108,9 @@ void applyEngineOverride(const std::string& engine, Scenario& sc) {
   if (engine != "simbody" && engine != "mujoco")
     throw ConfigError("--engine: expected simbody or mujoco, got '" + engine + "'");
   if (engine == "mujoco" && sc.plant.rotor_mount == "parent")
-    throw ConfigError("--engine mujoco: expected plant.rotor_mount 'ground', got 'parent' (MuJoCo "
-                      "has no parent-mounted rotor)");
+    throw ConfigError(
+        "--engine mujoco: expected plant.rotor_mount 'ground', got 'parent' (MuJoCo "
+        "has no parent-mounted rotor)");
   sc.plant.engine = engine;
 }
 

@@ -55,7 +55,7 @@ struct Imperfections {
 enum class FrictionCompensation { kNone, kModel };
 
 struct PlantConfig {
-  std::string engine = "simbody";      ///< "simbody" (reference) or "mujoco" (docs/mujoco-plant.md).
+  std::string engine = "simbody";      ///< "simbody" or "mujoco" (docs/mujoco-plant.md).
   std::string rotor_mount = "ground";  ///< "ground" or "parent" (docs/plant.md).
   double integrator_accuracy = 1e-6;
 };
