@@ -48,28 +48,35 @@ TEST(CrossEngine, DynamicsAgree) {
   const auto mj = makePlant(Engine::kMujoco, r, o);
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
+  double worst_m = 0.0, worst_g = 0.0, worst_b = 0.0;
   for (const State& s : randomStates(20, 11, 2.0)) {
     for (auto* p : {sb.get(), mj.get()}) p->setState(s.q, Vec6::Zero());
-    EXPECT_LT((sb->massMatrix() - mj->massMatrix()).cwiseAbs().maxCoeff(), 1e-9);
-    EXPECT_LT((sb->inverseDynamics(Vec6::Zero()) - mj->inverseDynamics(Vec6::Zero()))
-                  .cwiseAbs()
-                  .maxCoeff(),
-              1e-9);
+    const double dm = (sb->massMatrix() - mj->massMatrix()).cwiseAbs().maxCoeff();
+    const double dg = (sb->inverseDynamics(Vec6::Zero()) - mj->inverseDynamics(Vec6::Zero()))
+                          .cwiseAbs()
+                          .maxCoeff();
+    EXPECT_LT(dm, 1e-9);
+    EXPECT_LT(dg, 1e-9);
     EXPECT_NEAR(sb->potentialEnergy(), mj->potentialEnergy(), 1e-9);
     for (int i = 1; i <= kDof; ++i)
       EXPECT_LT((sb->linkFrame(i).matrix() - mj->linkFrame(i).matrix()).cwiseAbs().maxCoeff(),
                 1e-12);
     for (auto* p : {sb.get(), mj.get()}) p->setState(s.q, s.qd);
-    EXPECT_LT((sb->inverseDynamics(Vec6::Zero()) - mj->inverseDynamics(Vec6::Zero()))
-                  .cwiseAbs()
-                  .maxCoeff(),
-              1e-9);
+    const double db = (sb->inverseDynamics(Vec6::Zero()) - mj->inverseDynamics(Vec6::Zero()))
+                          .cwiseAbs()
+                          .maxCoeff();
+    EXPECT_LT(db, 1e-9);
+    worst_m = std::max(worst_m, dm);
+    worst_g = std::max(worst_g, dg);
+    worst_b = std::max(worst_b, db);
     EXPECT_NEAR(sb->kineticEnergy(), mj->kineticEnergy(), 1e-9);
     Vec6 tau;
     for (int i = 0; i < kDof; ++i) tau[i] = 20.0 * u(rng);
     const Vec6 a = sb->forwardDynamics(tau), b = mj->forwardDynamics(tau);
     EXPECT_LT((a - b).cwiseAbs().maxCoeff(), 1e-9 * std::max(1.0, a.cwiseAbs().maxCoeff()));
   }
+  std::printf("largest differences: M %.2g kg m^2, g %.2g N m, C + g %.2g N m\n", worst_m, worst_g,
+              worst_b);
 }
 
 // Next states (q, qd stacked) after one 1 ms period of held torque from each state.
