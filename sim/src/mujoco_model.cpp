@@ -53,6 +53,9 @@ std::string mujocoModelXml(const RobotDescription& d, const PlantOptions& o, dou
   std::string xml =
       "<mujoco model=\"opspace\">\n"
       "<compiler angle=\"radian\" inertiafromgeom=\"false\" balanceinertia=\"false\"/>\n"
+      "<size nstack=\"" +
+      std::to_string(kMujocoStack) +
+      "\" njmax=\"1\" nconmax=\"1\"/>\n"
       "<option timestep=\"" +
       num(timestep_s) + "\" integrator=\"RK4\" gravity=\"" + vec(g.x(), g.y(), g.z()) +
       "\">\n<flag contact=\"disable\"/>\n</option>\n<worldbody>\n";
@@ -69,8 +72,10 @@ std::string mujocoModelXml(const RobotDescription& d, const PlantOptions& o, dou
 }
 
 mjModel* compileMujocoModel(const std::string& xml) {
-  auto vfs = std::make_unique<mjVFS>();  // about 2 MB: not on the stack
-  mj_defaultVFS(vfs.get());
+  // About 2 MB (2000 names of 1000 bytes): not on the stack, and not zeroed (mj_defaultVFS's
+  // memset cost 2.5 ms): nfile = 0 is what makes it empty, the entries past nfile are never read.
+  std::unique_ptr<mjVFS> vfs(new mjVFS);
+  vfs->nfile = 0;
   const char* name = "opspace_plant.xml";
   if (mj_makeEmptyFileVFS(vfs.get(), name, static_cast<int>(xml.size())) != 0)
     throw std::runtime_error("plant: cannot make MuJoCo's in-memory model file");
