@@ -135,6 +135,9 @@ Vec6 MujocoPlant::step(const Vec6& tau_cmd) {
   for (int w : {mjWARN_BADQPOS, mjWARN_BADQVEL, mjWARN_BADQACC})
     if (d_->warning[w].number > 0)
       throw std::runtime_error("plant: MuJoCo found a non-finite or huge state (unstable)");
+  // The model has no constraint rows (njmax = 1, mujoco_model.hpp): were one dropped, say so.
+  if (d_->warning[mjWARN_CNSTRFULL].number > 0 || d_->warning[mjWARN_CONTACTFULL].number > 0)
+    throw std::logic_error("plant: MuJoCo ran out of constraint rows (the model should have none)");
   ++control_steps_;
   return tau;
 }
