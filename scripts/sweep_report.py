@@ -24,6 +24,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 VERDICT_VALUE = {rc.HOLDS: 1.0, rc.INCONCLUSIVE: 0.5, rc.FAILS: 0.0}
+INCOMPLETE = "incomplete"  # a point whose run or twin lacks repeats (a merge of a partial set)
 MAX_CHANGES = 40  # rows of the verdict-change table per claim
 
 
@@ -38,25 +39,28 @@ def load(d):
 
 
 def by_point(runs, axes):
-    """{point: (axis values, {(scenario, controller): {repeat: run}})}; missing runs left out."""
+    """{point: (axis values, {(scenario, controller): {repeat: run}})}; missing runs left out
+    (a point of missing runs only has none)."""
     out = {}
     for r in runs:
-        if r["status"] == "missing":
-            continue
         key = r["point"]
         if key not in out:
             out[key] = (tuple(r[a] for a in axes), defaultdict(dict))
-        out[key][1][(r["scenario"], r["controller"])][r["repeat"]] = r
+        if r["status"] != "missing":
+            out[key][1][(r["scenario"], r["controller"])][r["repeat"]] = r
     return out
 
 
-def verdicts(specs, points, scenarios, controllers, columns):
-    """{(claim id, controller): {axis values: verdict}}."""
+def verdicts(specs, points, scenarios, controllers, columns, repeats):
+    """{(claim id, controller): {axis values: verdict}}; INCOMPLETE where runs are missing."""
     out = defaultdict(dict)
     for _, (values, by) in sorted(points.items()):
         for res in rc.evaluate(specs, by, scenarios, controllers, columns):
+            spec = res["spec"]
             for row in res["rows"]:
-                out[(res["spec"]["id"], row["controller"])][values] = row["verdict"]
+                c = row["controller"]
+                full = all(len(by.get((s, c), {})) == repeats for s in (spec["scenario"], spec["twin"]))
+                out[(spec["id"], c)][values] = row["verdict"] if full else INCOMPLETE
     return out
 
 
@@ -138,7 +142,7 @@ def changes(v, axes):
             if pos + 1 == len(values[i]):
                 continue
             n = k[:i] + (values[i][pos + 1],) + k[i + 1:]
-            if n in v and v[n] != w:
+            if n in v and v[n] != w and w in VERDICT_VALUE and v[n] in VERDICT_VALUE:
                 others = ", ".join("%s=%s" % (b, rc.fmt(k[j])) for j, b in enumerate(axes) if j != i)
                 out.append("| %s | %s -> %s | %s | %s -> %s |" % (
                     a, rc.fmt(k[i]), rc.fmt(n[i]), others or "-", w, v[n]))
@@ -154,7 +158,7 @@ def main(d):
     controllers = [c["label"] for c in meta["controllers"]]
     columns = set(runs[0].keys()) if runs else set()
     points = by_point(runs, axes)
-    vmap = verdicts(specs, points, scenarios, set(controllers), columns)
+    vmap = verdicts(specs, points, scenarios, set(controllers), columns, meta["repeats"])
     md = ["# Sweep %s" % meta["sweep"], "", meta.get("description", ""), ""]
     md.append("%d runs: %d done, %d failed, %d missing%s. opspace %s; merged on %s at %s." % (
         sweep["runs"], sweep["done"], sweep["failed"], sweep["missing"],
@@ -167,12 +171,14 @@ def main(d):
         if spec["scenario"] not in scenarios or not ctrls:
             continue
         md += ["## %s" % spec["id"], "", spec["label"], ""]
-        md.append("| controller | points where it holds | inconclusive | does not hold |")
-        md.append("|---|---|---|---|")
+        md.append("| controller | points where it holds | inconclusive | does not hold | "
+                  "incomplete |")
+        md.append("|---|---|---|---|---|")
         for c in ctrls:
             v = list(vmap.get((spec["id"], c), {}).values())
-            md.append("| %s | %d | %d | %d |" % (c, v.count(rc.HOLDS), v.count(rc.INCONCLUSIVE),
-                                                v.count(rc.FAILS)))
+            md.append("| %s | %d | %d | %d | %d |" % (
+                c, v.count(rc.HOLDS), v.count(rc.INCONCLUSIVE), v.count(rc.FAILS),
+                len(v) - v.count(rc.HOLDS) - v.count(rc.INCONCLUSIVE) - v.count(rc.FAILS)))
         md += ["", "![metrics](%s)" % metric_figure(d, spec, axes, runs, ctrls), ""]
         m = map_figure(d, spec, axes, vmap, ctrls)
         if m:

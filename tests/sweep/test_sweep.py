@@ -214,10 +214,12 @@ class RunAndMerge(SweepTest):
         for claim in ("feasible_wrist", "plain_osc_fails"):
             self.assertIn(f"## {claim}", md)
             self.assertTrue(os.path.exists(os.path.join(d, "figures", f"{claim}_metrics.png")))
-        rows = re.findall(r"^\| (osc_plain|row_collapse) \| (\d+) \| (\d+) \| (\d+) \|$", md, re.M)
+        rows = re.findall(r"^\| (osc_plain|row_collapse) \| (\d+) \| (\d+) \| (\d+) \| (\d+) \|$",
+                          md, re.M)
         self.assertEqual(len(rows), 3)  # feasible_wrist: 2 controllers, plain_osc_fails: 1
         for r in rows:
             self.assertEqual(sum(int(x) for x in r[1:]), points, r)
+            self.assertEqual(r[4], "0", r)  # a complete sweep has no incomplete point
 
     def test_incomplete_merge_says_so(self):
         d = os.path.join(self.tmp, "d")
