@@ -28,7 +28,8 @@ install(TARGETS opspace EXPORT opspaceTargets RUNTIME DESTINATION bin)
 
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/robots ${PROJECT_SOURCE_DIR}/configs
         DESTINATION share/opspace)
-install(PROGRAMS ${PROJECT_SOURCE_DIR}/scripts/report.py DESTINATION share/opspace/scripts)
+install(PROGRAMS ${PROJECT_SOURCE_DIR}/scripts/report.py ${PROJECT_SOURCE_DIR}/scripts/report_claims.py
+                 ${PROJECT_SOURCE_DIR}/scripts/sweep_report.py DESTINATION share/opspace/scripts)
 install(FILES ${PROJECT_SOURCE_DIR}/docs/writing-plugins.md ${PROJECT_SOURCE_DIR}/docs/notation.md
               ${PROJECT_SOURCE_DIR}/docs/scenario-config.md ${PROJECT_SOURCE_DIR}/docs/robot-description.md
         DESTINATION share/doc/opspace)
