@@ -1,9 +1,16 @@
 # opspace_perf: Google Benchmark timings of the model update and of each strategy's compute,
-# at a regular and a singular (wrist lock) state, with heap allocations per iteration.
+# at a regular and a singular (wrist lock) state, with heap allocations per iteration; and of the
+# plant (one 1 ms period against the bare Simbody chain) and whole runs (plant_perf.cpp).
 find_package(benchmark REQUIRED)
 
-add_executable(opspace_perf perf_main.cpp)
-target_link_libraries(opspace_perf PRIVATE opspace_core opspace_alloc_counter opspace_warnings)
+add_executable(opspace_perf perf_main.cpp plant_perf.cpp)
+target_link_libraries(opspace_perf PRIVATE opspace_core opspace_runner opspace_sim
+                      opspace_alloc_counter opspace_warnings ${Simbody_LIBRARIES})
+# plant_perf.cpp builds the bare chain from the plant's own system builder (sim/src) and includes
+# Simbody: never with NDEBUG (docs/toolchain.md).
+target_include_directories(opspace_perf PRIVATE ${CMAKE_SOURCE_DIR}/sim/src)
+target_include_directories(opspace_perf SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})
+set_source_files_properties(plant_perf.cpp PROPERTIES COMPILE_OPTIONS -UNDEBUG)
 if(TARGET benchmark::benchmark_main)
   target_link_libraries(opspace_perf PRIVATE benchmark::benchmark benchmark::benchmark_main)
 else()

@@ -16,8 +16,9 @@ struct Plant::Impl {
   std::unique_ptr<PumaSystem> ps;
   std::unique_ptr<SimTK::RungeKuttaMersonIntegrator> integ;
   bool initialized = false;
-  long steps_before = 0;   // integrator steps taken before the last initialize()
-  long control_steps = 0;  // step() calls since setState()
+  long steps_before = 0;     // integrator steps taken before the last initialize()
+  long rejected_before = 0;  // and rejected
+  long control_steps = 0;    // step() calls since setState()
   mutable SimTK::State scratch;
   mutable SimTK::Matrix m;
   mutable SimTK::Vector udot, residual;
@@ -94,7 +95,10 @@ void Plant::setState(const Vec6& q, const Vec6& qd) {
     d.ps->system.realizeModel(s);  // weights exist from Stage::Model on
     for (int k = 0; k < kDof; ++k) s.updUWeights()[k] = d.ps->u_weights[k];
   }
-  if (d.initialized) d.steps_before += d.integ->getNumStepsTaken();
+  if (d.initialized) {
+    d.steps_before += d.integ->getNumStepsTaken();
+    d.rejected_before += d.integ->getNumStepsAttempted() - d.integ->getNumStepsTaken();
+  }
   d.integ->initialize(s);
   d.initialized = true;
   d.control_steps = 0;
@@ -197,6 +201,11 @@ Iso3 Plant::linkFrame(int i) const {
 
 long Plant::integratorSteps() const {
   return impl_->steps_before + impl_->integ->getNumStepsTaken();
+}
+
+long Plant::rejectedSteps() const {
+  return impl_->rejected_before + impl_->integ->getNumStepsAttempted() -
+         impl_->integ->getNumStepsTaken();
 }
 
 }  // namespace opspace::sim

@@ -132,6 +132,7 @@ RunResult runScenario(const Scenario& s, const RunOptions& o) {
   bool safe_mode = false;
   Vec6 q_meas, qd_meas;
   SingularitySet host_dirs;
+  double plant_s = 0.0;
 
   for (long k = 0; k < n; ++k) {
     const double t = static_cast<double>(k) * dt;
@@ -211,7 +212,9 @@ RunResult runScenario(const Scenario& s, const RunOptions& o) {
 
     // write
     try {
+      const auto p0 = Clock::now();
       plant.step(tau_apply);
+      plant_s += std::chrono::duration<double>(Clock::now() - p0).count();
     } catch (const std::exception& e2) {
       fail(m, kRunDiverged, "plant", std::string("simulation failed: ") + e2.what());
       break;
@@ -229,6 +232,9 @@ RunResult runScenario(const Scenario& s, const RunOptions& o) {
   result.timing.heap_allocs_per_cycle =
       counting ? static_cast<double>(allocs) / static_cast<double>(std::max<long>(m.cycles, 1)) : -1.0;
   result.timing.wall_s = std::chrono::duration<double>(Clock::now() - wall0).count();
+  result.timing.plant_s = plant_s;
+  result.timing.plant_steps = plant.integratorSteps();
+  result.timing.plant_rejected_steps = plant.rejectedSteps();
   if (!o.out_dir.empty())
     writeRunFiles(s, result, o.write_trace ? &log.traceText() : nullptr, o.out_dir);
   return result;

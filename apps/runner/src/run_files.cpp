@@ -119,6 +119,9 @@ std::string timingJson(const RunResult& r) {
   w.key("cycle_us_p99").value(r.timing.cycle_us_p99);
   w.key("heap_allocs_per_cycle").value(r.timing.heap_allocs_per_cycle);
   w.key("wall_s").value(r.timing.wall_s);
+  w.key("plant_s").value(r.timing.plant_s);
+  w.key("plant_steps").value(r.timing.plant_steps);
+  w.key("plant_rejected_steps").value(r.timing.plant_rejected_steps);
   w.endObject();
   return w.str();
 }

@@ -77,6 +77,8 @@ class Plant {
 
   /// Integrator steps taken since construction (for accuracy and cost reports).
   long integratorSteps() const;
+  /// Integrator steps attempted and rejected by the error control since construction.
+  long rejectedSteps() const;
 
  private:
   struct Impl;

@@ -39,6 +39,9 @@ struct RunTiming {
   double cycle_us_median = 0, cycle_us_p99 = 0;  ///< Model update + strategy compute per cycle.
   double heap_allocs_per_cycle = 0;              ///< In the same section (-1: not counted).
   double wall_s = 0;
+  double plant_s = 0;    ///< Wall time in the plant's steps (all cycles).
+  long plant_steps = 0;  ///< Integrator steps taken, and rejected by its error control.
+  long plant_rejected_steps = 0;
 };
 
 struct PluginProvenance {
