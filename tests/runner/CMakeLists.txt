@@ -11,3 +11,4 @@ opspace_add_test(test_metrics SOURCES test_metrics.cpp LIBS opspace_runner opspa
 opspace_add_test(test_run_status SOURCES test_run_status.cpp
                  LIBS opspace_runner Boost::filesystem)
 add_dependencies(test_run_status opspace_osc_plain opspace_row_collapse)
+opspace_add_test(test_trace SOURCES test_trace.cpp LIBS opspace_runner)

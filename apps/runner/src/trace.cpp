@@ -1,31 +1,41 @@
 #include "opspace/runner/trace.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cstdio>
+#include <cstring>
 
 #include "opspace/plugin/task.hpp"
 
 namespace opspace {
 
 namespace {
-// Row buffer: 53 numbers of at most 15 characters ("%.7g" with sign and exponent) take 850; a
-// longer row (a plugin's long mode string) is cut at the buffer's end.
-constexpr std::size_t kMaxRow = 1024;
+// Row buffer: 24 shortest round-trip numbers (at most 24 characters each,
+// "-2.2250738585072014e-308") and 29 numbers at 7 significant digits (at most 14) with their commas
+// take under 1100; a longer row (a plugin's long mode string) is cut at the buffer's end.
+constexpr std::size_t kMaxRow = 1536;
 
-// The end of the text after snprintf wrote (or, cut, would have written) k characters at n.
-std::size_t advance(std::size_t n, int k) {
-  return k > 0 ? std::min(kMaxRow - 1, n + static_cast<std::size_t>(k)) : n;
+/// Appends ",v" to [p, end): the shortest text that reads back to the same double (exact, 0 for
+/// -0) or, with digits > 0, "%.<digits>g" (std::to_chars with a precision prints as printf).
+char* putNumber(char* p, char* end, double v, int digits) {
+  if (p + 1 >= end) return p;
+  *p++ = ',';
+  if (v == 0.0) v = 0.0;  // no "-0"
+  const std::to_chars_result r = digits > 0
+                                     ? std::to_chars(p, end, v, std::chars_format::general, digits)
+                                     : std::to_chars(p, end, v);
+  return r.ec == std::errc() ? r.ptr : p;
 }
 }  // namespace
 
 const char* singularityName(unsigned f) {
-  static const char* const names[8] = {"none",       "head",       "elbow",       "head+elbow",
-                                       "wrist",      "head+wrist", "elbow+wrist", "head+elbow+wrist"};
+  static const char* const names[8] = {"none",  "head",       "elbow",       "head+elbow",
+                                       "wrist", "head+wrist", "elbow+wrist", "head+elbow+wrist"};
   return names[f & 7u];
 }
 
 TraceWriter::TraceWriter(long expected_rows) {
-  text_.reserve(static_cast<std::size_t>(expected_rows + 1) * 900);
+  text_.reserve(static_cast<std::size_t>(expected_rows + 1) * 1100);
   text_ += "t";
   const char* vec6[] = {"q", "qd", "tau_cmd", "tau_applied"};
   for (const char* v : vec6)
@@ -38,21 +48,22 @@ TraceWriter::TraceWriter(long expected_rows) {
 
 void TraceWriter::add(const TraceRow& r) {
   char buf[kMaxRow];
-  std::size_t n = advance(0, std::snprintf(buf, sizeof buf, "%.4f", r.t));
-  auto put = [&](double v) {
-    n = advance(n, std::snprintf(buf + n, sizeof buf - n, ",%.7g", v == 0.0 ? 0.0 : v));
-  };
+  char* const end = buf + sizeof buf - 1;  // one byte kept for the newline
+  char* p = std::to_chars(buf, end, r.t, std::chars_format::fixed, 4).ptr;
+  // State and torques exact (a trace can be replayed); the derived columns at 7 digits.
   for (const Vec6* v : {&r.q, &r.qd, &r.tau_cmd, &r.tau_applied})
-    for (int i = 0; i < 6; ++i) put((*v)[i]);
+    for (int i = 0; i < 6; ++i) p = putNumber(p, end, (*v)[i], 0);
   for (const Vec3* v : {&r.pos, &r.pos_des, &r.rot, &r.rot_des})
-    for (int i = 0; i < 3; ++i) put((*v)[i]);
-  for (double v : {r.pos_err_mm, r.ori_err_deg, r.head_m, r.elbow_m, r.wrist, r.sigma_min}) put(v);
-  n = advance(
-      n, std::snprintf(buf + n, sizeof buf - n, ",%d,%s,%s,%d,%d", r.host_singular ? 1 : 0, r.mode,
-                       singularityName(r.active), r.rows_removed, r.restart ? 1 : 0));
-  for (double v : {r.pos_err_ref_mm, r.ori_err_ref_deg}) put(v);
-  buf[std::min(n, sizeof buf - 2)] = '\n';  // a cut row keeps its newline
-  text_.append(buf, std::min(n, sizeof buf - 2) + 1);
+    for (int i = 0; i < 3; ++i) p = putNumber(p, end, (*v)[i], 7);
+  for (double v : {r.pos_err_mm, r.ori_err_deg, r.head_m, r.elbow_m, r.wrist, r.sigma_min})
+    p = putNumber(p, end, v, 7);
+  const int k = std::snprintf(p, static_cast<std::size_t>(end - p), ",%d,%s,%s,%d,%d",
+                              r.host_singular ? 1 : 0, r.mode, singularityName(r.active),
+                              r.rows_removed, r.restart ? 1 : 0);
+  if (k > 0) p = std::min(end - 1, p + k);  // cut: snprintf wrote up to end - 1
+  for (double v : {r.pos_err_ref_mm, r.ori_err_ref_deg}) p = putNumber(p, end, v, 7);
+  *p++ = '\n';  // a cut row keeps its newline
+  text_.append(buf, static_cast<std::size_t>(p - buf));
 }
 
 }  // namespace opspace
