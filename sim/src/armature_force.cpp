@@ -9,6 +9,7 @@
 namespace opspace::sim {
 
 ArmatureForce::ArmatureForce(const SimTK::SimbodyMatterSubsystem& matter,
+                             const std::array<SimTK::MobilizedBody, kDof>& links,
                              const SimTK::Force::Gravity& gravity,
                              const SimTK::Force::DiscreteForces& torques,
                              const std::array<JointDescription, kDof>& joints, bool friction,
@@ -20,10 +21,10 @@ ArmatureForce::ArmatureForce(const SimTK::SimbodyMatterSubsystem& matter,
       friction_(friction),
       law_(law),
       armature_(armature),
+      mass_(links),
       applied_(kDof, 0.0),
       zero_udot_(kDof, 0.0),
-      residual_(kDof, 0.0),
-      m_(kDof, kDof, 0.0) {}
+      residual_(kDof, 0.0) {}
 
 void checkArmatureLayout(const std::array<SimTK::MobilizedBody, kDof>& links,
                          const SimTK::State& state) {
@@ -51,13 +52,9 @@ void ArmatureForce::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::Spati
   // r0 = c - g - f, then (M + D) u' = -r0.
   matter_.calcResidualForceIgnoringConstraints(s, applied_, gravity_.getBodyForces(s), zero_udot_,
                                                residual_);
-  matter_.calcM(s, m_);
-  Mat6 a;
+  Mat6 a = mass_.compute(s);
   Vec6 r;
-  for (int i = 0; i < kDof; ++i) {
-    r[i] = residual_[i];
-    for (int j = 0; j < kDof; ++j) a(i, j) = m_(i, j);
-  }
+  for (int i = 0; i < kDof; ++i) r[i] = residual_[i];
   a.diagonal() += armature_;
   const Vec6 udot = a.llt().solve(-r);
   for (int k = 0; k < kDof; ++k) mobility_forces[k] -= armature_[k] * udot[k];

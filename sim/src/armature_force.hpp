@@ -5,6 +5,7 @@
 
 #include <Simbody.h>
 
+#include "chain_mass_matrix.hpp"
 #include "joint_friction.hpp"
 
 #include "opspace/robot_description.hpp"
@@ -25,14 +26,17 @@ namespace opspace::sim {
 /// and JointFrictionForce (recomputed here with the same function). A force added to the system
 /// later must be added here too (test: ArmatureMatchesRotorBodies).
 ///
-/// Cost per evaluation: calcM (six O(n) passes) and one residual pass on six mobilities, against
-/// the constrained forward dynamics over twelve mobilities of rotor bodies (docs/plant.md).
+/// Cost per evaluation: M from the body poses (ChainMassMatrix, equal to calcM to rounding and
+/// several times cheaper than its six operator passes) and one residual pass on six mobilities,
+/// against the constrained forward dynamics over twelve mobilities of rotor bodies
+/// (docs/plant.md, docs/performance.md).
 class ArmatureForce : public SimTK::Force::Custom::Implementation {
  public:
   /// friction: also include jointFrictionTorque(joints, law, u) (as applied by the system's
   /// JointFrictionForce); false: the system has no friction.
-  ArmatureForce(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::Force::Gravity& gravity,
-                const SimTK::Force::DiscreteForces& torques,
+  ArmatureForce(const SimTK::SimbodyMatterSubsystem& matter,
+                const std::array<SimTK::MobilizedBody, kDof>& links,
+                const SimTK::Force::Gravity& gravity, const SimTK::Force::DiscreteForces& torques,
                 const std::array<JointDescription, kDof>& joints, bool friction,
                 const FrictionLaw& law, const Vec6& armature);
 
@@ -50,8 +54,8 @@ class ArmatureForce : public SimTK::Force::Custom::Implementation {
   bool friction_;
   FrictionLaw law_;
   Vec6 armature_;
+  ChainMassMatrix mass_;
   mutable SimTK::Vector applied_, zero_udot_, residual_;  // work space, sized once
-  mutable SimTK::Matrix m_;
 };
 
 /// Throws std::logic_error unless the state (realized to Instance) has exactly six mobilities

@@ -73,7 +73,7 @@ std::unique_ptr<PumaSystem> buildPumaSystem(const RobotDescription& description,
     }
     SimTK::Force::Custom(
         ps->forces,
-        new ArmatureForce(ps->matter, ps->gravity, ps->torques, description.joints,
+        new ArmatureForce(ps->matter, ps->links, ps->gravity, ps->torques, description.joints,
                           options.friction, frictionLaw(options), ps->armature));
   }
 
@@ -102,8 +102,7 @@ std::unique_ptr<PumaSystem> buildPumaSystem(const RobotDescription& description,
 
   if (options.friction)
     SimTK::Force::Custom(
-        ps->forces,
-        new JointFrictionForce(description.joints, frictionLaw(options), ps->links));
+        ps->forces, new JointFrictionForce(description.joints, frictionLaw(options), ps->links));
 
   SimTK::State s = ps->system.realizeTopology();
   ps->system.realizeModel(s);
