@@ -4,7 +4,7 @@ add_library(opspace_sim STATIC
   src/plant.cpp
   src/puma_system.cpp
   src/armature_force.cpp
-  src/chain_mass_matrix.cpp
+  src/chain_dynamics.cpp
   src/joint_friction.cpp
   src/rotor_coupler.cpp
   src/viewer.cpp

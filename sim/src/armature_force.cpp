@@ -21,10 +21,7 @@ ArmatureForce::ArmatureForce(const SimTK::SimbodyMatterSubsystem& matter,
       friction_(friction),
       law_(law),
       armature_(armature),
-      mass_(links),
-      applied_(kDof, 0.0),
-      zero_udot_(kDof, 0.0),
-      residual_(kDof, 0.0) {}
+      chain_(links) {}
 
 void checkArmatureLayout(const std::array<SimTK::MobilizedBody, kDof>& links,
                          const SimTK::State& state) {
@@ -38,23 +35,18 @@ void ArmatureForce::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::Spati
                               SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector& mobility_forces) const {
   // f: held torques (an empty Vector until the first setOneMobilityForce) plus friction.
   const SimTK::Vector& held = torques_.getAllMobilityForces(s);
+  Vec6 f = Vec6::Zero();
   if (held.size() == kDof)
-    applied_ = held;
-  else
-    applied_ = 0.0;
-  const SimTK::Vector& u = s.getU();
+    for (int k = 0; k < kDof; ++k) f[k] = held[k];
   if (friction_) {
+    const SimTK::Vector& u = s.getU();
     Vec6 qd;
     for (int k = 0; k < kDof; ++k) qd[k] = u[k];
-    const Vec6 tau_f = jointFrictionTorque(joints_, law_, qd);
-    for (int k = 0; k < kDof; ++k) applied_[k] += tau_f[k];
+    f += jointFrictionTorque(joints_, law_, qd);
   }
   // r0 = c - g - f, then (M + D) u' = -r0.
-  matter_.calcResidualForceIgnoringConstraints(s, applied_, gravity_.getBodyForces(s), zero_udot_,
-                                               residual_);
-  Mat6 a = mass_.compute(s);
-  Vec6 r;
-  for (int i = 0; i < kDof; ++i) r[i] = residual_[i];
+  const Vec6 r = chain_.residual(s, gravity_.getBodyForces(s), f);
+  Mat6 a = chain_.massMatrix(s);
   a.diagonal() += armature_;
   const Vec6 udot = a.llt().solve(-r);
   for (int k = 0; k < kDof; ++k) mobility_forces[k] -= armature_[k] * udot[k];

@@ -5,7 +5,7 @@
 
 #include <Simbody.h>
 
-#include "chain_mass_matrix.hpp"
+#include "chain_dynamics.hpp"
 #include "joint_friction.hpp"
 
 #include "opspace/robot_description.hpp"
@@ -26,10 +26,9 @@ namespace opspace::sim {
 /// and JointFrictionForce (recomputed here with the same function). A force added to the system
 /// later must be added here too (test: ArmatureMatchesRotorBodies).
 ///
-/// Cost per evaluation: M from the body poses (ChainMassMatrix, equal to calcM to rounding and
-/// several times cheaper than its six operator passes) and one residual pass on six mobilities,
-/// against the constrained forward dynamics over twelve mobilities of rotor bodies
-/// (docs/plant.md, docs/performance.md).
+/// Cost per evaluation: M and r0 projected from Simbody's body quantities (ChainDynamics, equal
+/// to calcM and calcResidualForceIgnoringConstraints to rounding, several times cheaper than
+/// their operator passes) and a 6x6 Cholesky solve (docs/plant.md, docs/performance.md).
 class ArmatureForce : public SimTK::Force::Custom::Implementation {
  public:
   /// friction: also include jointFrictionTorque(joints, law, u) (as applied by the system's
@@ -54,8 +53,7 @@ class ArmatureForce : public SimTK::Force::Custom::Implementation {
   bool friction_;
   FrictionLaw law_;
   Vec6 armature_;
-  ChainMassMatrix mass_;
-  mutable SimTK::Vector applied_, zero_udot_, residual_;  // work space, sized once
+  ChainDynamics chain_;
 };
 
 /// Throws std::logic_error unless the state (realized to Instance) has exactly six mobilities

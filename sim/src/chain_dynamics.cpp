@@ -1,4 +1,4 @@
-#include "chain_mass_matrix.hpp"
+#include "chain_dynamics.hpp"
 
 namespace opspace::sim {
 
@@ -15,8 +15,7 @@ Mat3 shift(double m, const Vec3& r) {
 }
 }  // namespace
 
-ChainMassMatrix::ChainMassMatrix(const std::array<SimTK::MobilizedBody, kDof>& links)
-    : links_(links) {
+ChainDynamics::ChainDynamics(const std::array<SimTK::MobilizedBody, kDof>& links) : links_(links) {
   for (std::size_t k = 0; k < kDof; ++k) {
     const SimTK::MassProperties mp = links[k].getBody().getDefaultRigidBodyMassProperties();
     mass_[k] = mp.getMass();
@@ -26,7 +25,7 @@ ChainMassMatrix::ChainMassMatrix(const std::array<SimTK::MobilizedBody, kDof>& l
   }
 }
 
-Mat6 ChainMassMatrix::compute(const SimTK::State& s) const {
+Mat6 ChainDynamics::massMatrix(const SimTK::State& s) const {
   std::array<Vec3, kDof> z, p;
   // Composites C_j, accumulated from the tip: mass, first moment and inertia about Ground's origin.
   std::array<double, kDof> m_c{};
@@ -60,6 +59,27 @@ Mat6 ChainMassMatrix::compute(const SimTK::State& s) const {
     }
   }
   return a;
+}
+
+Vec6 ChainDynamics::residual(const SimTK::State& s,
+                             const SimTK::Vector_<SimTK::SpatialVec>& body_forces,
+                             const Vec6& mobility_forces) const {
+  const SimTK::SimbodyMatterSubsystem& matter = links_[0].getMatterSubsystem();
+  Vec3 moment = Vec3::Zero(), force = Vec3::Zero();  // about Ground's origin, bodies k..6
+  Vec6 r;
+  for (int k = kDof - 1; k >= 0; --k) {
+    const auto u = static_cast<std::size_t>(k);
+    const SimTK::MobilizedBodyIndex b = links_[u].getMobilizedBodyIndex();
+    const SimTK::SpatialVec w = matter.getTotalCentrifugalForces(s, b) - body_forces[b];
+    const SimTK::Transform& x = links_[u].getBodyTransform(s);
+    const Vec3 p(x.p()[0], x.p()[1], x.p()[2]);
+    const Vec3 f(w[1][0], w[1][1], w[1][2]);
+    moment += Vec3(w[0][0], w[0][1], w[0][2]) + p.cross(f);
+    force += f;
+    const SimTK::Vec3 z = x.R().z();
+    r[k] = Vec3(z[0], z[1], z[2]).dot(moment - p.cross(force)) - mobility_forces[k];
+  }
+  return r;
 }
 
 }  // namespace opspace::sim
