@@ -39,6 +39,8 @@ class PlantEngine {
   virtual double kineticEnergy() const = 0;
   virtual double potentialEnergy() const = 0;
   virtual long integratorSteps() const = 0;
+  /// Steps the error control rejected (0 for a fixed-step integrator).
+  virtual long rejectedSteps() const = 0;
 };
 
 /// MuJoCo's own settings (the Simbody plant ignores them).
