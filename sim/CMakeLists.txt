@@ -7,6 +7,8 @@ add_library(opspace_sim STATIC
   src/joint_friction.cpp
   src/rotor_coupler.cpp
   src/viewer.cpp
+  src/window_capture.cpp
+  src/png_file.cpp
   src/x11_tools.cpp
 )
 add_library(opspace::sim ALIAS opspace_sim)
@@ -15,7 +17,12 @@ target_include_directories(opspace_sim PUBLIC
   $<INSTALL_INTERFACE:include>)
 # SYSTEM: Simbody's own headers are not held to our warning flags.
 target_include_directories(opspace_sim SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})
-target_link_libraries(opspace_sim PUBLIC opspace_core PRIVATE ${Simbody_LIBRARIES} opspace_warnings)
+# The viewer's pictures: read from the X server (libX11, which libsimbody-dev brings) and written
+# with libpng (scripts/deps).
+find_package(X11 REQUIRED)
+find_package(PNG REQUIRED)
+target_link_libraries(opspace_sim PUBLIC opspace_core
+                      PRIVATE ${Simbody_LIBRARIES} X11::X11 PNG::PNG opspace_warnings)
 # Debian's Simbody 3.7 changes class layout under NDEBUG (docs/toolchain.md): never define it here.
 target_compile_options(opspace_sim PRIVATE -UNDEBUG)
 

@@ -10,6 +10,7 @@ add_executable(opspace
   cmd_new_plugin.cpp
   data_dir.cpp
   cmd_snapshot.cpp
+  snapshot_frames.cpp
 )
 target_link_libraries(opspace PRIVATE opspace_core opspace_runner opspace_alloc_counter CLI11::CLI11
                                       opspace_warnings)

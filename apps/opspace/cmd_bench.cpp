@@ -47,25 +47,25 @@ void runBenchCmd(const BenchCmdOptions& o) {
   bo.self_exe = selfExe();
   std::string report_failed;
   // Pictures and report go into the staging folder, so the marker lists them and the swap
-  // brings them in with the tables.
+  // brings them in with the tables. The pictures are drawn while the runs go on.
+  if (want_snapshots && snapshots_off.empty())
+    bo.pictures = [&bo](const std::string& figures) {
+      return snapshotDrawCommand(bo.self_exe, figures);
+    };
   bo.finish = [&](const std::string& dir) {
-    if (want_snapshots) {
-      if (snapshots_off.empty())
-        writeBenchSnapshots(bench, dir, shown, bo.self_exe);
-      else
-        std::printf("snapshots: off (%s)\n", snapshots_off.c_str());
-    }
+    if (want_snapshots && !snapshots_off.empty())
+      std::printf("snapshots: off (%s)\n", snapshots_off.c_str());
     if (o.no_report) return;
     // Run in the folder itself, so that the paths it prints are not the staging folder's.
     const std::string script = dataPath("scripts/report.py");
     if (runChild({"/usr/bin/python3", script, "."}, "", dir) != 0)
       report_failed = "the report script failed (/usr/bin/python3 " + script + " " + shown + ")";
   };
-  const std::size_t n = bench.scenarios.size() * bench.controllers.size() *
-                        static_cast<std::size_t>(bench.repeats);
+  const std::size_t n =
+      bench.scenarios.size() * bench.controllers.size() * static_cast<std::size_t>(bench.repeats);
   std::printf("bench %s: %zu scenarios x %zu controllers x %d repeats = %zu runs\n",
-              bench.name.c_str(), bench.scenarios.size(), bench.controllers.size(),
-              bench.repeats, n);
+              bench.name.c_str(), bench.scenarios.size(), bench.controllers.size(), bench.repeats,
+              n);
   const int crashed = runBench(bench, bo);
   if (crashed > 0)
     std::printf("%d run(s) crashed; see their log.txt under %s/runs\n", crashed, shown.c_str());
@@ -89,7 +89,8 @@ void registerBenchCommand(CLI::App& app) {
   cmd->add_flag("--snapshots", o->snapshots,
                 "Render each scenario's start and singular moment into OUT/figures (default: on "
                 "with the report when Xvfb and ImageMagick are installed)");
-  cmd->add_flag("--no-snapshots", o->no_snapshots, "No pictures of the arm")->excludes("--snapshots");
+  cmd->add_flag("--no-snapshots", o->no_snapshots, "No pictures of the arm")
+      ->excludes("--snapshots");
   cmd->callback([o] { runBenchCmd(*o); });
 }
 

@@ -1,13 +1,18 @@
-// `opspace run CONFIG [--out DIR] [--visualize [--rate X]]`: one closed-loop simulation, its
-// trace and summary; with --visualize, the arm on screen as it runs (Simbody's visualizer).
+// `opspace run CONFIG [--out DIR] [--visualize [--rate X]] [--snapshot-frames]`: one closed-loop
+// simulation, its trace and summary; with --visualize, the arm on screen as it runs (Simbody's
+// visualizer); with --snapshot-frames, the frames the bench draws (snapshot_frames.hpp).
 #include <cstdio>
+#include <fstream>
 #include <memory>
+#include <optional>
+#include <stdexcept>
 
 #include "commands.hpp"
 #include "opspace/error.hpp"
 #include "opspace/runner/closed_loop.hpp"
 #include "opspace/sim/viewer.hpp"
 #include "option_checks.hpp"
+#include "snapshot_frames.hpp"
 #include "view_frames.hpp"
 
 namespace opspace::cli {
@@ -19,8 +24,21 @@ struct RunCmdOptions {
   bool no_trace = false;
   bool quiet = false;
   bool visualize = false;
+  bool snapshot_frames = false;
   double rate = 1.0;
 };
+
+/// OUT/snapshot_frames.json, written whole under a temporary name and renamed.
+void writeSnapshotFrames(const SnapshotRecorder& rec, const std::string& out_dir) {
+  const std::string path = out_dir + "/snapshot_frames.json", tmp = path + ".tmp";
+  std::ofstream f(tmp, std::ios::binary);
+  f << snapshotFramesJson(rec.result());
+  f.close();
+  if (!f || std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw std::runtime_error("cannot write " + path);
+  }
+}
 
 void runRun(const RunCmdOptions& o) {
   const Scenario s = loadScenario(o.config);
@@ -40,22 +58,32 @@ void runRun(const RunCmdOptions& o) {
     }
     if (viewer) ro.on_cycle = [&viewer](const CycleView& c) { viewer->observe(toViewFrame(c)); };
   }
+  std::optional<SnapshotRecorder> frames;
+  if (o.snapshot_frames) {
+    frames.emplace(s);
+    ro.on_cycle = [&frames, viewer = ro.on_cycle](const CycleView& c) {
+      frames->observe(c);
+      if (viewer) viewer(c);
+    };
+  }
   const RunResult r = runScenario(s, ro);
+  if (frames) writeSnapshotFrames(*frames, ro.out_dir);
   if (viewer) {
     viewer->finish(1.5);  // the final pose, a moment
     viewer.reset();
   }
   if (o.quiet) return;
   const RunMetrics& m = r.metrics;
-  std::printf("%s: status %s%s%s | pos err rms %.3f max %.3f final %.3f mm | ori err rms %.3f "
-              "max %.3f final %.3f deg | peak torque %.2f x limit | cycle %.1f us median\n",
-              s.name.c_str(), m.status.c_str(), m.failed_plugin.empty() ? "" : " by ",
-              m.failed_plugin.c_str(), m.rms_pos_err_mm, m.max_pos_err_mm, m.final_pos_err_mm,
-              m.rms_ori_err_deg, m.max_ori_err_deg, m.final_ori_err_deg, m.peak_cmd_torque_ratio,
-              r.timing.cycle_us_median);
+  std::printf(
+      "%s: status %s%s%s | pos err rms %.3f max %.3f final %.3f mm | ori err rms %.3f "
+      "max %.3f final %.3f deg | peak torque %.2f x limit | cycle %.1f us median\n",
+      s.name.c_str(), m.status.c_str(), m.failed_plugin.empty() ? "" : " by ",
+      m.failed_plugin.c_str(), m.rms_pos_err_mm, m.max_pos_err_mm, m.final_pos_err_mm,
+      m.rms_ori_err_deg, m.max_ori_err_deg, m.final_ori_err_deg, m.peak_cmd_torque_ratio,
+      r.timing.cycle_us_median);
   if (!m.failure.empty()) std::printf("  %s: %s\n", m.failed_plugin.c_str(), m.failure.c_str());
-  std::printf("  wrote %s/{summary.json,timing.json%s}\n", ro.out_dir.c_str(),
-              ro.write_trace ? ",trace.csv" : "");
+  std::printf("  wrote %s/{summary.json,timing.json%s%s}\n", ro.out_dir.c_str(),
+              ro.write_trace ? ",trace.csv" : "", frames ? ",snapshot_frames.json" : "");
 }
 }  // namespace
 
@@ -70,6 +98,9 @@ void registerRunCommand(CLI::App& app) {
   CLI::Option* vis = cmd->add_flag(
       "--visualize", o->visualize,
       "Show the arm in Simbody's visualizer as it runs (without a display: says so, runs anyway)");
+  cmd->add_flag("--snapshot-frames", o->snapshot_frames,
+                "Also write OUT/snapshot_frames.json: the start and the first host-singular moment "
+                "(else mid-run), for `opspace snapshot --frames`");
   cmd->add_option("--rate", o->rate, "With --visualize: playback speed, 1 = real time")
       ->check(numberAbove(0.0))
       ->needs(vis)

@@ -1,24 +1,28 @@
 // `opspace snapshot CONFIG --at T1,T2,... --out DIR [--size WxH] [--xvfb]`: the arm of a run at
 // the given times, as PNG files DIR/<scenario>_t<T>.png. The run is simulated (deterministic for
 // a config and seed) up to the last time, then each frame is drawn by Simbody's visualizer and
-// captured with ImageMagick. Without DISPLAY (or with --xvfb) it starts its own Xvfb.
+// read from the X server. Without DISPLAY (or with --xvfb) it starts its own Xvfb.
+// `opspace snapshot --frames FILE|- ...`: the frames a run recorded (snapshot_frames.hpp), no
+// simulation; `-` reads such files' names from stdin, one a line, drawing each as it comes in one
+// window (the bench's pictures).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <iostream>
 #include <memory>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
 
 #include <filesystem>
-#include <fstream>
 
 #include "commands.hpp"
 #include "opspace/error.hpp"
-#include "opspace/runner/children.hpp"
+#include "opspace/robot_description.hpp"
 #include "opspace/runner/closed_loop.hpp"
 #include "opspace/sim/viewer.hpp"
+#include "snapshot_frames.hpp"
 #include "view_frames.hpp"
 
 namespace opspace::cli {
@@ -28,6 +32,7 @@ namespace {
 struct SnapshotOptions {
   std::string config;
   std::string at;
+  std::string frames;
   std::string out = "results/snapshots";
   std::string size = "800x600";
   bool xvfb = false;
@@ -63,7 +68,8 @@ void parseSize(const std::string& text, int& w, int& h) {
   std::istringstream in(text);
   std::string rest;
   if (!(in >> w >> x >> h) || x != 'x' || (in >> rest) || w < 64 || h < 64 || w > 8192 || h > 8192)
-    throw ConfigError("option --size: expected WIDTHxHEIGHT between 64 and 8192, got '" + text + "'");
+    throw ConfigError("option --size: expected WIDTHxHEIGHT between 64 and 8192, got '" + text +
+                      "'");
 }
 
 std::string fileTime(double t) {
@@ -72,33 +78,82 @@ std::string fileTime(double t) {
   return buf;
 }
 
-void runSnapshot(const SnapshotOptions& o) {
-  const Scenario s = loadScenario(o.config);
-  const std::vector<double> times = parseTimes(o.at, s.duration_s);
-  int w = 0, h = 0;
-  parseSize(o.size, w, h);
-
-  // What is needed, before the simulation.
-  const char* display = std::getenv("DISPLAY");
-  const bool own_display = o.xvfb || display == nullptr || *display == '\0';
+/// What is needed, before any simulation: the visualizer, and an Xvfb when there is no display.
+void checkTools(bool own_display, bool xvfb_asked) {
   if (sim::visualizerProgram().empty())
-    throw std::runtime_error("snapshot: simbody-visualizer was not found at build time "
-                             "(it ships in Debian's libsimbody3.7)");
-  if (const std::string p = sim::imageToolProblem(); !p.empty())
-    throw std::runtime_error("snapshot: " + p);
+    throw std::runtime_error(
+        "snapshot: simbody-visualizer was not found at build time "
+        "(it ships in Debian's libsimbody3.7)");
   if (own_display) {
     if (const std::string p = sim::VirtualDisplay::problem(); !p.empty())
-      throw std::runtime_error("snapshot: " + p + (o.xvfb ? "" : ", and DISPLAY is not set"));
+      throw std::runtime_error("snapshot: " + p + (xvfb_asked ? "" : ", and DISPLAY is not set"));
+  }
+}
+
+/// Every picture of one call: one Xvfb (when needed) and one visualizer window, made at the
+/// first picture and kept while the robot stays the same.
+class Pictures {
+ public:
+  Pictures(int w, int h, bool own_display) : w_(w), h_(h), own_display_(own_display) {}
+
+  /// Starts the Xvfb (when one is needed) now, e.g. before the first frames file comes in.
+  void startDisplay() {
+    if (own_display_ && !vd_)
+      vd_ = std::make_unique<sim::VirtualDisplay>(std::max(w_, 1280), std::max(h_, 1024));
   }
 
-  // The frames: the cycle nearest each time, and the actual path up to the last one.
+  /// Draws each frame into out/<scenario>_t<at>.png and returns the files written.
+  std::vector<std::string> draw(const SnapshotFrames& f, const RobotDescription& robot,
+                                const std::string& out) {
+    startDisplay();
+    if (!viewer_ || robot_file_ != f.robot_file) {
+      viewer_.reset();  // its window goes before the new one comes
+      sim::ViewerOptions vo;
+      vo.title = f.scenario;
+      vo.width = w_;
+      vo.height = h_;
+      viewer_ = std::make_unique<sim::Viewer>(robot, vo);
+      robot_file_ = f.robot_file;
+    }
+    viewer_->setScene(f.scenario, f.desired_path);
+    std::filesystem::create_directories(out);
+    std::vector<std::string> written;
+    try {
+      for (const SnapshotFrame& s : f.frames) {
+        const std::string path = out + "/" + f.scenario + "_t" + fileTime(s.at) + ".png";
+        viewer_->setTrail(s.trail);
+        viewer_->draw(s.frame);
+        viewer_->saveImage(path);
+        written.push_back(path);
+      }
+    } catch (const std::exception&) {
+      viewer_.reset();  // a new window for the next scenario
+      throw;
+    }
+    return written;
+  }
+
+ private:
+  int w_, h_;
+  bool own_display_;
+  std::unique_ptr<sim::VirtualDisplay> vd_;
+  std::unique_ptr<sim::Viewer> viewer_;
+  std::string robot_file_;
+};
+
+/// The frames at the given times of a run simulated here, with the path so far.
+SnapshotFrames simulateFrames(const Scenario& s, const std::vector<double>& times) {
   const double dt = s.dt();
   const long n = s.cycles();
   std::vector<long> want;
   for (double t : times) want.push_back(std::clamp(std::lround(t / dt), 0L, n - 1));
   const long last = *std::max_element(want.begin(), want.end());
-  std::vector<std::optional<sim::ViewFrame>> frames(times.size());
-  std::vector<std::vector<Vec3>> trails(times.size());
+  SnapshotFrames f;
+  f.scenario = s.name;
+  f.robot_file = s.robot_file;
+  f.desired_path = desiredPath(s);
+  f.frames.resize(times.size());
+  std::vector<bool> have(times.size(), false);
   std::vector<Vec3> trail;
   std::optional<sim::ViewFrame> final_frame;
   long k = 0;
@@ -109,9 +164,9 @@ void runSnapshot(const SnapshotOptions& o) {
     final_frame = toViewFrame(c);
     for (std::size_t i = 0; i < want.size(); ++i)
       if (want[i] == k) {
-        frames[i] = *final_frame;
-        trails[i] = trail;
-        trails[i].push_back(c.actual.translation());
+        f.frames[i] = SnapshotFrame{times[i], *final_frame, trail};
+        f.frames[i].trail.push_back(c.actual.translation());
+        have[i] = true;
       }
     if (k++ >= last) throw EnoughFrames{};
   };
@@ -119,59 +174,68 @@ void runSnapshot(const SnapshotOptions& o) {
     runScenario(s, ro);
   } catch (const EnoughFrames&) {
   }
-  for (std::size_t i = 0; i < frames.size(); ++i)
-    if (!frames[i] && final_frame) {  // the run ended first (diverged): its last cycle
-      std::fprintf(stderr, "opspace: snapshot: the run ended at t = %.3f s, before %s s: drawing "
-                   "its last cycle\n", final_frame->t, fileTime(times[i]).c_str());
-      frames[i] = final_frame;
-      trails[i] = trail;
+  for (std::size_t i = 0; i < times.size(); ++i)
+    if (!have[i] && final_frame) {  // the run ended first (diverged): its last cycle
+      std::fprintf(stderr,
+                   "opspace: snapshot: the run ended at t = %.3f s, before %s s: drawing "
+                   "its last cycle\n",
+                   final_frame->t, fileTime(times[i]).c_str());
+      f.frames[i] = SnapshotFrame{times[i], *final_frame, trail};
     }
-
-  std::unique_ptr<sim::VirtualDisplay> vd;
-  if (own_display) vd = std::make_unique<sim::VirtualDisplay>(std::max(w, 1280), std::max(h, 1024));
-  sim::ViewerOptions vo;
-  vo.title = s.name;
-  vo.desired_path = desiredPath(s);
-  vo.width = w;
-  vo.height = h;
-  sim::Viewer viewer(s.robot, vo);
-  std::filesystem::create_directories(o.out);
-  for (std::size_t i = 0; i < frames.size(); ++i) {
-    if (!frames[i]) continue;
-    const std::string path = o.out + "/" + s.name + "_t" + fileTime(times[i]) + ".png";
-    viewer.setTrail(trails[i]);
-    viewer.draw(*frames[i]);
-    viewer.saveImage(path);
-    if (!o.quiet) std::printf("wrote %s\n", path.c_str());
-  }
+  return f;
 }
 
-/// Time of the first row of a trace.csv with host_singular = 1, or a negative number.
-double firstHostSingular(const std::string& trace_csv) {
-  std::ifstream in(trace_csv);
-  std::string line;
-  if (!std::getline(in, line)) return -1.0;
-  std::vector<std::string> header;
-  {
-    std::istringstream h(line);
-    std::string cell;
-    while (std::getline(h, cell, ',')) header.push_back(cell);
-  }
-  const auto col = std::find(header.begin(), header.end(), "host_singular") - header.begin();
-  if (static_cast<std::size_t>(col) >= header.size() || header.empty() || header[0] != "t")
-    return -1.0;
-  while (std::getline(in, line)) {
-    std::istringstream r(line);
-    std::string cell, t;
-    for (long i = 0; std::getline(r, cell, ','); ++i) {
-      if (i == 0) t = cell;
-      if (i == col) {
-        if (cell == "1") return std::strtod(t.c_str(), nullptr);
-        break;
-      }
+void print(const std::vector<std::string>& written, bool quiet) {
+  if (quiet) return;
+  for (const std::string& p : written) std::printf("wrote %s\n", p.c_str());
+  std::fflush(stdout);
+}
+
+/// --frames -: each line of stdin a frames file, drawn as it comes; a file that fails costs its
+/// own pictures, with one line. Returns the number of files that failed.
+int drawFramesFromInput(Pictures& pictures, const SnapshotOptions& o) {
+  int failed = 0;
+  pictures.startDisplay();
+  std::string file;
+  while (std::getline(std::cin, file)) {
+    if (file.empty()) continue;
+    try {
+      const SnapshotFrames f = readSnapshotFrames(file);
+      print(pictures.draw(f, loadRobotDescription(f.robot_file), o.out), o.quiet);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "opspace: snapshot: %s\n", detail::oneLine(e.what()).c_str());
+      ++failed;
     }
   }
-  return -1.0;
+  return failed;
+}
+
+void runSnapshot(const SnapshotOptions& o) {
+  if (o.frames.empty() == o.config.empty())
+    throw ConfigError(o.config.empty() ? "snapshot: expected CONFIG --at T1,... or --frames FILE"
+                                       : "snapshot: expected CONFIG or --frames, got both");
+  if (!o.config.empty() && o.at.empty())
+    throw ConfigError("option --at: expected the times to draw, e.g. --at 0,1.5");
+  int w = 0, h = 0;
+  parseSize(o.size, w, h);
+  const char* display = std::getenv("DISPLAY");
+  const bool own_display = o.xvfb || display == nullptr || *display == '\0';
+  std::optional<Scenario> s;
+  std::vector<double> times;
+  if (!o.config.empty()) {
+    s = loadScenario(o.config);
+    times = parseTimes(o.at, s->duration_s);
+  }
+  checkTools(own_display, o.xvfb);
+  Pictures pictures(w, h, own_display);
+  if (s) {
+    print(pictures.draw(simulateFrames(*s, times), s->robot, o.out), o.quiet);
+  } else if (o.frames != "-") {
+    const SnapshotFrames f = readSnapshotFrames(o.frames);
+    print(pictures.draw(f, loadRobotDescription(f.robot_file), o.out), o.quiet);
+  } else if (const int failed = drawFramesFromInput(pictures, o); failed > 0) {
+    throw std::runtime_error("snapshot: " + std::to_string(failed) + " frames file(s) failed");
+  }
 }
 
 }  // namespace
@@ -179,54 +243,24 @@ double firstHostSingular(const std::string& trace_csv) {
 std::string snapshotProblem() {
   if (sim::visualizerProgram().empty())
     return "simbody-visualizer was not found at build time (Debian: libsimbody3.7)";
-  if (const std::string p = sim::VirtualDisplay::problem(); !p.empty()) return p;
-  return sim::imageToolProblem();
+  return sim::VirtualDisplay::problem();
 }
 
-void writeBenchSnapshots(const BenchConfig& bench, const std::string& out_dir,
-                         const std::string& shown_dir, const std::string& self_exe) {
-  const std::string figures = out_dir + "/figures";
-  int written = 0, failed = 0;
-  for (const BenchScenario& bs : bench.scenarios) {
-    const Scenario base = loadScenario(bs.file);
-    const BenchController* c = &bench.controllers.front();
-    for (const BenchController& cc : bench.controllers)
-      if (cc.strategy.at("name").asString() == base.strategy.name) {
-        c = &cc;
-        break;
-      }
-    const std::string run = out_dir + "/runs/" + bs.name + "/" + c->label + "/0";
-    if (!std::filesystem::exists(run + "/config.yaml")) {
-      std::printf("snapshots: %s: no run folder %s/runs/%s/%s/0\n", bs.name.c_str(),
-                  shown_dir.c_str(), bs.name.c_str(), c->label.c_str());
-      ++failed;
-      continue;
-    }
-    double t = firstHostSingular(run + "/trace.csv");
-    // None, or the run starts singular (the escapes): the middle of the run shows more.
-    if (t <= 0.0) t = 0.5 * loadScenario(run + "/config.yaml").duration_s;
-    const int rc = runChild({self_exe, "snapshot", run + "/config.yaml", "--at", "0," + fileTime(t),
-                             "--out", figures, "--size", "640x480", "--xvfb", "--quiet"});
-    if (rc == 0) {
-      written += 2;
-    } else {
-      std::printf("snapshots: %s failed (exit %d); the report goes on without them\n",
-                  bs.name.c_str(), rc);
-      ++failed;
-    }
-  }
-  std::printf(
-      "snapshots: %d picture(s) in %s (start and first host-singular moment, or mid-run, per "
-      "scenario)%s\n",
-      written, (shown_dir + "/figures").c_str(), failed > 0 ? ", some failed" : "");
-  std::fflush(stdout);
+std::vector<std::string> snapshotDrawCommand(const std::string& self_exe,
+                                             const std::string& figures) {
+  return {self_exe, "snapshot", "--frames", "-",      "--out",
+          figures,  "--size",   "640x480",  "--xvfb", "--quiet"};
 }
 
 void registerSnapshotCommand(CLI::App& app) {
   auto o = std::make_shared<SnapshotOptions>();
   CLI::App* cmd = app.add_subcommand("snapshot", "Render the arm of a run at given times to PNG");
-  cmd->add_option("config", o->config, "Scenario file (YAML)")->required();
-  cmd->add_option("--at", o->at, "Times (s), comma-separated, e.g. 0,1.5")->required();
+  cmd->add_option("config", o->config, "Scenario file (YAML)");
+  cmd->add_option("--at", o->at, "Times (s), comma-separated, e.g. 0,1.5");
+  cmd->add_option("--frames", o->frames,
+                  "Draw the frames a run recorded (run --snapshot-frames) instead of simulating; "
+                  "- reads such files' names from standard input, one a line")
+      ->excludes("--at");
   cmd->add_option("--out", o->out, "Output folder")->capture_default_str();
   cmd->add_option("--size", o->size, "Image size WIDTHxHEIGHT (pixels)")->capture_default_str();
   cmd->add_flag("--xvfb", o->xvfb, "Render on an Xvfb of its own even when DISPLAY is set");

@@ -38,13 +38,9 @@ inline std::vector<Vec3> desiredPath(const Scenario& s, int n = 200) {
 /// "" when `opspace snapshot --xvfb` can run here, else why not (one line).
 std::string snapshotProblem();
 
-/// The bench report's pictures (cmd_snapshot.cpp): per scenario, `opspace snapshot` of the run
-/// of the controller that uses the scenario's own strategy (else the first controller), repeat
-/// 0, at the start and at the first cycle the host detector flags (from its trace.csv; the
-/// middle of the run if it never does), into out_dir/figures/<scenario>_t<T>.png. Each is its
-/// own process (self_exe); a failure costs that scenario's pictures only, with one line.
-/// Messages name shown_dir (the output folder out_dir, a staging folder, is swapped in for).
-void writeBenchSnapshots(const BenchConfig& bench, const std::string& out_dir,
-                         const std::string& shown_dir, const std::string& self_exe);
+/// The bench's drawing process (cmd_snapshot.cpp; opspace/runner/bench_pictures.hpp): `opspace
+/// snapshot --frames -` (self_exe) on an Xvfb of its own, 640x480 pictures into `figures`.
+std::vector<std::string> snapshotDrawCommand(const std::string& self_exe,
+                                             const std::string& figures);
 
 }  // namespace opspace::cli

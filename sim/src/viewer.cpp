@@ -16,7 +16,6 @@
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
-#include <functional>
 #include <fstream>
 #include <iterator>
 #include <sstream>
@@ -28,8 +27,9 @@
 
 #include <Eigen/Geometry>
 
+#include "png_file.hpp"
 #include "puma_system.hpp"
-#include "x11_tools.hpp"
+#include "window_capture.hpp"
 
 namespace opspace::sim {
 
@@ -39,8 +39,12 @@ using Clock = std::chrono::steady_clock;
 
 constexpr double kFieldOfView = 0.75;  // rad, vertical
 
-SimTK::Vec3 toSim(const Vec3& v) { return SimTK::Vec3(v.x(), v.y(), v.z()); }
-Vec3 toEigen(const SimTK::Vec3& v) { return Vec3(v[0], v[1], v[2]); }
+SimTK::Vec3 toSim(const Vec3& v) {
+  return SimTK::Vec3(v.x(), v.y(), v.z());
+}
+Vec3 toEigen(const SimTK::Vec3& v) {
+  return Vec3(v[0], v[1], v[2]);
+}
 
 SimTK::Transform toSim(const Iso3& x) {
   SimTK::Mat33 m;
@@ -52,18 +56,19 @@ SimTK::Transform toSim(const Iso3& x) {
 const SimTK::Vec3 kLinkColor(0.88, 0.86, 0.80);     // cream, like the PUMA's covers
 const SimTK::Vec3 kHousingColor(0.30, 0.31, 0.36);  // dark grey joint housings
 const SimTK::Vec3 kBaseColor(0.55, 0.56, 0.60);
-const SimTK::Vec3 kAxisColor(0.95, 0.80, 0.10);     // joint axes
-const SimTK::Vec3 kWristColor(0.85, 0.10, 0.10);    // the wrist centre
-const SimTK::Vec3 kDesiredColor(0.85, 0.15, 0.85);  // magenta: desired frame and path
-const SimTK::Vec3 kTrailColor(1.00, 0.55, 0.05);    // orange: the path so far
-const SimTK::Vec3 kStrategyArrow(0.90, 0.05, 0.05); // red: a singularity the strategy handles
-const SimTK::Vec3 kHostArrow(1.00, 0.60, 0.00);     // orange-yellow: host detector only
+const SimTK::Vec3 kAxisColor(0.95, 0.80, 0.10);      // joint axes
+const SimTK::Vec3 kWristColor(0.85, 0.10, 0.10);     // the wrist centre
+const SimTK::Vec3 kDesiredColor(0.85, 0.15, 0.85);   // magenta: desired frame and path
+const SimTK::Vec3 kTrailColor(1.00, 0.55, 0.05);     // orange: the path so far
+const SimTK::Vec3 kStrategyArrow(0.90, 0.05, 0.05);  // red: a singularity the strategy handles
+const SimTK::Vec3 kHostArrow(1.00, 0.60, 0.00);      // orange-yellow: host detector only
 
 /// A cylinder from p0 to p1 (body frame).
 SimTK::DecorativeCylinder cylinder(const SimTK::Vec3& p0, const SimTK::Vec3& p1, double radius) {
   const SimTK::Vec3 d = p1 - p0;
   SimTK::DecorativeCylinder c(radius, 0.5 * d.norm());
-  c.setTransform(SimTK::Transform(SimTK::Rotation(SimTK::UnitVec3(d), SimTK::YAxis), 0.5 * (p0 + p1)));
+  c.setTransform(
+      SimTK::Transform(SimTK::Rotation(SimTK::UnitVec3(d), SimTK::YAxis), 0.5 * (p0 + p1)));
   c.setResolution(3.0);
   return c;
 }
@@ -108,13 +113,14 @@ std::string singularityText(unsigned flags) {
 
 std::string titleSafe(const std::string& s) {  // the window title is matched as a regex
   std::string o;
-  for (char c : s) o += (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-') ? c : '_';
+  for (char c : s)
+    o += (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-') ? c : '_';
   return o;
 }
 
 struct Sizes {
-  double s = 0.4;        // the largest DH length
-  double reach = 1.0;    // sum of the DH lengths
+  double s = 0.4;      // the largest DH length
+  double reach = 1.0;  // sum of the DH lengths
   double trunk_r = 0, trunk_bottom = 0, link_w = 0, hand_len = 0, frame_len = 0, arrow_len = 0;
   std::array<double, kDof> housing_r{};
   std::array<bool, kDof> wrist{};
@@ -158,6 +164,8 @@ struct Overlay {
   bool have_frame = false;
   std::vector<Vec3> trail;
   std::string title;
+  std::vector<Vec3> desired_path;
+  int padding = 0;  // blank screen-text lines that make a scene outgrow the pipe (saveImage)
 };
 
 class OverlayGenerator : public SimTK::DecorationGenerator {
@@ -182,10 +190,11 @@ class OverlayGenerator : public SimTK::DecorationGenerator {
       // Desired control point: magenta axes (x longest), a small sphere at its origin.
       const SimTK::Transform xd = toSim(f.desired);
       for (int a = 0; a < 3; ++a)
-        geometry.push_back(SimTK::DecorativeLine(xd.p(), xd.p() + (a == 0 ? 1.3 : 1.0) * z_.frame_len *
-                                                                      SimTK::Vec3(xd.R().col(a)))
-                               .setColor(kDesiredColor)
-                               .setLineThickness(2));
+        geometry.push_back(
+            SimTK::DecorativeLine(
+                xd.p(), xd.p() + (a == 0 ? 1.3 : 1.0) * z_.frame_len * SimTK::Vec3(xd.R().col(a)))
+                .setColor(kDesiredColor)
+                .setLineThickness(2));
       geometry.push_back(SimTK::DecorativeSphere(0.03 * z_.s)
                              .setTransform(SimTK::Transform(xd.p()))
                              .setColor(kDesiredColor)
@@ -217,7 +226,8 @@ class OverlayGenerator : public SimTK::DecorationGenerator {
       std::snprintf(line, sizeof line, "mode: %s", f.mode.empty() ? "-" : f.mode.c_str());
       geometry.push_back(SimTK::DecorativeText(line).setIsScreenText(true));
       std::snprintf(line, sizeof line, "singular (strategy): %s   host detector: %s",
-                    singularityText(f.strategy_active).c_str(), singularityText(f.host_active).c_str());
+                    singularityText(f.strategy_active).c_str(),
+                    singularityText(f.host_active).c_str());
       geometry.push_back(SimTK::DecorativeText(line).setIsScreenText(true));
       geometry.push_back(
           SimTK::DecorativeText("magenta: desired frame and path; orange: path so far")
@@ -226,16 +236,23 @@ class OverlayGenerator : public SimTK::DecorationGenerator {
           SimTK::DecorativeText("RGB: actual frame (x y z); arrows: degenerate directions")
               .setIsScreenText(true));
     }
-    // The path so far.
+    // The desired path and the path so far.
+    for (std::size_t i = 1; i < o.desired_path.size(); ++i)
+      geometry.push_back(
+          SimTK::DecorativeLine(toSim(o.desired_path[i - 1]), toSim(o.desired_path[i]))
+              .setColor(kDesiredColor)
+              .setLineThickness(2));
     for (std::size_t i = 1; i < o.trail.size(); ++i)
       geometry.push_back(SimTK::DecorativeLine(toSim(o.trail[i - 1]), toSim(o.trail[i]))
                              .setColor(kTrailColor)
                              .setLineThickness(2));
+    for (int i = 0; i < o.padding; ++i)  // below the window's last line: nothing shows
+      geometry.push_back(SimTK::DecorativeText(" ").setIsScreenText(true));
   }
 
  private:
-  void arrow(SimTK::Array_<SimTK::DecorativeGeometry>& g, const SimTK::Vec3& a, const SimTK::Vec3& b,
-             const SimTK::Vec3& colour) const {
+  void arrow(SimTK::Array_<SimTK::DecorativeGeometry>& g, const SimTK::Vec3& a,
+             const SimTK::Vec3& b, const SimTK::Vec3& colour) const {
     const double tip = 0.25 * (b - a).norm();
     const SimTK::UnitVec3 u(b - a);
     const SimTK::Vec3 base = b - tip * SimTK::Vec3(u);
@@ -262,7 +279,9 @@ std::string selfDir() {
   return p.substr(0, p.rfind('/'));
 }
 
-bool fileExists(const std::string& p) { return ::access(p.c_str(), X_OK) == 0; }
+bool fileExists(const std::string& p) {
+  return ::access(p.c_str(), X_OK) == 0;
+}
 
 /// The newest child process of this one whose command name starts like `program`, or -1.
 pid_t childRunning(const std::string& program) {
@@ -289,11 +308,6 @@ pid_t childRunning(const std::string& program) {
   return found;
 }
 
-std::string readFile(const std::string& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
 }  // namespace
 
 std::string visualizerProgram() {
@@ -314,7 +328,9 @@ struct Viewer::Impl {
   std::unique_ptr<SimTK::Visualizer> viz;
   std::string window_title;
   bool alive = true;
-  bool resized = false;
+  std::unique_ptr<WindowCapture> capture;  // pictures: the X server's copy of the window
+  unsigned long window = 0;                // the window's id, once found
+  RgbImage shown;                          // what the window showed at the last picture
   bool camera_placed = false;
   pid_t gui_pid = -1;  // the simbody-visualizer process (a child of this one)
   // Pacing of observe().
@@ -359,11 +375,11 @@ struct Viewer::Impl {
     box.extend(Vec3(0, 0, sizes.trunk_bottom));
     for (const auto& l : ps->links) box.extend(toEigen(l.getBodyOriginLocation(state)));
     box.extend(toEigen(ps->links[5].getBodyTransform(state) * SimTK::Vec3(0, 0, sizes.hand_len)));
-    for (const Vec3& p : options.desired_path) box.extend(p);
+    for (const Vec3& p : overlay.desired_path) box.extend(p);
     const Vec3 target = box.center();
     const double radius = std::max(0.5 * box.diagonal().norm(), 0.5 * sizes.s);
-    const Vec3 eye = target + 1.15 * radius / std::tan(0.5 * kFieldOfView) *
-                                  Vec3(1.05, -0.95, 0.5).normalized();
+    const Vec3 eye =
+        target + 1.15 * radius / std::tan(0.5 * kFieldOfView) * Vec3(1.05, -0.95, 0.5).normalized();
     const Vec3 zc = (eye - target).normalized();
     const Vec3 xc = Vec3::UnitZ().cross(zc).normalized();
     const Vec3 yc = zc.cross(xc);
@@ -392,6 +408,9 @@ struct Viewer::Impl {
   }
 
   void addBodyGeometry();
+  void sendAndWaitDrawn();
+  unsigned long pictureWindow();
+  RgbImage drawnPicture();
 };
 
 void Viewer::Impl::addBodyGeometry() {
@@ -400,10 +419,10 @@ void Viewer::Impl::addBodyGeometry() {
   const SimTK::MobilizedBodyIndex ground = ps->matter.Ground().getMobilizedBodyIndex();
   // Pedestal from the floor to the trunk of link 1, and a base plate.
   if (z.floor_z < z.trunk_bottom - 1e-3) {
-    v.addDecoration(ground, SimTK::Transform(),
-                    cylinder(SimTK::Vec3(0, 0, z.floor_z), SimTK::Vec3(0, 0, z.trunk_bottom),
-                             1.1 * z.trunk_r)
-                        .setColor(kBaseColor));
+    v.addDecoration(
+        ground, SimTK::Transform(),
+        cylinder(SimTK::Vec3(0, 0, z.floor_z), SimTK::Vec3(0, 0, z.trunk_bottom), 1.1 * z.trunk_r)
+            .setColor(kBaseColor));
     v.addDecoration(ground, SimTK::Transform(SimTK::Vec3(0, 0, z.floor_z + 0.02 * z.s)),
                     SimTK::DecorativeBrick(SimTK::Vec3(0.45 * z.s, 0.45 * z.s, 0.02 * z.s))
                         .setColor(kHousingColor));
@@ -416,21 +435,23 @@ void Viewer::Impl::addBodyGeometry() {
     const bool wrist = z.wrist[k];
     const double w = wrist ? z.housing_r[3] : z.link_w;
     if (i == 0)  // the trunk turning with joint 1
-      v.addDecoration(b, SimTK::Transform(),
-                      cylinder(SimTK::Vec3(0, 0, z.trunk_bottom), SimTK::Vec3(0, 0, 0.5 * z.trunk_r),
-                               z.trunk_r)
-                          .setColor(kBaseColor));
+      v.addDecoration(
+          b, SimTK::Transform(),
+          cylinder(SimTK::Vec3(0, 0, z.trunk_bottom), SimTK::Vec3(0, 0, 0.5 * z.trunk_r), z.trunk_r)
+              .setColor(kBaseColor));
     // Offset d_i along z_i (from the joint's frame on the parent to the origin of {i}).
     if (std::abs(j.d_m) > 1e-9)
-      v.addDecoration(b, SimTK::Transform(),
-                      cylinder(SimTK::Vec3(0, 0, -j.d_m), SimTK::Vec3(0, 0, 0), w).setColor(kLinkColor));
+      v.addDecoration(
+          b, SimTK::Transform(),
+          cylinder(SimTK::Vec3(0, 0, -j.d_m), SimTK::Vec3(0, 0, 0), w).setColor(kLinkColor));
     // Length a_i along x_i to the next joint.
     if (i + 1 < kDof) {
       const double a = description.joints[k + 1].a_m;
       if (std::abs(a) > 1e-9)
-        v.addDecoration(b, SimTK::Transform(SimTK::Vec3(0.5 * a, 0, 0)),
-                        SimTK::DecorativeBrick(SimTK::Vec3(0.5 * std::abs(a) + 0.5 * w, 1.25 * w, 0.8 * w))
-                            .setColor(kLinkColor));
+        v.addDecoration(
+            b, SimTK::Transform(SimTK::Vec3(0.5 * a, 0, 0)),
+            SimTK::DecorativeBrick(SimTK::Vec3(0.5 * std::abs(a) + 0.5 * w, 1.25 * w, 0.8 * w))
+                .setColor(kLinkColor));
     }
     // The joint housing about z_i and the joint axis.
     v.addDecoration(b, SimTK::Transform(),
@@ -448,19 +469,12 @@ void Viewer::Impl::addBodyGeometry() {
   // The hand on {6}: flange disc and a stub along z_6.
   const SimTK::MobilizedBodyIndex b6 = ps->links[5].getMobilizedBodyIndex();
   v.addDecoration(b6, SimTK::Transform(),
-                  cylinder(SimTK::Vec3(0, 0, 0.5 * z.hand_len), SimTK::Vec3(0, 0, 0.58 * z.hand_len),
-                           0.07 * z.s)
+                  cylinder(SimTK::Vec3(0, 0, 0.5 * z.hand_len),
+                           SimTK::Vec3(0, 0, 0.58 * z.hand_len), 0.07 * z.s)
                       .setColor(kHousingColor));
   v.addDecoration(b6, SimTK::Transform(SimTK::Vec3(0, 0, 0.79 * z.hand_len)),
                   SimTK::DecorativeBrick(SimTK::Vec3(0.05 * z.s, 0.025 * z.s, 0.21 * z.hand_len))
                       .setColor(kLinkColor));
-  // The desired path.
-  const auto& path = options.desired_path;
-  for (std::size_t i = 1; i < path.size(); ++i)
-    v.addDecoration(ground, SimTK::Transform(),
-                    SimTK::DecorativeLine(toSim(path[i - 1]), toSim(path[i]))
-                        .setColor(kDesiredColor)
-                        .setLineThickness(2));
 }
 
 Viewer::Viewer(const RobotDescription& description, const ViewerOptions& options)
@@ -492,6 +506,7 @@ Viewer::Viewer(const RobotDescription& description, const ViewerOptions& options
   d.state = d.ps->system.realizeTopology();
   d.ps->system.realizeModel(d.state);
   d.overlay.title = options.title;
+  d.overlay.desired_path = options.desired_path;
   static int counter = 0;
   d.window_title = "opspace " + titleSafe(options.title) + " #" + std::to_string(::getpid()) + "-" +
                    std::to_string(++counter);
@@ -536,7 +551,7 @@ Viewer::~Viewer() {
     } catch (...) {
     }
   }
-  impl_->reapGui(3.0);  // before anything (an Xvfb of ours) goes away under it
+  impl_->reapGui(0.5);  // before anything (an Xvfb of ours) goes away under it
   std::signal(SIGPIPE, impl_->old_sigpipe);
 }
 
@@ -552,12 +567,15 @@ void Viewer::observe(const ViewFrame& frame) {
   if (frame.t < d.next_t) return;
   const double rate = d.options.rate > 0.0 ? d.options.rate : 1.0;
   d.next_t = frame.t + rate / std::max(1.0, d.options.frames_per_s);
-  std::this_thread::sleep_until(d.wall0 + std::chrono::duration_cast<Clock::duration>(
-                                              std::chrono::duration<double>((frame.t - d.t0) / rate)));
+  std::this_thread::sleep_until(d.wall0 +
+                                std::chrono::duration_cast<Clock::duration>(
+                                    std::chrono::duration<double>((frame.t - d.t0) / rate)));
   d.drawNow(frame);
 }
 
-void Viewer::draw(const ViewFrame& frame) { impl_->drawNow(frame); }
+void Viewer::draw(const ViewFrame& frame) {
+  impl_->drawNow(frame);
+}
 
 void Viewer::setTrail(const std::vector<Vec3>& positions) {
   impl_->overlay.trail = positions;
@@ -573,81 +591,116 @@ void Viewer::finish(double hold_s) {
   std::this_thread::sleep_for(std::chrono::duration<double>(hold_s));
 }
 
-bool Viewer::alive() const { return impl_->alive; }
+void Viewer::setScene(const std::string& title, const std::vector<Vec3>& desired_path) {
+  Impl& d = *impl_;
+  d.overlay = Overlay{};
+  d.overlay.title = title;
+  d.overlay.desired_path = desired_path;
+  d.camera_placed = false;  // framed again at the scene's first frame
+  d.started = false;
+}
 
 namespace {
 
-/// The visualizer draws asynchronously and, on a loaded machine, seconds after the frame was
-/// sent: take pictures (cmd + "png:" + tmp) until two in a row are the same and the scene is
-/// drawn. An empty scene (only the window's "View" menu on white: identify's standard deviation
-/// 0.017) is steady too, so a picture counts only when its standard deviation is above
-/// kMinSpread (a drawn arm, floor and sky: about 0.3); while it is empty the frame is sent
-/// again (`redraw`). Up to 60 s, then a one-line error saying what was seen.
-void captureSteadyPicture(const std::vector<std::string>& cmd, const std::string& tmp,
-                          const std::function<void()>& redraw) {
-  constexpr double kMinSpread = 0.05;
-  const auto until = Clock::now() + std::chrono::seconds(60);
-  std::string previous, why = "no picture taken";
-  std::this_thread::sleep_for(std::chrono::milliseconds(250));
-  while (Clock::now() < until) {
-    std::vector<std::string> c = cmd;
-    c.push_back("png:" + tmp);
-    const ProgramResult r = runProgram(c, 30.0);
-    if (r.exit_code != 0) {
-      why = "import failed: " + r.output;
-    } else {
-      std::string now = readFile(tmp);
-      const bool same = !now.empty() && now == previous;
-      previous = std::move(now);
-      if (same) {
-        const double spread = imageStats(tmp).standard_deviation;
-        if (spread > kMinSpread) return;
-        why = "the scene stayed empty (pixel standard deviation " + std::to_string(spread) + ")";
-        redraw();
-      }
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(200));
-  }
-  std::remove(tmp.c_str());
-  for (char& ch : why)
-    if (ch == '\n') ch = ' ';
-  throw std::runtime_error(why);
+constexpr double kMinSpread = 0.05;       // pixel standard deviation: blank 0.017, drawn 0.2-0.3
+constexpr double kPictureTimeout = 60.0;  // s, for a picture on a loaded machine
+constexpr double kChangeWait = 1.0;       // s without a change before the sure way (below)
+
+/// Blank screen-text lines that make one scene larger than the pipe to the visualizer holds
+/// (pipe(7): 16 pages by default). One " " line is 56 bytes on the pipe (the AddText command:
+/// 1 + 12 floats + 3 shorts + 1 character), drawn below the window's last line.
+int paddingLines() {
+  const long page = ::sysconf(_SC_PAGESIZE);
+  const long capacity = 16 * (page > 0 ? page : 4096);
+  return static_cast<int>(capacity / 56 + 64);
+}
+
+double since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
 }  // namespace
 
+/// The sure way to have the overlay's frame on the window, without a clock: the visualizer reads
+/// a scene whole, then waits until the one it shows has been drawn before it takes the next
+/// (simbody-visualizer's listener: sceneHasBeenDrawn); a scene larger than the pipe cannot be
+/// sent while it waits. So when the k-th copy of one scene has been sent, copy k-2 has been
+/// drawn and every draw before it swapped onto the window: with 5 copies, copy 2 (or a later
+/// one, the same pixels) is on the window, drawn after any resize the first one missed.
+void Viewer::Impl::sendAndWaitDrawn() {
+  constexpr int kCopies = 5;
+  overlay.padding = paddingLines();
+  try {
+    for (int i = 0; i < kCopies; ++i) viz->drawFrameNow(state);
+  } catch (const std::exception& e) {
+    overlay.padding = 0;
+    lost(e.what());
+    throw std::runtime_error(std::string("the visualizer stopped: ") + e.what());
+  }
+  overlay.padding = 0;
+}
+
+/// The visualizer's window, found by its title (set at its first drawn scene) and sized.
+unsigned long Viewer::Impl::pictureWindow() {
+  if (window != 0) return window;
+  if (!capture) capture = std::make_unique<WindowCapture>();
+  const auto start = Clock::now();
+  while ((window = capture->findWindow(window_title)) == 0) {
+    if (since(start) > kPictureTimeout)
+      throw std::runtime_error("the visualizer's window did not appear");
+    viz->drawFrameNow(state);  // the title comes with a drawn scene
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  if (options.width > 0 && options.height > 0)
+    capture->moveResize(window, options.width, options.height);
+  return window;
+}
+
+/// The window's pixels once the overlay's frame is drawn there. Usually the frame is sent once
+/// and the window read until it changes: only this scene is in flight, so the first change is
+/// its picture. The sure way (sendAndWaitDrawn) when there is nothing to compare with (the first
+/// picture, after the resize) or no change came within kChangeWait (the same pixels again, or
+/// a slow machine). A blank window (an empty scene, its "View" menu on white) is sent again,
+/// for up to kPictureTimeout; then a one-line error says what was seen.
+RgbImage Viewer::Impl::drawnPicture() {
+  const auto start = Clock::now();
+  bool sure = shown.rgb.empty();
+  if (!sure) viz->drawFrameNow(state);
+  const auto sent = Clock::now();
+  for (;; std::this_thread::sleep_for(std::chrono::milliseconds(8))) {
+    if (sure) sendAndWaitDrawn();
+    RgbImage image = capture->grab(window);
+    const int w = options.width, h = options.height;
+    if (w > 0 && h > 0 && (image.width != w || image.height != h)) image = image.scaled(w, h);
+    if (!sure && image == shown) {  // not drawn yet
+      if (since(sent) > kChangeWait) sure = true;
+      continue;
+    }
+    const double spread = image.standardDeviation();
+    if (spread > kMinSpread) return image;
+    if (since(start) > kPictureTimeout)
+      throw std::runtime_error("the scene stayed empty (pixel standard deviation " +
+                               std::to_string(spread) + ")");
+    sure = true;  // blank: send it again, the sure way
+  }
+}
+
 void Viewer::saveImage(const std::string& png_path) {
   Impl& d = *impl_;
-  if (!d.alive) throw std::runtime_error("the visualizer is not running");
-  const std::string problem = imageToolProblem();
-  if (!problem.empty()) throw std::runtime_error(problem);
-  const int w = d.options.width, h = d.options.height;
-  const std::string name_re = "^" + d.window_title + "$";
-  bool exact = false;  // the window itself has the requested size
-  if (w > 0 && h > 0 && !findProgram("xdotool").empty()) {
-    if (!d.resized) {
-      const ProgramResult r =
-          runProgram({"xdotool", "search", "--sync", "--name", name_re, "windowmove", "0", "0",
-                      "windowsize", std::to_string(w), std::to_string(h)},
-                     20.0);
-      d.resized = r.exit_code == 0;
-    }
-    exact = d.resized;
-  }
-  std::vector<std::string> cmd = {"import", "-silent", "-window", d.window_title};
-  if (w > 0 && h > 0 && !exact) {
-    const std::string g = std::to_string(w) + "x" + std::to_string(h);
-    cmd.insert(cmd.end(), {"-resize", g + "^", "-gravity", "center", "-extent", g});
-  }
-  cmd.insert(cmd.end(), {"-strip", "-define", "png:exclude-chunks=date,time"});
-  const std::string tmp = png_path + ".tmp.png";
   try {
-    captureSteadyPicture(cmd, tmp, [&d] { d.viz->drawFrameNow(d.state); });
+    if (!d.alive) throw std::runtime_error("the visualizer is not running");
+    d.pictureWindow();
+    d.shown = d.drawnPicture();
+    const std::string tmp = png_path + ".tmp.png";
+    writePng(tmp, d.shown);
+    if (std::rename(tmp.c_str(), png_path.c_str()) != 0)
+      throw std::runtime_error("cannot write the picture");
   } catch (const std::runtime_error& e) {
-    throw std::runtime_error(png_path + ": " + e.what());
+    std::string why = e.what();
+    for (char& ch : why)
+      if (ch == '\n') ch = ' ';
+    throw std::runtime_error(png_path + ": " + why);
   }
-  if (std::rename(tmp.c_str(), png_path.c_str()) != 0)
-    throw std::runtime_error(png_path + ": cannot write the picture");
 }
 
 }  // namespace opspace::sim

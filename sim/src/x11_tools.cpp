@@ -1,9 +1,9 @@
 #include "x11_tools.hpp"
 
 #include <cerrno>
-#include <cstddef>
 #include <chrono>
 #include <csignal>
+#include <cstddef>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -38,7 +38,8 @@ bool isExecutable(const std::string& path) {
 void readUntil(int fd, Clock::time_point deadline, std::string& out, bool stop_at_newline) {
   char buf[4096];
   while (!stop_at_newline || out.find('\n') == std::string::npos) {
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
+    const auto left =
+        std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
     if (left.count() <= 0) break;
     pollfd p{fd, POLLIN, 0};
     const int r = ::poll(&p, 1, static_cast<int>(left.count()));
@@ -124,47 +125,11 @@ std::string findProgram(const std::string& name) {
   return "";
 }
 
-ProgramResult runProgram(const std::vector<std::string>& argv, double timeout_s) {
-  ProgramResult result;
-  if (argv.empty()) return result;
-  const std::string exe = findProgram(argv[0]);
-  if (exe.empty()) {
-    result.output = argv[0] + ": not found";
-    return result;
-  }
-  int fds[2];
-  if (::pipe2(fds, O_CLOEXEC) != 0) return result;
-  std::vector<char*> args;
-  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
-  const pid_t pid = ::fork();
-  if (pid < 0) {
-    ::close(fds[0]);
-    ::close(fds[1]);
-    return result;
-  }
-  if (pid == 0) {  // child: only async-signal-safe calls until exec
-    const int devnull = ::open("/dev/null", O_RDONLY);
-    if (devnull >= 0) ::dup2(devnull, 0);
-    ::dup2(fds[1], 1);
-    ::dup2(fds[1], 2);
-    ::execv(exe.c_str(), args.data());
-    ::_exit(127);
-  }
-  ::close(fds[1]);
-  const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                           std::chrono::duration<double>(timeout_s));
-  readUntil(fds[0], deadline, result.output, false);
-  ::close(fds[0]);
-  const int status = waitUntil(pid, deadline);
-  if (status != -1 && WIFEXITED(status)) result.exit_code = WEXITSTATUS(status);
-  return result;
-}
-
 std::string displayProblem() {
   const char* d = std::getenv("DISPLAY");
   if (d == nullptr || *d == '\0') return "no display (DISPLAY is not set)";
-  if (!xServerReachable(d)) return std::string("no display (no X server answers on DISPLAY=") + d + ")";
+  if (!xServerReachable(d))
+    return std::string("no display (no X server answers on DISPLAY=") + d + ")";
   return "";
 }
 
@@ -182,15 +147,15 @@ VirtualDisplay::VirtualDisplay(int width, int height) {
   if (::pipe2(fds, O_CLOEXEC) != 0) throw std::runtime_error("Xvfb: cannot create a pipe");
   const std::string screen = std::to_string(width) + "x" + std::to_string(height) + "x24";
   const std::string fd_text = std::to_string(fds[1]);
-  std::vector<std::string> argv = {xvfb, "-displayfd", fd_text, "-screen", "0", screen,
-                                   "-nolisten", "tcp", "-noreset"};
+  std::vector<std::string> argv = {xvfb,   "-displayfd", fd_text, "-screen", "0",
+                                   screen, "-nolisten",  "tcp",   "-noreset"};
   std::vector<char*> args;
   for (auto& a : argv) args.push_back(a.data());
   args.push_back(nullptr);
   const pid_t parent = ::getpid();
   const pid_t pid = ::fork();
   if (pid < 0) throw std::runtime_error("Xvfb: cannot fork");
-  if (pid == 0) {  // child
+  if (pid == 0) {                        // child
     ::prctl(PR_SET_PDEATHSIG, SIGTERM);  // never outlive opspace
     if (::getppid() != parent) ::_exit(1);
     ::fcntl(fds[1], F_SETFD, 0);  // Xvfb writes the display number here
@@ -248,25 +213,6 @@ VirtualDisplay::~VirtualDisplay() {
     ::kill(pid_, SIGTERM);
     waitUntil(pid_, Clock::now() + std::chrono::seconds(3));
   }
-}
-
-std::string imageToolProblem() {
-  return findProgram("import").empty() || findProgram("identify").empty()
-             ? "ImageMagick is not installed (scripts/deps --visual installs it)"
-             : "";
-}
-
-ImageStats imageStats(const std::string& png_path) {
-  const ProgramResult r =
-      runProgram({"identify", "-format", "%w %h %[fx:standard_deviation]", png_path}, 60.0);
-  ImageStats s;
-  std::istringstream in(r.output);
-  std::string sd;
-  if (r.exit_code != 0 || !(in >> s.width >> s.height >> sd))
-    throw std::runtime_error("cannot read " + png_path + " (identify: " + r.output + ")");
-  // ImageMagick 6 prints nan (or -nan) for the deviation of a uniform image: it is 0.
-  s.standard_deviation = sd.find("nan") != std::string::npos ? 0.0 : std::stod(sd);
-  return s;
 }
 
 }  // namespace opspace::sim

@@ -1,8 +1,9 @@
-# The viewer (opspace run --visualize, opspace snapshot, the bench's pictures), driven by
+# The viewer (opspace run --visualize, opspace snapshot [--frames], the bench's pictures), driven by
 # test_visual.py. Tests that need Xvfb exit 77 (CTest: skipped, with the reason) without it.
 foreach(pair IN ITEMS snapshot_qz:SnapshotQz visualize_no_display:VisualizeNoDisplay
                       visualize_xvfb:VisualizeXvfb visual_keys:VisualKeys
-                      snapshot_tools_missing:SnapshotToolsMissing bench_snapshots:BenchSnapshots)
+                      snapshot_tools_missing:SnapshotToolsMissing bench_snapshots:BenchSnapshots
+                      snapshot_frames:SnapshotFrames)
   string(REPLACE ":" ";" pair ${pair})
   list(GET pair 0 name)
   list(GET pair 1 class)

@@ -7,6 +7,7 @@ Environment: OPSPACE_EXE (the opspace program), VISUALTEST_DIR (this folder). A 
 tests need Xvfb exits 77 (CTest: skipped) when Xvfb is not installed, saying so.
 """
 import csv
+import json
 import os
 import re
 import shutil
@@ -45,6 +46,11 @@ def png_size(path):
     if len(head) < 24 or head[:8] != b"\x89PNG\r\n\x1a\n" or head[12:16] != b"IHDR":
         raise AssertionError("%s is not a PNG file" % path)
     return struct.unpack(">II", head[16:24])
+
+
+def read_bytes(path):
+    with open(path, "rb") as f:
+        return f.read()
 
 
 def pixel_std(path):
@@ -123,8 +129,56 @@ class SnapshotQz(VisualTest):
         p = run(["snapshot", QZ, "--at", "0.02,0", "--out", self.tmp, "--size", "400x300",
                  "--xvfb"], env=env_without_display(DISPLAY=":4242"))
         self.assertEqual(p.returncode, 0, "snapshot failed:\n%s\n%s" % (p.stdout, p.stderr))
-        for t in ("0.000", "0.020"):
-            self.assertRendered(os.path.join(self.tmp, "qz_t%s.png" % t), (400, 300))
+        paths = [os.path.join(self.tmp, "qz_t%s.png" % t) for t in ("0.000", "0.020")]
+        for path in paths:
+            self.assertRendered(path, (400, 300))
+        # Each picture is its own frame (its time is on it), not the window's previous content.
+        self.assertNotEqual(read_bytes(paths[0]), read_bytes(paths[1]))
+
+
+class SnapshotFrames(VisualTest):
+    """`opspace run --snapshot-frames` records the start and (qz starts wrist-singular) the
+    middle of the run, deterministically; `opspace snapshot --frames` draws them, from a file or
+    from file names on stdin; a broken frames file is one line naming file, line and key."""
+    needs_xvfb = True
+
+    def record(self, name):
+        out = os.path.join(self.tmp, name)
+        p = run(["run", QZ, "--out", out, "--snapshot-frames", "--quiet"])
+        self.assertEqual(p.returncode, 0, p.stderr)
+        return os.path.join(out, "snapshot_frames.json")
+
+    def test_recorded_and_drawn(self):
+        a, b = self.record("a"), self.record("b")
+        self.assertEqual(read_bytes(a), read_bytes(b))
+        with open(a) as f:
+            frames = json.load(f)
+        self.assertEqual(frames["scenario"], "qz")
+        self.assertEqual([fr["at"] for fr in frames["frames"]], [0, 0.025])
+        pics = os.path.join(self.tmp, "pics")
+        p = run(["snapshot", "--frames", a, "--out", pics, "--size", "320x240"])
+        self.assertEqual(p.returncode, 0, "snapshot failed:\n%s\n%s" % (p.stdout, p.stderr))
+        for t in ("0.000", "0.025"):
+            self.assertRendered(os.path.join(pics, "qz_t%s.png" % t), (320, 240))
+
+    def test_stdin_and_bad_file(self):
+        good = self.record("a")
+        bad = os.path.join(self.tmp, "bad.json")
+        with open(good) as f:
+            text = f.read()
+        with open(bad, "w") as f:
+            f.write(text.replace('"q":[', '"q":[9,', 1))
+        pics = os.path.join(self.tmp, "pics")
+        p = subprocess.run([EXE, "snapshot", "--frames", "-", "--out", pics, "--size", "320x240"],
+                           input=bad + "\n" + good + "\n", capture_output=True, text=True,
+                           timeout=200, env=env_without_display())
+        self.assertNotEqual(p.returncode, 0, p.stdout + p.stderr)
+        errors = [ln for ln in p.stderr.splitlines() if bad in ln]
+        self.assertEqual(len(errors), 1, p.stderr)
+        self.assertIn("key 'frames[0].q'", errors[0])
+        self.assertIn("expected", errors[0])
+        for t in ("0.000", "0.025"):  # the good file after the bad one is drawn all the same
+            self.assertRendered(os.path.join(pics, "qz_t%s.png" % t), (320, 240))
 
 
 class VisualizeNoDisplay(VisualTest):
@@ -241,7 +295,15 @@ class BenchSnapshots(VisualTest):
         out = os.path.join(self.tmp, "b")
         p = run(["bench", os.path.join(HERE, "bench.yaml"), "--out", out, "--jobs", "2"])
         self.assertEqual(p.returncode, 0, "bench failed:\n%s\n%s" % (p.stdout, p.stderr))
-        self.assertIn("snapshots: 2 picture(s)", p.stdout)
+        # One line with the count and what the pictures cost beside the runs and after them.
+        self.assertRegex(p.stdout, r"snapshots: 2 picture\(s\) in .*; drawn beside the runs "
+                                   r"\([0-9.]+ s\), [0-9.]+ s after them, [0-9.]+ s CPU")
+        # Only the picture run recorded frames, and the marker lists its file.
+        runs = os.path.join(out, "runs", "wrist_feasible")
+        self.assertTrue(os.path.isfile(os.path.join(runs, "row_collapse", "0", "snapshot_frames.json")))
+        self.assertFalse(os.path.exists(os.path.join(runs, "osc_plain", "0", "snapshot_frames.json")))
+        with open(os.path.join(out, ".opspace-bench.json")) as f:
+            self.assertIn("runs/wrist_feasible/row_collapse/0/snapshot_frames.json", f.read())
         # The singular moment: the first host_singular row of the scenario's own controller.
         with open(os.path.join(out, "runs", "wrist_feasible", "row_collapse", "0", "trace.csv")) as f:
             rows = list(csv.DictReader(f))
@@ -254,6 +316,8 @@ class BenchSnapshots(VisualTest):
         for n in names:
             self.assertRendered(os.path.join(figs, n), (640, 480))
             self.assertIn("![%s](figures/%s)" % (n[:-4], n), report)
+        self.assertNotEqual(read_bytes(os.path.join(figs, names[0])),
+                            read_bytes(os.path.join(figs, names[1])))
 
 
 def main():

@@ -1,11 +1,12 @@
 // The benchmark's process pool and tables.
 #include <algorithm>
 #include <chrono>
-#include <cstring>
-#include <thread>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
+#include <memory>
 #include <sstream>
+#include <thread>
 
 #include <sys/wait.h>
 
@@ -16,6 +17,7 @@
 #include "opspace/robot_description.hpp"
 #include "opspace/runner/bench.hpp"
 #include "opspace/runner/bench_out.hpp"
+#include "opspace/runner/bench_pictures.hpp"
 #include "opspace/runner/children.hpp"
 #include "opspace/scenario.hpp"
 #include "run_files.hpp"
@@ -32,14 +34,27 @@ struct RunSlot {
   int repeat;
   std::string dir;
   pid_t pid = -1;
-  std::string outcome;  ///< "" until done; "ok" or what went wrong with the process.
+  std::string outcome;    ///< "" until done; "ok" or what went wrong with the process.
+  bool pictures = false;  ///< Records the frames of its scenario's pictures (bench_pictures.hpp).
 };
 
-const char* const kTiming[] = {"cycle_us_median", "cycle_us_p99", "heap_allocs_per_cycle", "wall_s"};
+const char* const kTiming[] = {"cycle_us_median", "cycle_us_p99", "heap_allocs_per_cycle",
+                               "wall_s"};
 
 pid_t spawnRun(const std::string& exe, const RunSlot& r) {
-  return spawnChild({exe, "run", r.dir + "/config.yaml", "--out", r.dir, "--quiet"},
-                    r.dir + "/log.txt");
+  std::vector<std::string> args = {exe, "run", r.dir + "/config.yaml", "--out", r.dir, "--quiet"};
+  if (r.pictures) args.push_back("--snapshot-frames");
+  return spawnChild(args, r.dir + "/log.txt");
+}
+
+/// The order runs start in: those the pictures need first, so that the pictures are drawn while
+/// the others run. The tables keep the order of `runs`.
+std::vector<std::size_t> startOrder(const std::vector<RunSlot>& runs) {
+  std::vector<std::size_t> order;
+  for (const bool first : {true, false})
+    for (std::size_t i = 0; i < runs.size(); ++i)
+      if (runs[i].pictures == first) order.push_back(i);
+  return order;
 }
 
 std::string exitText(int status) {
@@ -47,6 +62,11 @@ std::string exitText(int status) {
   if (WIFEXITED(status) && WEXITSTATUS(status) != 0)
     return "crashed (exit code " + std::to_string(WEXITSTATUS(status)) + ")";
   return "ok";
+}
+
+std::string shownName(std::string out) {  // as given, without trailing '/' ("T2/" is T2)
+  while (out.size() > 1 && out.back() == '/') out.pop_back();
+  return out;
 }
 
 std::string csvField(const std::string& s) {
@@ -140,28 +160,37 @@ std::string benchJson(const BenchConfig& b, double wall_s) {
   return w.str();
 }
 
-/// Runs every slot, `jobs` at a time; throws Interrupted (children reaped) after a signal.
-void runPool(std::vector<RunSlot>& runs, int jobs, const BenchConfig& b, const BenchOptions& o) {
+/// Runs every slot, `jobs` at a time, handing the frames of each picture run to `pictures` (if
+/// any) as it ends; throws Interrupted (children reaped) after a signal.
+void runPool(std::vector<RunSlot>& runs, int jobs, const BenchConfig& b, const BenchOptions& o,
+             BenchPictures* pictures) {
   const auto t0 = std::chrono::steady_clock::now();
+  const std::vector<std::size_t> order = startOrder(runs);
   std::size_t next = 0, done = 0, running = 0;
   while (done < runs.size()) {
     while (running < static_cast<std::size_t>(jobs) && next < runs.size()) {
-      runs[next].pid = spawnRun(o.self_exe, runs[next]);
+      RunSlot& r = runs[order[next]];
+      r.pid = spawnRun(o.self_exe, r);
       ++next;
       ++running;
     }
     int status = 0;
-    const pid_t pid = waitChild(-1, status);
+    struct rusage usage {};
+    const pid_t pid = waitChild(-1, status, &usage);
     if (pid < 0) throw std::logic_error("bench: no child process to wait for");
+    if (pictures && pid == pictures->pid()) pictures->reaped(status, usage);
     for (auto& r : runs)
       if (r.pid == pid && r.outcome.empty()) {
         r.outcome = exitText(status);
-        if (r.outcome == "ok" && !fs::exists(r.dir + "/summary.json")) r.outcome = "crashed (no summary)";
+        if (r.outcome == "ok" && !fs::exists(r.dir + "/summary.json"))
+          r.outcome = "crashed (no summary)";
+        if (pictures && r.pictures) pictures->runDone(r.scenario->name, r.dir, r.outcome == "ok");
         ++done;
         --running;
       }
     if (o.progress) {
-      const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const double el =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       const double eta = el / static_cast<double>(done) * static_cast<double>(runs.size() - done);
       std::fprintf(stderr, "\rbench %s: %zu/%zu runs done, %.0f s elapsed, ETA %.0f s   ",
                    b.name.c_str(), done, runs.size(), el, eta);
@@ -185,7 +214,7 @@ int writeTables(const BenchConfig& b, const std::vector<RunSlot>& runs, const st
                csvField(potentialsText(*r.controller)) + "," + std::to_string(r.repeat) + "," +
                std::to_string(runSeed(b, *r.scenario, r.repeat));
     const YAML::Node js = r.outcome == "ok" ? readJson(r.dir + "/summary.json")
-                                               : YAML::Node(YAML::NodeType::Undefined);
+                                            : YAML::Node(YAML::NodeType::Undefined);
     if (!js.IsDefined()) ++crashed;
     for (const SummaryField& f : summaryFields()) {  // a crashed run: how it died, no metrics
       const std::string name = f.name;
@@ -221,8 +250,19 @@ int benchInto(const BenchConfig& b, const BenchOptions& o, const std::string& ou
         std::ofstream(slot.dir + "/config.yaml") << runConfigText(b, s, c, r);
         runs.push_back(slot);
       }
+  std::unique_ptr<BenchPictures> pictures;
+  if (o.pictures) {
+    for (const BenchScenario& s : b.scenarios) {
+      const BenchController* c = &pictureController(b, s);
+      for (RunSlot& r : runs) r.pictures |= r.scenario == &s && r.controller == c && r.repeat == 0;
+    }
+    fs::create_directories(dir + "/figures");
+    pictures = std::make_unique<BenchPictures>(o.pictures(dir + "/figures"), dir + "/figures",
+                                               shownName(o.out_dir));
+  }
   const int jobs = o.jobs > 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
-  runPool(runs, jobs, b, o);
+  runPool(runs, jobs, b, o, pictures.get());
+  if (pictures) pictures->finish(std::chrono::steady_clock::now());
   const int crashed = writeTables(b, runs, dir);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   writeFileAtomically(dir + "/bench.json", benchJson(b, wall));

@@ -8,6 +8,7 @@
 
 #include <fcntl.h>
 #include <sys/prctl.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -68,14 +69,15 @@ void removeChild(pid_t pid) {
 }
 
 // In the child, between fork and exec: async-signal-safe calls only.
-[[noreturn]] void execChild(char* const* argv, const char* out, const char* cwd, pid_t parent,
-                            const sigset_t& mask) {
+[[noreturn]] void execChild(char* const* argv, const char* out, const char* cwd, int in,
+                            pid_t parent, const sigset_t& mask) {
   ::prctl(PR_SET_PDEATHSIG, SIGTERM);
   if (::getppid() != parent) ::_exit(127);  // the bench died before the prctl
   for (std::size_t i = 0; i < kNumSignals; ++i)
     if (g_installed[i]) ::signal(kSignals[i], SIG_DFL);
   ::sigprocmask(SIG_SETMASK, &mask, nullptr);
   if (cwd && ::chdir(cwd) != 0) ::_exit(127);
+  if (in >= 0 && ::dup2(in, 0) < 0) ::_exit(127);
   if (out) {
     const int fd = ::open(out, O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
     if (fd < 0 || ::dup2(fd, 1) < 0 || ::dup2(fd, 2) < 0) ::_exit(127);
@@ -122,7 +124,7 @@ void reraise(int signal) {
 }
 
 pid_t spawnChild(const std::vector<std::string>& args, const std::string& output_file,
-                 const std::string& cwd) {
+                 const std::string& cwd, int input_fd) {
   std::fflush(nullptr);  // what the bench printed comes before what the child prints
   std::vector<char*> argv;
   for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
@@ -140,7 +142,7 @@ pid_t spawnChild(const std::vector<std::string>& args, const std::string& output
   const pid_t pid = ::fork();
   if (pid == 0)
     execChild(argv.data(), output_file.empty() ? nullptr : output_file.c_str(),
-              cwd.empty() ? nullptr : cwd.c_str(), parent, old);
+              cwd.empty() ? nullptr : cwd.c_str(), input_fd, parent, old);
   const int err = errno;
   const bool registered = pid > 0 && addChild(pid);
   ::sigprocmask(SIG_SETMASK, &old, nullptr);
@@ -155,10 +157,10 @@ pid_t spawnChild(const std::vector<std::string>& args, const std::string& output
   return pid;
 }
 
-pid_t waitChild(pid_t pid, int& status) {
+pid_t waitChild(pid_t pid, int& status, struct rusage* usage) {
   for (;;) {
     if (g_signal) reapAllAndThrow();
-    const pid_t r = ::waitpid(pid, &status, 0);
+    const pid_t r = ::wait4(pid, &status, 0, usage);
     if (r > 0) {
       removeChild(r);
       return r;

@@ -40,9 +40,9 @@ struct ViewerOptions {
   std::string title = "opspace";  ///< First text line (e.g. the scenario name).
   /// Playback speed for Viewer::observe: simulated seconds per wall-clock second (1: real time).
   double rate = 1.0;
-  double frames_per_s = 30.0;           ///< Wall-clock frame rate of observe().
-  std::vector<Vec3> desired_path;       ///< Desired control-point positions, drawn as a line.
-  int width = 0, height = 0;            ///< Window size in pixels (0: the visualizer's own).
+  double frames_per_s = 30.0;      ///< Wall-clock frame rate of observe().
+  std::vector<Vec3> desired_path;  ///< Desired control-point positions, drawn as a line.
+  int width = 0, height = 0;       ///< Window size in pixels (0: the visualizer's own).
 };
 
 /// The simbody-visualizer program this build uses, or "" if none was found at configure time.
@@ -70,12 +70,13 @@ class Viewer {
   void setTrail(const std::vector<Vec3>& positions);
   /// Draws the last frame observed again and keeps the window for hold_s seconds.
   void finish(double hold_s);
-  /// False once the visualizer has gone (window closed, program died); draws are then skipped.
-  bool alive() const;
+  /// Another scenario in the same window (one viewer for many pictures): its title and desired
+  /// path; the path so far is cleared and the camera framed again at the next frame.
+  void setScene(const std::string& title, const std::vector<Vec3>& desired_path);
 
-  /// Writes what the window shows to a PNG of options.width x options.height (ImageMagick's
-  /// `import`; the window resized with xdotool when it is installed, else the image scaled).
-  /// Waits until the picture is steady first. Throws std::runtime_error on failure.
+  /// Writes the last frame drawn to a PNG of options.width x options.height, read from the X
+  /// server once the visualizer has drawn it (the window resized to that size at the first
+  /// picture; scaled when a window manager refuses). Throws std::runtime_error on failure.
   void saveImage(const std::string& png_path);
 
  private:
@@ -102,16 +103,5 @@ class VirtualDisplay {
   std::string previous_display_;
   bool had_display_ = false;
 };
-
-/// "" when PNGs can be written (ImageMagick's `import`), else why not.
-std::string imageToolProblem();
-
-/// The standard deviation of the pixel values of a PNG, 0..1 (ImageMagick's `identify`), and
-/// its size. Throws std::runtime_error when the file cannot be read.
-struct ImageStats {
-  int width = 0, height = 0;
-  double standard_deviation = 0.0;
-};
-ImageStats imageStats(const std::string& png_path);
 
 }  // namespace opspace::sim

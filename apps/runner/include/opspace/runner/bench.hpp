@@ -17,14 +17,14 @@ namespace opspace {
 struct BenchController {
   std::string label;
   std::string description;
-  YamlNode strategy;    ///< The `strategy` block (name + params).
+  YamlNode strategy;                   ///< The `strategy` block (name + params).
   std::optional<YamlNode> potentials;  ///< The `potentials` block, or none.
   std::optional<YamlNode> control;     ///< Optional `control` block (gains, compensation).
 };
 
 struct BenchScenario {
   std::string name;
-  std::string file;        ///< Absolute path.
+  std::string file;  ///< Absolute path.
   std::string description;
   std::string reproduces;  ///< Paper figures, e.g. "A3/A4".
   std::string seed_name;   ///< Seeds are drawn by this name: a claim's twin uses its scenario's.
@@ -44,13 +44,16 @@ struct BenchConfig {
 
 struct BenchOptions {
   std::string out_dir;
-  int jobs = 0;          ///< 0: all cores.
-  bool report = true;    ///< Run scripts/report.py at the end.
+  int jobs = 0;        ///< 0: all cores.
+  bool report = true;  ///< Run scripts/report.py at the end.
   bool progress = true;
   std::string self_exe;  ///< The opspace program to run each child with.
   /// Called with the staging folder once the tables are in it, before the swap: what it writes
   /// there (figures, report) is part of the output.
   std::function<void(const std::string& dir)> finish;
+  /// The pictures of the arm (opspace/runner/bench_pictures.hpp): given the folder to write them
+  /// in (the staging folder's figures/), the command of the drawing process. Unset: none.
+  std::function<std::vector<std::string>(const std::string& figures)> pictures;
 };
 
 /// Loads and validates a bench file, and every run it defines (scenario keys and plugin

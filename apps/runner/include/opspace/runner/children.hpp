@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include <sys/resource.h>
 #include <sys/types.h>
 
 namespace opspace {
@@ -33,13 +34,15 @@ int pendingSignal();
 [[noreturn]] void reraise(int signal);
 
 /// Starts `args` (args[0]: the program's path), its stdout and stderr into `output_file` (if not
-/// empty), in `cwd` (if not empty). Throws Interrupted if a signal came first.
+/// empty), in `cwd` (if not empty), its stdin from `input_fd` (if >= 0). Throws Interrupted if a
+/// signal came first.
 pid_t spawnChild(const std::vector<std::string>& args, const std::string& output_file = "",
-                 const std::string& cwd = "");
+                 const std::string& cwd = "", int input_fd = -1);
 
 /// Reaps `pid` (or, for -1, any child) and returns its pid, or -1 if there is none; `status` as
-/// waitpid's. Throws Interrupted (after reaping every child) once a signal came.
-pid_t waitChild(pid_t pid, int& status);
+/// waitpid's, `usage` (if given) the child's resource use with its own reaped children's (wait4).
+/// Throws Interrupted (after reaping every child) once a signal came.
+pid_t waitChild(pid_t pid, int& status, struct rusage* usage = nullptr);
 
 /// spawnChild then waitChild: the exit code, or -1 if it did not exit normally.
 int runChild(const std::vector<std::string>& args, const std::string& output_file = "",
