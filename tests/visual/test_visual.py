@@ -320,6 +320,71 @@ class BenchSnapshots(VisualTest):
                             read_bytes(os.path.join(figs, names[1])))
 
 
+def children_of(pid):
+    """The pids whose parent is pid (from /proc)."""
+    out = []
+    for d in os.listdir("/proc"):
+        if not d.isdigit():
+            continue
+        try:
+            with open("/proc/%s/stat" % d) as f:
+                stat = f.read()
+        except OSError:
+            continue
+        if int(stat[stat.rindex(")") + 2:].split()[1]) == pid:
+            out.append(int(d))
+    return out
+
+
+def alive(pid):
+    """True while pid runs (a zombie, reaped by nobody yet, counts as gone)."""
+    try:
+        with open("/proc/%d/stat" % pid) as f:
+            stat = f.read()
+    except OSError:
+        return False
+    return stat[stat.rindex(")") + 2] != "Z"
+
+
+class BenchPicturesSignal(VisualTest):
+    """SIGTERM while the bench's drawing process lives: the bench ends by the signal, and the
+    drawing process, its Xvfb and its visualizer are gone with the staging folder."""
+    needs_xvfb = True
+
+    def test_sigterm(self):
+        bench = os.path.join(self.tmp, "long.yaml")
+        with open(os.path.join(HERE, "bench.yaml")) as f:
+            text = f.read()
+        scen = os.path.abspath(os.path.join(HERE, "..", "..", "configs", "scenarios"))
+        with open(bench, "w") as f:
+            f.write(text.replace("../../configs/scenarios", scen)
+                    .replace("duration_s: 2.0", "duration_s: 8.0"))
+        out = os.path.join(self.tmp, "X")
+        p = subprocess.Popen([EXE, "bench", bench, "--out", out, "--jobs", "1", "--snapshots"],
+                             stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                             env=env_without_display())
+        staging = out + ".partial-%d" % p.pid
+        drawer, helpers = None, []
+        deadline = time.monotonic() + 120
+        while p.poll() is None and time.monotonic() < deadline:
+            drawer = next((c for c in children_of(p.pid)
+                           if b"--frames" in open("/proc/%d/cmdline" % c, "rb").read()), None)
+            helpers = children_of(drawer) if drawer else []
+            if helpers:  # its Xvfb is up (and the first run goes on)
+                break
+            time.sleep(0.05)
+        self.assertTrue(helpers, "no drawing process with an Xvfb came up")
+        p.send_signal(signal.SIGTERM)
+        _, err = p.communicate(timeout=60)
+        self.assertEqual(p.returncode, -signal.SIGTERM, err)
+        self.assertFalse(os.path.exists(staging))
+        self.assertFalse(os.path.exists(out))
+        deadline = time.monotonic() + 20
+        while any(alive(x) for x in [drawer] + helpers):
+            self.assertLess(time.monotonic(), deadline, "the drawing process or its Xvfb lives on")
+            time.sleep(0.05)
+
+
 def main():
     if len(sys.argv) != 2:
         sys.stderr.write("usage: test_visual.py CLASS\n")
