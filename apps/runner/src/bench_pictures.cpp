@@ -79,16 +79,16 @@ BenchPictures::~BenchPictures() {
 }
 
 void BenchPictures::runDone(const std::string& scenario, const std::string& run_dir, bool ok) {
-  if (!ok) {
-    std::fprintf(stderr, "\nsnapshots: %s: its run %s did not finish; no pictures of it\n",
-                 scenario.c_str(), run_dir.c_str());
+  if (!ok) {  // named in the output folder, not the staging folder it is swapped in from
+    const std::string staging = figures_.substr(0, figures_.rfind('/'));
+    std::fprintf(stderr, "\nsnapshots: %s: its run %s%s did not finish; no pictures of it\n",
+                 scenario.c_str(), shown_.c_str(), run_dir.substr(staging.size()).c_str());
     ++failed_runs_;
     return;
   }
   const std::string line = run_dir + "/snapshot_frames.json\n";
   if (feed_ < 0 || ended_) return;
-  const ssize_t n = ::send(feed_, line.data(), line.size(), MSG_NOSIGNAL);
-  if (n == static_cast<ssize_t>(line.size())) ++sent_;
+  ::send(feed_, line.data(), line.size(), MSG_NOSIGNAL);  // if it ended, finish() says so
 }
 
 void BenchPictures::reaped(int status, const struct rusage& usage) {

@@ -45,7 +45,7 @@ class BenchPictures {
   bool ended_ = false;
   int status_ = 0;
   struct rusage usage_ {};
-  int sent_ = 0, failed_runs_ = 0;
+  int failed_runs_ = 0;
   std::string figures_, shown_;
   std::chrono::steady_clock::time_point start_;
 };
