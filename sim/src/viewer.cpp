@@ -332,6 +332,7 @@ struct Viewer::Impl {
   unsigned long window = 0;                // the window's id, once found
   RgbImage shown;                          // what the window showed at the last picture
   bool camera_placed = false;
+  bool camera_moved = false;  // since the last picture
   pid_t gui_pid = -1;  // the simbody-visualizer process (a child of this one)
   // Pacing of observe().
   bool started = false;
@@ -391,6 +392,7 @@ struct Viewer::Impl {
     }
     viz->setCameraTransform(SimTK::Transform(SimTK::Rotation(m, true), toSim(eye)));
     camera_placed = true;
+    camera_moved = true;
   }
 
   void drawNow(const ViewFrame& f) {
@@ -656,15 +658,17 @@ unsigned long Viewer::Impl::pictureWindow() {
   return window;
 }
 
-/// The window's pixels once the overlay's frame is drawn there. Usually the frame is sent once
-/// and the window read until it changes: only this scene is in flight, so the first change is
-/// its picture. The sure way (sendAndWaitDrawn) when there is nothing to compare with (the first
-/// picture, after the resize) or no change came within kChangeWait (the same pixels again, or
-/// a slow machine). A blank window (an empty scene, its "View" menu on white) is sent again,
+/// The window's pixels once the overlay's frame is drawn there. Usually the frame is sent and
+/// the window read until it changes: only this scene is in flight, so the first change is its
+/// picture. The sure way (sendAndWaitDrawn) when there is nothing to compare with (the first
+/// picture, after the resize), when the camera moved (a new scene: the camera command travels
+/// apart from the frame, and the previous frame may be drawn again from the new camera first),
+/// or when no change came within kChangeWait (the same pixels again, or a slow machine). A blank window (an empty scene, its "View" menu on white) is sent again,
 /// for up to kPictureTimeout; then a one-line error says what was seen.
 RgbImage Viewer::Impl::drawnPicture() {
   const auto start = Clock::now();
-  bool sure = shown.rgb.empty();
+  bool sure = shown.rgb.empty() || camera_moved;
+  camera_moved = false;
   if (!sure) viz->drawFrameNow(state);
   const auto sent = Clock::now();
   for (;; std::this_thread::sleep_for(std::chrono::milliseconds(8))) {
