@@ -35,7 +35,7 @@ std::string selfExe() {
 }
 
 void runBenchCmd(const BenchCmdOptions& o) {
-  checkBenchOutDir(benchOutDir(o.out));           // before loading: refused folders fail at once
+  checkBenchOutDir(benchOutDir(o.out));  // before loading: refused folders fail at once
   const BenchConfig bench = loadBench(o.config, o.engine);  // validates every run first
   const bool want_snapshots = o.snapshots || (!o.no_snapshots && !o.no_report);
   const std::string snapshots_off = want_snapshots ? snapshotProblem() : "";

@@ -333,7 +333,7 @@ struct Viewer::Impl {
   RgbImage shown;                          // what the window showed at the last picture
   bool camera_placed = false;
   bool camera_moved = false;  // since the last picture
-  pid_t gui_pid = -1;  // the simbody-visualizer process (a child of this one)
+  pid_t gui_pid = -1;         // the simbody-visualizer process (a child of this one)
   // Pacing of observe().
   bool started = false;
   Clock::time_point wall0;
@@ -663,8 +663,9 @@ unsigned long Viewer::Impl::pictureWindow() {
 /// picture. The sure way (sendAndWaitDrawn) when there is nothing to compare with (the first
 /// picture, after the resize), when the camera moved (a new scene: the camera command travels
 /// apart from the frame, and the previous frame may be drawn again from the new camera first),
-/// or when no change came within kChangeWait (the same pixels again, or a slow machine). A blank window (an empty scene, its "View" menu on white) is sent again,
-/// for up to kPictureTimeout; then a one-line error says what was seen.
+/// or when no change came within kChangeWait (the same pixels again, or a slow machine). A blank
+/// window (an empty scene, its "View" menu on white) is sent again, for up to kPictureTimeout; then
+/// a one-line error says what was seen.
 RgbImage Viewer::Impl::drawnPicture() {
   const auto start = Clock::now();
   bool sure = shown.rgb.empty() || camera_moved;
