@@ -92,7 +92,7 @@ void registerBenchCommand(CLI::App& app) {
   cmd->add_flag("--no-report", o->no_report, "Write the tables only, not report.md and figures");
   cmd->add_flag("--snapshots", o->snapshots,
                 "Render each scenario's start and singular moment into OUT/figures (default: on "
-                "with the report when Xvfb and ImageMagick are installed)");
+                "with the report when Xvfb is installed; drawn while the runs go on)");
   cmd->add_flag("--no-snapshots", o->no_snapshots, "No pictures of the arm")
       ->excludes("--snapshots");
   cmd->callback([o] { runBenchCmd(*o); });
