@@ -8,6 +8,8 @@ add_library(opspace_sim STATIC
   src/joint_friction.cpp
   src/rotor_coupler.cpp
   src/viewer.cpp
+  src/window_capture.cpp
+  src/png_file.cpp
   src/x11_tools.cpp
   src/engine.cpp
   src/mujoco_model.cpp
@@ -19,7 +21,12 @@ target_include_directories(opspace_sim PUBLIC
   $<INSTALL_INTERFACE:include>)
 # SYSTEM: Simbody's own headers are not held to our warning flags.
 target_include_directories(opspace_sim SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})
-target_link_libraries(opspace_sim PUBLIC opspace_core PRIVATE ${Simbody_LIBRARIES} opspace_warnings)
+# The viewer's pictures: read from the X server (libX11, which libsimbody-dev brings) and written
+# with libpng (scripts/deps).
+find_package(X11 REQUIRED)
+find_package(PNG REQUIRED)
+target_link_libraries(opspace_sim PUBLIC opspace_core
+                      PRIVATE ${Simbody_LIBRARIES} X11::X11 PNG::PNG opspace_warnings)
 # MuJoCo 2.2.2, the second engine (Debian: libmujoco-dev). Its CMake package names a folder that
 # Debian does not ship (/usr/include/libqhull_r), so header and library are found directly.
 find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)
