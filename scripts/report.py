@@ -39,7 +39,8 @@ OPTIONAL_COLUMNS = ["rms_pos_err_ref_mm", "max_pos_err_ref_mm", "rms_ori_err_ref
                     "win_max_pos_err_mm", "win_rms_ori_err_deg", "win_max_ori_err_deg",
                     "win_rms_pos_err_ref_mm", "win_max_pos_err_ref_mm", "win_rms_ori_err_ref_deg",
                     "win_max_ori_err_ref_deg", "time_to_goal_s", "goal_reached",
-                    "peak_exit_torque_ratio"]
+                    "reference_end_s", "goal_deadline_s", "peak_exit_torque_ratio",
+                    "unreachable_mm"]
 OPTIONAL_TEXT_COLUMNS = ["flags"]
 METRICS = SUMMARY_COLUMNS[8:] + OPTIONAL_COLUMNS
 TIMING_COLUMNS = ["scenario", "controller", "repeat", "cycle_us_median", "cycle_us_p99",
@@ -55,7 +56,7 @@ TABLE_METRICS = [  # (column, header); optional columns are left out when absent
     ("peak_exit_torque_ratio", "peak exit torque ratio"), ("saturated_fraction", "saturated fraction"),
     ("peak_torque_rate_Nm_s", "peak torque rate (N m/s)"),
     ("peak_joint_speed_rad_s", "peak joint speed (rad/s)"), ("time_singular_s", "time singular (s)"),
-    ("restarts", "restarts")]
+    ("unreachable_mm", "unreachable need (mm)"), ("restarts", "restarts")]
 class InputError(Exception):
     pass
 
@@ -301,7 +302,8 @@ def twins_of(specs):
     """scenario -> its twin, from the claims."""
     out = {}
     for s in specs or []:
-        out.setdefault(s["scenario"], s["twin"])
+        if "twin" in s:   # a bound claim has none
+            out.setdefault(s["scenario"], s["twin"])
     return out
 
 
@@ -699,12 +701,43 @@ def md_claims(x):
              "(Student t interval, mean ± t(0.975, n-1) s/sqrt(n)) is below 0 for every metric, "
              "does not hold if the lower bound is above 0 for one, and is inconclusive otherwise; "
              "a diverged, failed or crashed repeat counts against it. Kind `exceeds_twin` (the "
-             "control fails): the opposite sense. Kind `goal`: holds if every repeat reaches the "
-             "goal with its final errors under the floors, whatever the transient; does not hold "
-             "if a majority does not. The floors and the factor are choices, not derived "
+             "control fails): the opposite sense. Kind `goal`: a repeat passes if the run "
+             "reaches the goal with its final errors under the floors, whatever the transient, "
+             "by its paired deadline: its own (end of the reference in use + settle_s, the run "
+             "status's) or, if later, the one its twin measured under the same conditions: "
+             "time after the reference end at most max(settle_s, factor x the twin's); a twin "
+             "that never reaches the goal makes the deadline the run's end. Holds if every repeat "
+             "passes, does not hold if a majority does not. Kind `bound`: a metric at most its "
+             "maximum in every counted repeat of each listed scenario (a null value, e.g. no "
+             "re-anchor, is not counted). The floors and the factor are choices, not derived "
              "(quantisation alone gives about 0.1 mm and 0.02 deg).")
     L.append("")
     L += report_claims.markdown(x["results"], md_table)
+    L += md_unreachable(x)
+    return L
+
+
+def md_unreachable(x):
+    """The runs whose path asked for a sense no motion can take at a lock (flag unreachable)."""
+    if "unreachable_mm" not in x["metrics"]:
+        return []
+    rows = []
+    for (s, c), cell in sorted(x["cells"].items()):
+        hit = [r for r in cell.runs if "unreachable" in (r.get("flags") or "").split("+")]
+        if hit:
+            rows.append([s, c, "%d of %d" % (len(hit), len(cell.runs)),
+                         fmt(max(r["unreachable_mm"] for r in hit))])
+    L = ["### Unreachable senses", ""]
+    if not rows:
+        return L + ["No run's path asked for a motion along a lost direction in a sense the arm "
+                    "cannot take at that lock (head lock toward z0, elbow lock outward at the "
+                    "stretch or inward at the fold; `unreachable_mm` at most the goal floor).", ""]
+    L.append("These runs' paths asked, at a lock, for motion in a sense no motion can take (head "
+             "lock toward z0, elbow lock outward at the stretch or inward at the fold; flag "
+             "`unreachable`): the escapes give it no drive, so the goal cannot be reached that way.")
+    L.append("")
+    L.append(md_table(["scenario", "controller", "repeats flagged", "max unreachable_mm"], rows))
+    L.append("")
     return L
 
 

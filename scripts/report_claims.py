@@ -15,9 +15,25 @@ The criteria (docs/benchmark-claims.md):
                 bound is above 0, does not if the upper bound is below 0; the claim holds if one
                 metric holds, does not if every one does not. A failed singular run counts for
                 it; a failed twin leaves the pair undecided.
-  goal          a repeat passes when it reached the goal (goal_reached = 1) with each final error
-                under its floor, whatever the transient. Holds if every repeat passes, does not
-                hold if a majority fails, inconclusive otherwise.
+  goal          a repeat passes when the run reached the goal (under the goal floors from
+                time_to_goal_s to its end) with each final error under its floor, whatever the
+                transient, by its paired deadline. Lateness L = time_to_goal_s - reference_end_s
+                (after the end of the reference in use); the run's own allowance is settle_s =
+                goal_deadline_s - reference_end_s (goal.hpp, the run status's). The deadline is
+                the later of its own (goal_reached = 1) and the twin's measured one:
+                L_r <= max(settle_s, factor * L_twin_r), d_r = L_r - max(factor L_twin_r, settle_s)
+                in the form of kind twin. A twin that ran to its end without reaching the goal
+                gives no finite L_twin: its lateness exceeds the time its run had left, so the
+                deadline is the end of the run (the run passes if it reached the goal at all). A
+                failed singular repeat fails; a failed twin fails the pair unless the run met its
+                own deadline. Holds if every repeat passes, does not hold if a majority fails,
+                inconclusive otherwise.
+  bound         a metric under a maximum on every listed scenario (no twin): per scenario, a
+                repeat passes when each metric is at most its max; a failed repeat fails; a null
+                value (e.g. peak_exit_torque_ratio of a run with no re-anchor) is not counted. A
+                scenario holds if every counted repeat passes (and one is counted), does not hold
+                if a majority of its counted repeats fail, is inconclusive otherwise; the claim
+                holds if every scenario holds, does not hold if one does not.
 """
 
 import math
@@ -25,7 +41,10 @@ import math
 HOLDS, FAILS, INCONCLUSIVE = "holds", "does not hold", "inconclusive"
 NOT_EVALUATED = "not evaluated"
 FAILED_STATUSES = ("diverged", "failed", "crashed")
-KINDS = ("twin", "exceeds_twin", "goal")
+KINDS = ("twin", "exceeds_twin", "goal", "bound")
+# Columns a goal claim reads besides its metrics.
+GOAL_COLUMNS = ("goal_reached", "time_to_goal_s", "reference_end_s", "goal_deadline_s")
+TIME_EPS = 1e-9   # s: times are multiples of the control period
 
 # Two-sided 95 % quantiles t(0.975, df) of Student's t (standard tables); between the listed
 # degrees of freedom, linear in 1/df (error below 1e-3 in t).
@@ -113,20 +132,31 @@ def claim_specs(bench):
         where = "bench.json: claims[%d]" % i
         if not isinstance(c, dict):
             raise ValueError("%s is not an object" % where)
-        for k in ("id", "label", "kind", "scenario", "twin", "metrics", "factor", "controllers"):
+        if c.get("kind") not in KINDS:
+            raise ValueError("%s: kind '%s', expected one of %s" % (where, c.get("kind"), ", ".join(KINDS)))
+        bound = c["kind"] == "bound"
+        keys = (("id", "label", "kind", "scenarios", "metrics", "controllers") if bound else
+                ("id", "label", "kind", "scenario", "twin", "metrics", "factor", "controllers"))
+        for k in keys:
             if k not in c:
                 raise ValueError("%s lacks '%s'" % (where, k))
-        if c["kind"] not in KINDS:
-            raise ValueError("%s: kind '%s', expected one of %s" % (where, c["kind"], ", ".join(KINDS)))
+        limit = "max" if bound else "floor"
         ms = c["metrics"]
         if (not isinstance(ms, list) or not ms
                 or not all(isinstance(m, dict) and isinstance(m.get("name"), str)
-                           and isinstance(m.get("floor"), (int, float)) for m in ms)):
-            raise ValueError("%s: metrics must be a list of {name, floor}" % where)
-        if not isinstance(c["factor"], (int, float)) or not isinstance(c["controllers"], list):
+                           and isinstance(m.get(limit), (int, float)) for m in ms)):
+            raise ValueError("%s: metrics must be a list of {name, %s}" % (where, limit))
+        if bound and (not isinstance(c["scenarios"], list) or not c["scenarios"]):
+            raise ValueError("%s: scenarios must be a non-empty list" % where)
+        if (not bound and not isinstance(c["factor"], (int, float))) or not isinstance(c["controllers"], list):
             raise ValueError("%s: factor must be a number and controllers a list" % where)
         out.append(c)
     return out
+
+
+def scenarios_of(spec):
+    """The scenarios a claim reads: its scenario and twin, or (kind bound) its list."""
+    return list(spec["scenarios"]) if spec["kind"] == "bound" else [spec["scenario"], spec["twin"]]
 
 
 # ---------------------------------------------------------------------------------------------
@@ -135,17 +165,17 @@ def claim_specs(bench):
 def missing_labels(spec, ctrl, by, scenarios, controllers, columns):
     """What a claim needs for this controller that the bench does not have, named."""
     miss = []
-    for s in (spec["scenario"], spec["twin"]):
+    for s in scenarios_of(spec):
         if s not in scenarios:
             miss.append("scenario '%s'" % s)
     if ctrl not in controllers:
         miss.append("controller '%s'" % ctrl)
-    need = [m["name"] for m in spec["metrics"]] + (["goal_reached"] if spec["kind"] == "goal" else [])
+    need = [m["name"] for m in spec["metrics"]] + (list(GOAL_COLUMNS) if spec["kind"] == "goal" else [])
     for m in need:
         if m not in columns:
             miss.append("summary.csv column '%s'" % m)
     if not miss:
-        for s in (spec["scenario"], spec["twin"]):
+        for s in scenarios_of(spec):
             if not by.get((s, ctrl)):
                 miss.append("runs of scenario '%s' with controller '%s'" % (s, ctrl))
     return miss
@@ -212,24 +242,89 @@ def eval_twin(spec, S, T):
     return combine(spec["kind"], verdicts), metrics
 
 
-def goal_passes(spec, run):
-    if failed(run) or value(run, "goal_reached") != 1:
-        return False
+def finals_under(spec, run):
     return all(value(run, m["name"]) is not None and value(run, m["name"]) < float(m["floor"])
                for m in spec["metrics"])
 
 
+def goal_passes(spec, run):
+    """The run met its own deadline (goal_reached: reference end + settle_s), finals under floors."""
+    return not failed(run) and value(run, "goal_reached") == 1 and finals_under(spec, run)
+
+
+def reached_at_all(spec, run):
+    """Under the goal floors from some time to the end of the run, finals under floors."""
+    return (not failed(run) and value(run, "time_to_goal_s") is not None
+            and value(run, "reference_end_s") is not None and finals_under(spec, run))
+
+
+def lateness(run):
+    return value(run, "time_to_goal_s") - value(run, "reference_end_s")
+
+
+def goal_pair(spec, a, b):
+    """One paired repeat of a goal claim: (passes, allowance in s after the reference end or None,
+    why). a: the singular run, b: its twin (None when missing)."""
+    if failed(a):
+        return False, None, "run failed"
+    if goal_passes(spec, a):
+        return True, None, "own deadline"
+    if not reached_at_all(spec, a):
+        return False, None, "not reached"
+    if failed(b):
+        return False, None, "twin failed"
+    if not reached_at_all(spec, b):
+        return True, math.inf, "twin never reached: deadline the run's end"
+    settle = value(a, "goal_deadline_s") - value(a, "reference_end_s")
+    allowance = max(settle, float(spec["factor"]) * lateness(b))
+    ok = lateness(a) <= allowance + TIME_EPS
+    return ok, allowance, "twin's deadline" if ok else "later than the twin's deadline"
+
+
 def eval_goal(spec, S, T):
-    n = len(S)
-    n_pass = sum(1 for r in S.values() if goal_passes(spec, r))
+    pairs = {r: goal_pair(spec, S[r], T.get(r)) for r in sorted(S)}
+    n = len(pairs)
+    n_pass = sum(1 for p in pairs.values() if p[0])
     v = HOLDS if n and n_pass == n else FAILS if n - n_pass > n / 2.0 else INCONCLUSIVE
+    late = lambda runs: mean_ci([lateness(r) for r in runs.values() if reached_at_all(spec, r)])
+    finite = [p[1] for p in pairs.values() if p[1] is not None and math.isfinite(p[1])]
     info = {"n": n, "n_pass": n_pass, "twin_n": len(T),
+            "n_own": sum(1 for p in pairs.values() if p[2] == "own deadline"),
+            "n_twin_never": sum(1 for p in pairs.values() if p[1] == math.inf),
             "twin_pass": sum(1 for r in T.values() if goal_passes(spec, r)),
             "n_failed": sum(1 for r in S.values() if failed(r)),
+            "fails": [(r, p[2]) for r, p in pairs.items() if not p[0]],
             "time_to_goal": ci_of(S, "time_to_goal_s"), "twin_time_to_goal": ci_of(T, "time_to_goal_s"),
+            "lateness": late(S), "twin_lateness": late(T), "allowance": mean_ci(finite),
             "finals": [(m["name"], float(m["floor"]), ci_of(S, m["name"]), ci_of(T, m["name"]))
                        for m in spec["metrics"]]}
     return v, info
+
+
+def eval_bound(spec, by, ctrl):
+    """Per scenario: repeats counted, passing, failing; the verdicts combined (one fails: fails)."""
+    per, verdicts = [], []
+    for s in spec["scenarios"]:
+        runs = by[(s, ctrl)]
+        n = n_pass = 0
+        worst = {m["name"]: None for m in spec["metrics"]}
+        for r in sorted(runs):
+            run = runs[r]
+            if failed(run):
+                n += 1
+                continue
+            vals = [(m["name"], value(run, m["name"]), float(m["max"])) for m in spec["metrics"]]
+            if any(v is None for _, v, _ in vals):
+                continue   # not applicable in this run (e.g. no re-anchor)
+            n += 1
+            n_pass += all(v <= mx for _, v, mx in vals)
+            for name, v, _ in vals:
+                worst[name] = v if worst[name] is None else max(worst[name], v)
+        v = HOLDS if n and n_pass == n else FAILS if n - n_pass > n / 2.0 else INCONCLUSIVE
+        verdicts.append(v)
+        per.append({"scenario": s, "n": n, "n_pass": n_pass, "of": len(runs), "worst": worst,
+                    "verdict": v})
+    return combine("bound", verdicts), per
 
 
 def evaluate(specs, by, scenarios, controllers, columns):
@@ -241,6 +336,10 @@ def evaluate(specs, by, scenarios, controllers, columns):
             miss = missing_labels(spec, c, by, scenarios, controllers, columns)
             if miss:
                 rows.append({"controller": c, "verdict": NOT_EVALUATED, "missing": miss})
+                continue
+            if spec["kind"] == "bound":
+                v, per = eval_bound(spec, by, c)
+                rows.append({"controller": c, "verdict": v, "bound": per})
                 continue
             S, T = by[(spec["scenario"], c)], by[(spec["twin"], c)]
             seeds_differ = [r for r in S if r in T and S[r]["seed"] != T[r]["seed"]]
@@ -260,7 +359,7 @@ def evaluate(specs, by, scenarios, controllers, columns):
 def ranking(spec, by, ctrls):
     """Paired differences (same seed) of each controller's metric against the claim's first
     evaluated controller, on the singular scenario: [(metric, controller, ci, word)]."""
-    if len(ctrls) < 2 or spec["kind"] == "goal":
+    if len(ctrls) < 2 or spec["kind"] in ("goal", "bound"):
         return []
     ref, out = ctrls[0], []
     R = by[(spec["scenario"], ref)]
@@ -287,14 +386,29 @@ def ranking(spec, by, ctrls):
 def numbers_text(spec, row):
     if row["verdict"] == NOT_EVALUATED:
         return "missing: " + ", ".join(row["missing"])
-    if spec["kind"] == "goal":
+    if spec["kind"] == "bound":
+        text = "; ".join(
+            "%s: %d of %d counted repeats within (%d runs; worst %s) -> %s" % (
+                p["scenario"], p["n_pass"], p["n"], p["of"],
+                ", ".join("%s %s (max %s)" % (n, fmt(w), fmt(float(m["max"])))
+                          for (n, w), m in zip(p["worst"].items(), spec["metrics"])),
+                p["verdict"])
+            for p in row["bound"])
+    elif spec["kind"] == "goal":
         g = row["goal"]
-        parts = ["%d of %d repeats reach the goal with final errors under the floors (%d failed)"
-                 % (g["n_pass"], g["n"], g["n_failed"]),
-                 "time to goal %s s" % fmt_ci(g["time_to_goal"])]
+        parts = ["%d of %d repeats reach the goal with final errors under the floors by their "
+                 "deadline (%d by their own, reference end + settle_s; %d failed)"
+                 % (g["n_pass"], g["n"], g["n_own"], g["n_failed"]),
+                 "time to goal %s s" % fmt_ci(g["time_to_goal"]),
+                 "after the reference end %s s, twin %s s, paired allowance %s s%s" % (
+                     fmt_ci(g["lateness"]), fmt_ci(g["twin_lateness"]), fmt_ci(g["allowance"]),
+                     "; %d pairs with a twin that never reached it (deadline: the run's end)"
+                     % g["n_twin_never"] if g["n_twin_never"] else "")]
         parts += ["%s %s (floor %s)" % (n, fmt_ci(ci), fmt(f)) for n, f, ci, _ in g["finals"]]
-        parts.append("twin: %d of %d pass, time to goal %s s" % (g["twin_pass"], g["twin_n"],
-                                                                fmt_ci(g["twin_time_to_goal"])))
+        parts.append("twin: %d of %d by its own deadline, time to goal %s s" % (
+            g["twin_pass"], g["twin_n"], fmt_ci(g["twin_time_to_goal"])))
+        if g["fails"]:
+            parts.append("failing repeats: %s" % ", ".join("%d (%s)" % f for f in g["fails"]))
         text = "; ".join(parts)
     else:
         text = "; ".join(
@@ -323,9 +437,14 @@ def markdown(results, md_table):
         s = res["spec"]
         L.append("### %s" % s["id"])
         L.append("")
-        L.append("%s. Scenario `%s`, twin `%s`, kind `%s`, factor %s, floors %s." % (
-            s["label"], s["scenario"], s["twin"], s["kind"], fmt(float(s["factor"])),
-            ", ".join("%s %s" % (m["name"], fmt(float(m["floor"]))) for m in s["metrics"])))
+        if s["kind"] == "bound":
+            L.append("%s. Scenarios %s, kind `bound`, maxima %s." % (
+                s["label"], ", ".join("`%s`" % x for x in s["scenarios"]),
+                ", ".join("%s %s" % (m["name"], fmt(float(m["max"]))) for m in s["metrics"])))
+        else:
+            L.append("%s. Scenario `%s`, twin `%s`, kind `%s`, factor %s, floors %s." % (
+                s["label"], s["scenario"], s["twin"], s["kind"], fmt(float(s["factor"])),
+                ", ".join("%s %s" % (m["name"], fmt(float(m["floor"]))) for m in s["metrics"])))
         L.append("")
         if res["ranking"]:
             L.append("Paired differences on `%s` (same seed), controller minus %s:"

@@ -60,10 +60,33 @@ controllers:
 #                      crashed repeat counts against it.
 #   kind exceeds_twin: the opposite sense (the control fails): holds when the lower bound is above
 #                      0 for one metric, does not hold when the upper bound is below 0 for every one.
-#   kind goal:         holds when every repeat reaches the goal (goal_reached, within the path
-#                      time plus the settling allowance, docs/scenario-config.md) with the final
-#                      errors under the floors, whatever the transient; does not hold when a
-#                      majority does not; inconclusive otherwise.
+#   kind goal:         a repeat passes when the run reaches the goal (under the goal floors from
+#                      time_to_goal_s to its end) with the final errors under the floors, whatever
+#                      the transient, by its paired deadline; holds when every repeat passes, does
+#                      not hold when a majority does not, inconclusive otherwise. The deadline, as
+#                      time after the end of the reference in use (L = time_to_goal_s -
+#                      reference_end_s), is L_r <= max(settle_s, factor L_twin_r): the run's own
+#                      allowance settle_s (goal.settle_s, the one value the run status uses:
+#                      goal_reached) or, when later, what its twin measured on the same repeat.
+#                      Why: settle_s is the 2 % settling time of the ideal PD loop (goal.hpp);
+#                      under stiction and a 20 % compensation error the last millimetre creeps at
+#                      a rate set by friction, not by the singularity, and the twin (same motion,
+#                      duration, seed, model and friction errors, away from every singularity)
+#                      measures that creep. So the claim compares like with like, in the form of
+#                      kind twin (d = L - max(factor L_twin, floor), the floor being settle_s),
+#                      with no new constant. Under ideal conditions the twins settle within
+#                      settle_s and the rule is the run status's. A twin that ran to its end
+#                      without reaching the goal has a lateness beyond the time it had left: the
+#                      deadline is then the end of the run (the run passes if it reaches the goal
+#                      at all). A failed run fails its repeat; a failed twin fails the pair unless
+#                      the run met its own deadline. The resolution is the run's hold after the
+#                      path (1.5 s): a deadline past the run's end is the run's end.
+#   kind bound:        a metric at most its maximum (`max`) on every listed scenario, no twin: per
+#                      scenario, holds when every counted repeat is within, does not hold when a
+#                      majority is not, inconclusive otherwise (also when none is counted); a
+#                      failed repeat counts against, a null value (peak_exit_torque_ratio of a
+#                      run without a re-anchor) is not counted; the claim holds when every
+#                      scenario holds and does not hold when one does not.
 # Floors 1 mm and 0.5 deg and the factor 1.5 are choices, not derived: quantisation alone gives
 # about 0.1 mm and 0.02 deg, so the floors keep a twin that tracks almost perfectly from turning
 # noise into a verdict, and 1.5 reads "not significantly larger" (Section 7) as at most half again.
@@ -119,3 +142,13 @@ claims:
     metrics: [{name: win_max_pos_err_mm, floor: 1.0}, {name: win_max_ori_err_deg, floor: 0.5}]
     factor: 1.5
     controllers: [osc_plain]
+  - id: exit_torque
+    label: "Re-anchoring at every change of the active set (exits, partial exits, entries) keeps the commanded torque within the limits (Section 8): peak |tau_cmd,i| / tau_max,i over each re-anchor cycle and 1/wn after it at most 1"
+    kind: bound
+    # Every scenario that enters or leaves a singular region; the controllers that re-anchor
+    # (osc_plain and dls never do: their column is null). max 1 is the torque limit of the
+    # robot file: above it the host clips (saturated). The issue states it for ideal
+    # conditions; the realistic benches judge it too (the noise adds little at a re-anchor).
+    scenarios: [wrist_feasible, wrist_escape, elbow_escape, head_escape, wrist_elbow]
+    metrics: [{name: peak_exit_torque_ratio, max: 1.0}]
+    controllers: [row_collapse, row_collapse_blend, svd_collapse, joint_fallback]

@@ -31,9 +31,12 @@ ActivationSource activationSourceFromString(const std::string& name) {
 double singularActivation(ActivationSource source, double strategy_weight, double measure_weight) {
   const double w = std::clamp(strategy_weight, 0.0, 1.0);
   switch (source) {
-    case ActivationSource::kMeasure: return measure_weight;
-    case ActivationSource::kWeight: return w;
-    case ActivationSource::kMax: break;
+    case ActivationSource::kMeasure:
+      return measure_weight;
+    case ActivationSource::kWeight:
+      return w;
+    case ActivationSource::kMax:
+      break;
   }
   return std::max(w, measure_weight);
 }
@@ -113,6 +116,31 @@ double typeTwoEscapeTorque(const EscapeConfig& c, EscapeLatch& l, const Model& m
     if (sign == 0.0) w = 0.0;
   }
   return escapeTorque(c, l, sigma_s, w, data.qd[in.joint]);
+}
+
+double headReachableSense(const Model& model) {
+  const double offset = model.d2() + model.d3();
+  return offset > 0.0 ? 1.0 : (offset < 0.0 ? -1.0 : 0.0);
+}
+
+double elbowReachableSense(const Model& model, const Data& data) {
+  const double q3 = data.q[2];
+  const double cos_s = model.a3() * std::cos(q3) + model.d4() * std::sin(q3);  // R cos s
+  return cos_s > 0.0 ? -1.0 : (cos_s < 0.0 ? 1.0 : 0.0);
+}
+
+double unreachableSpeed(const Model& model, const Data& data, const Vec3& v, unsigned locks) {
+  double out = 0.0;
+  if (locks & kHeadLock) {
+    const double sense = headReachableSense(model);
+    if (sense != 0.0) out += std::max(0.0, -sense * v.dot(data.T_0[1].linear().col(1)));
+  }
+  const Vec3 p = data.T_0[4].translation();
+  if ((locks & kElbowLock) && p.norm() > 1e-9) {
+    const double sense = elbowReachableSense(model, data);
+    if (sense != 0.0) out += std::max(0.0, -sense * v.dot(p / p.norm()));
+  }
+  return out;
 }
 
 double jointLimitProfile(double s) {

@@ -79,7 +79,8 @@ class ElbowEscape final : public opspace::NullSpacePotential {
     const double q3 = in.data.q[2];
     const double sin_s = -elbow_m / R_;
     const double cos_s = (a3_ * std::cos(q3) + d4_ * std::sin(q3)) / R_;
-    const bool feasible = a * cos_s < 0.0;  // inward at the stretch, outward at the fold
+    // inward at the stretch, outward at the fold
+    const bool feasible = a * opspace::elbowReachableSense(in.model, in.data) > 0.0;
     bool latched_now = false;
     double w = opspace::updateEscapeLatch(c_, latch_, sigma_s, a, path, feasible, latched_now);
     if (latched_now) {

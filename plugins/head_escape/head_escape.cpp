@@ -33,8 +33,7 @@ class HeadEscape final : public opspace::NullSpacePotential {
 
   void configure(const opspace::Params& p, const opspace::Model& model) override {
     c_ = opspace::escapeConfigFromParams(p, kDefaults, "head_escape");
-    const double offset = model.d2() + model.d3();
-    outward_ = offset > 0.0 ? 1.0 : (offset < 0.0 ? -1.0 : 0.0);
+    outward_ = opspace::headReachableSense(model);
   }
   void reset() override { latch_ = opspace::EscapeLatch{}; }
 

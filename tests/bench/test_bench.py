@@ -26,9 +26,10 @@ SUMMARY_HEADER = [
     "rms_ori_err_ref_deg", "max_ori_err_ref_deg", "win_start_s", "win_end_s",
     "win_rms_pos_err_mm", "win_max_pos_err_mm", "win_rms_ori_err_deg", "win_max_ori_err_deg",
     "win_rms_pos_err_ref_mm", "win_max_pos_err_ref_mm", "win_rms_ori_err_ref_deg",
-    "win_max_ori_err_ref_deg", "time_to_goal_s", "goal_reached", "peak_cmd_torque_ratio",
+    "win_max_ori_err_ref_deg", "time_to_goal_s", "goal_reached", "reference_end_s", "goal_deadline_s",
+    "peak_cmd_torque_ratio",
     "peak_exit_torque_ratio", "saturated_fraction", "peak_torque_rate_Nm_s",
-    "peak_joint_speed_rad_s", "time_singular_s", "restarts", "cycles"]
+    "peak_joint_speed_rad_s", "time_singular_s", "unreachable_mm", "restarts", "cycles"]
 TIMING_HEADER = ["scenario", "controller", "repeat", "cycle_us_median", "cycle_us_p99",
                  "heap_allocs_per_cycle", "wall_s"]
 RUN_STATUSES = {"ok", "saturated", "singular", "goal_not_reached", "diverged", "failed"}

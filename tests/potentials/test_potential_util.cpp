@@ -5,6 +5,8 @@
 
 #include "opspace/error.hpp"
 #include "opspace/potential_util.hpp"
+#include "opspace/puma_ik.hpp"
+#include "potential_fixture.hpp"
 
 namespace opspace {
 namespace {
@@ -60,6 +62,48 @@ TEST(PotentialUtil, JointLimitProfile) {
   EXPECT_DOUBLE_EQ(jointLimitProfile(0.5), 0.25);
   EXPECT_DOUBLE_EQ(jointLimitProfile(1.0), 1.0);
   EXPECT_DOUBLE_EQ(jointLimitProfile(3.0), 5.0);
+}
+
+// Whether the wrist centre displaced by `step` (m, in {0}) from q's still has an IK solution
+// (the same hand rotation): the independent truth of the reachable senses.
+bool reachable(const Model& m, const Vec6& q, const Vec3& step) {
+  Iso3 T = pumaControlPointPose(m, q);
+  T.translation() += step;
+  return solvePumaIk(m, T).count > 0;
+}
+
+// At the exact locks a 1 mm step along the lost direction: the sense the functions call
+// reachable has an IK solution, the other none; unreachableSpeed counts only the latter.
+TEST(PotentialUtil, ReachableSensesAtTheLocksMatchTheInverseKinematics) {
+  const Model& m = test::pumaModel();
+  Data d(m);
+  const double R = std::hypot(m.a3(), m.d4()), psi = std::atan2(m.a3(), m.d4());
+  const double q2 = -0.3, q3_head = std::asin(-m.a2() * std::cos(q2) / R) - psi - q2;
+  const double q3_stretch = std::atan2(m.d4(), m.a3());
+  struct Case {
+    const char* name;
+    Vec6 q;
+    unsigned lock;
+  };
+  const Case cases[] = {
+      {"head", (Vec6() << 0.4, q2, q3_head, 0.5, 0.8, -0.3).finished(), kHeadLock},
+      {"stretch", (Vec6() << 0.4, -0.6, q3_stretch, 0.5, 0.8, -0.3).finished(), kElbowLock},
+      {"fold", (Vec6() << 0.4, -0.6, q3_stretch - M_PI, 0.5, 0.8, -0.3).finished(), kElbowLock}};
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    computeForwardKinematics(m, d, c.q);
+    const bool head = c.lock == kHeadLock;
+    const Vec3 p = d.T_0[4].translation();
+    const Vec3 dir = head ? Vec3(d.T_0[1].linear().col(1)) : Vec3(p / p.norm());
+    const double sense = head ? headReachableSense(m) : elbowReachableSense(m, d);
+    ASSERT_NE(sense, 0.0);
+    EXPECT_TRUE(reachable(m, c.q, 1e-3 * sense * dir));
+    EXPECT_FALSE(reachable(m, c.q, -1e-3 * sense * dir));
+    EXPECT_NEAR(unreachableSpeed(m, d, -0.02 * sense * dir, c.lock), 0.02, 1e-12);
+    EXPECT_EQ(unreachableSpeed(m, d, 0.02 * sense * dir, c.lock), 0.0);
+    EXPECT_EQ(unreachableSpeed(m, d, -0.02 * sense * dir, kWristLock), 0.0);  // both senses
+  }
+  EXPECT_EQ(headReachableSense(m), m.d2() + m.d3() > 0.0 ? 1.0 : -1.0);
 }
 
 }  // namespace

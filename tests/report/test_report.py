@@ -25,7 +25,8 @@ BASE_COLUMNS = ["scenario", "controller", "strategy", "potentials", "repeat", "s
                 "saturated_fraction", "peak_torque_rate_Nm_s", "peak_joint_speed_rad_s",
                 "time_singular_s", "restarts", "cycles"]
 NEW_COLUMNS = ["win_rms_pos_err_ref_mm", "win_rms_ori_err_ref_deg", "time_to_goal_s",
-               "goal_reached", "flags"]
+               "goal_reached", "reference_end_s", "goal_deadline_s", "peak_exit_torque_ratio",
+               "unreachable_mm", "flags"]
 TIMING_HEADER = "scenario,controller,repeat,cycle_us_median,cycle_us_p99,heap_allocs_per_cycle,wall_s"
 TRACE_HEADER = ",".join(
     ["t"] + ["%s%d" % (v, i) for v in ("q", "qd", "tau_cmd", "tau_applied") for i in range(1, 7)]
@@ -49,6 +50,10 @@ CLAIMS = [
      "scenario": "wrist_feasible", "twin": "wrist_feasible_twin",
      "metrics": [{"name": "win_rms_pos_err_ref_mm", "floor": 1.0}],
      "factor": 1.5, "controllers": ["osc_plain"]},
+    {"id": "exits", "label": "Exit torque within the limits (Section 8)", "kind": "bound",
+     "scenarios": ["wrist_feasible", "wrist_escape"],
+     "metrics": [{"name": "peak_exit_torque_ratio", "max": 1.0}],
+     "controllers": ["row_collapse", "dls", "osc_plain"]},
 ]
 
 
@@ -75,6 +80,14 @@ def goal_values(ctrl, rep):
     return 0, 5.0, 12.0
 
 
+def exit_ratio(scen, ctrl):
+    """peak_exit_torque_ratio: row_collapse 0.3 (holds), dls 2.0 on wrist_escape (does not hold),
+    osc_plain none (null: no re-anchor, nothing counted: inconclusive)."""
+    if ctrl == "osc_plain" or scen == "wrist_feasible_twin":
+        return ""
+    return "2" if ctrl == "dls" and scen == "wrist_escape" else "0.3"
+
+
 def g(v):
     return "%.7g" % v
 
@@ -93,7 +106,11 @@ def run_row(scen, ctrl, rep, columns):
                  "time_singular_s": "0.3", "restarts": "0", "cycles": "4000",
                  "win_rms_pos_err_ref_mm": g(wp), "win_rms_ori_err_ref_deg": g(wo),
                  "time_to_goal_s": g(3.0) if reached else "", "goal_reached": str(reached),
-                 "flags": status})
+                 "reference_end_s": "2.8", "goal_deadline_s": "3.0917",
+                 "peak_exit_torque_ratio": exit_ratio(scen, ctrl),
+                 "unreachable_mm": "4.5" if scen == "wrist_escape" and ctrl == "dls" else "0",
+                 "flags": status + ("+unreachable" if scen == "wrist_escape" and ctrl == "dls"
+                                    else "")})
     return ",".join(vals[c] for c in columns)
 
 
@@ -225,6 +242,22 @@ class ReportOnSyntheticBench(unittest.TestCase):
         self.assertIn("| **does not hold** |", self.row("escape", "osc_plain"))
         self.assertIn("| **holds** |", self.row("plain_fails", "osc_plain"))
 
+    def test_bound(self):
+        row = self.row("exits", "row_collapse")
+        self.assertIn("| **holds** |", row)
+        self.assertIn("wrist_escape: 4 of 4 counted repeats within (4 runs; worst "
+                      "peak_exit_torque_ratio 0.3 (max 1)) -> holds", row)
+        self.assertIn("| **does not hold** |", self.row("exits", "dls"))
+        self.assertIn("wrist_escape: 0 of 4 counted", self.row("exits", "dls"))
+        self.assertIn("| **inconclusive** |", self.row("exits", "osc_plain"))
+        self.assertIn("Scenarios `wrist_feasible`, `wrist_escape`, kind `bound`", self.report)
+
+    def test_unreachable_listed(self):
+        r = self.report
+        self.assertIn("### Unreachable senses", r)
+        self.assertIn("| wrist_escape | dls | 4 of 4 | 4.5 |", r)
+        self.assertNotIn("| wrist_escape | row_collapse | 4 of 4 |", r)
+
     def test_paired_ranking(self):
         self.assertIn("controller minus row_collapse", self.report)
         self.assertIn("| win_rms_pos_err_ref_mm | osc_plain | 4 [4, 4] | higher than row_collapse |",
@@ -330,6 +363,88 @@ class Criteria(unittest.TestCase):
 
     def test_one_repeat_is_inconclusive(self):
         self.assertEqual(self.verdict("twin", [0.1], [1.0])["verdict"], "inconclusive")
+
+    # Goal claims: runs with time_to_goal_s (None: never under the floors to the end),
+    # reference_end_s 2.5, settle_s 0.3 (goal_deadline_s 2.8), final error m (floor 1).
+    def goal_runs(self, scen, times, finals=None, status=None):
+        out = {}
+        for r, t in enumerate(times):
+            st = status[r] if status else "ok"
+            out[r] = {"scenario": scen, "controller": "c", "repeat": r, "seed": str(r),
+                      "status": st, "time_to_goal_s": t, "reference_end_s": 2.5,
+                      "goal_deadline_s": 2.8, "goal_reached": 1 if t is not None and t <= 2.8 else 0,
+                      "m": (finals[r] if finals else 0.5 if t is not None else 3.0)}
+        return out
+
+    def goal(self, run_times, twin_times, run_finals=None, run_status=None, twin_status=None):
+        spec = {"id": "x", "label": "x", "kind": "goal", "scenario": "s", "twin": "t",
+                "metrics": [{"name": "m", "floor": 1.0}], "factor": 1.5, "controllers": ["c"]}
+        by = {("s", "c"): self.goal_runs("s", run_times, run_finals, run_status),
+              ("t", "c"): self.goal_runs("t", twin_times, None, twin_status)}
+        cols = {"m", "goal_reached", "time_to_goal_s", "reference_end_s", "goal_deadline_s"}
+        return self.m.evaluate([spec], by, {"s", "t"}, {"c"}, cols)[0]["rows"][0]
+
+    def test_goal_own_deadline_whatever_the_twin(self):
+        # 2.7 <= 2.5 + 0.3: passes even with a crashed twin (the twin only extends the deadline)
+        row = self.goal([2.7, 2.7], [None, None], twin_status=["crashed", "crashed"])
+        self.assertEqual(row["verdict"], "holds")
+        self.assertEqual(row["goal"]["n_own"], 2)
+
+    def test_goal_paired_deadline_from_the_twin(self):
+        # twin 1.0 s late -> allowance max(0.3, 1.5 x 1.0) = 1.5 s: run 1.4 s late passes,
+        # 1.6 s late fails; each repeat against its own twin.
+        self.assertEqual(self.goal([3.9, 3.9, 3.9], [3.5, 3.5, 3.5])["verdict"], "holds")
+        row = self.goal([4.1, 4.1, 3.9], [3.5, 3.5, 3.5])
+        self.assertEqual(row["verdict"], "does not hold")
+        self.assertEqual(row["goal"]["fails"], [(0, "later than the twin's deadline"),
+                                                (1, "later than the twin's deadline")])
+        self.assertAlmostEqual(row["goal"]["allowance"][0], 1.5, places=12)
+        # a twin that settles fast leaves the run status's allowance: 2.9 > 2.5 + 0.3 fails
+        self.assertEqual(self.goal([2.9, 2.9], [2.6, 2.6])["verdict"], "does not hold")
+        # one of three late: inconclusive (not every repeat, not a majority)
+        self.assertEqual(self.goal([3.9, 3.9, 4.5], [3.5, 3.5, 3.5])["verdict"], "inconclusive")
+
+    def test_goal_twin_never_reaches(self):
+        # the twin's lateness exceeds the time it had left: the deadline is the run's end
+        row = self.goal([3.95, 3.99], [None, None])
+        self.assertEqual(row["verdict"], "holds")
+        self.assertEqual(row["goal"]["n_twin_never"], 2)
+        self.assertEqual(self.goal([None, None], [None, None])["verdict"], "does not hold")
+
+    def test_goal_finals_and_failures(self):
+        # reached in time but a final error over its floor: fails
+        self.assertEqual(self.goal([2.7, 2.7], [2.7, 2.7], run_finals=[1.2, 1.2])["verdict"],
+                         "does not hold")
+        # a late run with a diverged twin: the pair counts against
+        row = self.goal([3.9, 3.9], [3.5, 3.5], twin_status=["diverged", "ok"])
+        self.assertEqual(row["verdict"], "inconclusive")
+        self.assertEqual(row["goal"]["fails"], [(0, "twin failed")])
+        # a diverged run fails its repeat
+        row = self.goal([2.7, 2.7, 2.7], [2.7] * 3, run_status=["diverged", "failed", "ok"])
+        self.assertEqual(row["verdict"], "does not hold")
+
+    def bound(self, per_scenario):
+        spec = {"id": "b", "label": "b", "kind": "bound", "scenarios": sorted(per_scenario),
+                "metrics": [{"name": "m", "max": 1.0}], "controllers": ["c"]}
+        by = {(s, "c"): {r: {"scenario": s, "controller": "c", "repeat": r, "seed": str(r),
+                             "status": "diverged" if v == "diverged" else "ok",
+                             "m": None if v == "diverged" else v}
+                         for r, v in enumerate(vals)} for s, vals in per_scenario.items()}
+        return self.m.evaluate([spec], by, set(per_scenario), {"c"}, {"m"})[0]["rows"][0]
+
+    def test_bound(self):
+        self.assertEqual(self.bound({"a": [0.2, 1.0], "b": [0.9, None]})["verdict"], "holds")
+        # one scenario with a majority over the maximum: does not hold
+        self.assertEqual(self.bound({"a": [0.2, 0.2], "b": [1.1, 1.2, 0.5]})["verdict"],
+                         "does not hold")
+        # one of three over: that scenario is inconclusive, so the claim
+        self.assertEqual(self.bound({"a": [0.2, 0.2], "b": [1.1, 0.2, 0.5]})["verdict"],
+                         "inconclusive")
+        # nothing counted (no re-anchor anywhere): inconclusive; a failed repeat counts against
+        self.assertEqual(self.bound({"a": [None, None]})["verdict"], "inconclusive")
+        row = self.bound({"a": ["diverged", "diverged", 0.2]})
+        self.assertEqual(row["verdict"], "does not hold")
+        self.assertEqual((row["bound"][0]["n"], row["bound"][0]["n_pass"]), (3, 1))
 
     def test_t_quantiles(self):
         try:

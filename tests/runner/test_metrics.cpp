@@ -29,6 +29,30 @@ TEST(RunFlags, SummaryWordFollowsThePrecedenceAndFlagsKeepEveryOne) {
       kRunSingular | kRunSaturated | kRunGoalNotReached | kRunDiverged | kRunFailed;
   EXPECT_STREQ(statusWord(all), "failed");
   EXPECT_EQ(flagsText(all), "singular+saturated+goal_not_reached+diverged+failed");
+  // unreachable is a flag only: the summary word does not change
+  EXPECT_STREQ(statusWord(kRunUnreachable), "ok");
+  EXPECT_STREQ(statusWord(kRunUnreachable | kRunSaturated), "saturated");
+  EXPECT_EQ(flagsText(all | kRunUnreachable),
+            "singular+saturated+goal_not_reached+diverged+failed+unreachable");
+}
+
+TEST(MetricsAccumulator, UnreachableIntegratesTheSpeedAndFlagsAboveTheFloor) {
+  for (const double speed : {0.004, 0.006}) {  // m/s over 0.25 s: 1.0 mm and 1.5 mm
+    MetricSettings s;
+    s.dt = 1e-3;
+    s.expected_cycles = 400;
+    MetricsAccumulator acc(s);
+    for (int k = 0; k < 400; ++k) {
+      CycleSample c;
+      c.t = k * s.dt;
+      c.unreachable_m_s = (k >= 100 && k < 350) ? speed : 0.0;
+      acc.addCycle(c);
+    }
+    RunMetrics m;
+    acc.finish(m, 0.3);
+    EXPECT_NEAR(m.unreachable_mm, speed * 0.25 * 1e3, 1e-9);
+    EXPECT_EQ((m.flags & kRunUnreachable) != 0, speed > 0.005) << m.unreachable_mm;  // floor 1 mm
+  }
 }
 
 // e'' + kv e' + kp e = 0, e(0) = 1, e'(0) = 0 by RK4 (step h): the last time |e| >= band.
@@ -202,6 +226,7 @@ TEST(MetricsAccumulator, ExitPeakCoversTheReanchorCycleAndTheWindowAfterIt) {
   RunMetrics m;
   acc.finish(m, 0.0);
   EXPECT_NEAR(m.peak_exit_torque_ratio, 1.0, 1e-12);  // k = 15: 5 cycles after k = 10
+  EXPECT_TRUE(m.has_exit);
   EXPECT_NEAR(m.peak_cmd_torque_ratio, 3.0, 1e-12);
   EXPECT_NEAR(m.saturated_fraction, 2.0 / 40.0, 1e-12);
   EXPECT_EQ(flagsText(m.flags & (kRunSingular | kRunSaturated)), "singular+saturated");
@@ -211,6 +236,12 @@ TEST(MetricsAccumulator, ExitPeakCoversTheReanchorCycleAndTheWindowAfterIt) {
   RunMetrics quiet;
   none.finish(quiet, 0.0);
   EXPECT_EQ(quiet.peak_exit_torque_ratio, 0.0);
+  EXPECT_FALSE(quiet.has_exit);  // the summary column is then null, not 0 (no exit to judge)
+  for (const SummaryField& f : summaryFields())
+    if (std::string(f.name) == "peak_exit_torque_ratio") {
+      EXPECT_EQ(f.get(quiet).kind, SummaryValue::Kind::kNull);
+      EXPECT_EQ(f.get(m).kind, SummaryValue::Kind::kReal);
+    }
 }
 
 TEST(MetricsAccumulator, AddCycleDoesNotAllocate) {
@@ -263,6 +294,9 @@ TEST(SummaryFields, FixedNamesOnceEachAndDocumented) {
                         "win_max_ori_err_ref_deg",
                         "time_to_goal_s",
                         "goal_reached",
+                        "reference_end_s",
+                        "goal_deadline_s",
+                        "unreachable_mm",
                         "peak_exit_torque_ratio"})
     EXPECT_EQ(names.count(n), 1u) << n;
   std::ifstream in(OPSPACE_SOURCE_DIR "/docs/scenario-config.md");

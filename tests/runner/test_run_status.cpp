@@ -222,6 +222,42 @@ TEST(RunStatus, SingularAndSaturatedBothShow) {
   EXPECT_NE(flagsText(m.flags).find("singular+saturated"), std::string::npos);
 }
 
+// Head lock (the shipped head_escape start): the wrist centre is never nearer than d2 + d3 to
+// z0, so a path of 20 mm along y1 toward the axis cannot be followed and an escape gives it no
+// drive; the host writes the asked motion to unreachable_mm and flags the run. The same path
+// outward is reachable: nothing written. The arm stays at the lock (no potentials), so the
+// inward run's value is the whole path, 20 mm.
+TEST(RunStatus, UnreachableSenseAtHeadLockIsWrittenToTheSummary) {
+  const char* const q0 = "[90, -60, 32.8189376, 0, -45, 0]";
+  const Scenario probe = scenario(q0, kWristTurn, 0.1, "{name: osc_plain}");
+  const Model robot(probe.robot);
+  const double outward = robot.d2() + robot.d3() > 0.0 ? 1.0 : -1.0;  // puma560-parameters.md
+  for (const double sense : {-1.0, 1.0}) {
+    const double dy = 0.02 * sense * outward;
+    const std::string wp =
+        "{duration_s: 0.5, frame: \"1\", delta_position_m: [0, " + std::to_string(dy) + ", 0]}";
+    const Scenario s = scenario(q0, wp, 0.6, "{name: row_collapse}");
+    const std::string dir = ::testing::TempDir() + "/opspace_unreachable";
+    boost::filesystem::remove_all(dir);
+    RunOptions o;
+    o.out_dir = dir;
+    o.write_trace = false;
+    const RunMetrics m = runScenario(s, o).metrics;
+    std::printf("  sense %+.0f: unreachable_mm %.4f flags %s\n", sense, m.unreachable_mm,
+                flagsText(m.flags).c_str());
+    const std::string js = slurp(dir + "/summary.json");
+    if (sense < 0.0) {
+      EXPECT_NEAR(m.unreachable_mm, 20.0, 0.5);
+      EXPECT_TRUE(m.flags & kRunUnreachable);
+      EXPECT_NE(js.find("\"unreachable\""), std::string::npos) << js;
+    } else {
+      EXPECT_EQ(m.unreachable_mm, 0.0);
+      EXPECT_FALSE(m.flags & kRunUnreachable);
+    }
+    EXPECT_NE(js.find("\"unreachable_mm\": "), std::string::npos) << js;
+  }
+}
+
 TEST(GoalKeys, DefaultsGivenValuesAndOneLineErrors) {
   const Scenario d = scenario(kWristQ0, kWristTurn, 3.5, "{name: osc_plain}");
   EXPECT_EQ(d.goal.pos_floor_mm, 1.0);

@@ -22,37 +22,55 @@ std::string nameOf(const YamlNode& n, const char* what) {
   return s;
 }
 
+/// The metrics of a claim: {name, floor} (twin, exceeds_twin, goal) or {name, max} (bound).
+void parseMetrics(const YamlNode& metrics, bool bound, BenchClaim& c) {
+  const char* limit = bound ? "max" : "floor";
+  if (!metrics.isSequence() || metrics.size() == 0)
+    metrics.fail(std::string("a non-empty sequence of {name, ") + limit + "}", metrics.describe());
+  for (std::size_t i = 0; i < metrics.size(); ++i) {
+    const YamlNode m = metrics.at(i);
+    m.requireOnlyKeys({"name", limit});
+    const std::string name = m.at("name").asString();
+    if (!isName(name)) m.at("name").fail("a summary column name", m.at("name").describe());
+    c.metrics.emplace_back(name, m.at(limit).asDoubleIn(0.0, 1e6));
+  }
+}
+
+/// A non-empty sequence of names (scenarios or controller labels).
+std::vector<std::string> parseNames(const YamlNode& seq, const char* what) {
+  if (!seq.isSequence() || seq.size() == 0)
+    seq.fail(std::string("a non-empty sequence of ") + what + "s", seq.describe());
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < seq.size(); ++i) out.push_back(nameOf(seq.at(i), what));
+  return out;
+}
+
 BenchClaim parseClaim(const YamlNode& n) {
-  n.requireOnlyKeys(
-      {"id", "label", "kind", "scenario", "twin", "metrics", "factor", "controllers"});
   BenchClaim c;
+  const YamlNode kind = n.at("kind");
+  c.kind = kind.asString();
+  if (c.kind != "twin" && c.kind != "exceeds_twin" && c.kind != "goal" && c.kind != "bound")
+    kind.fail("twin, exceeds_twin, goal or bound", kind.describe());
+  const bool bound = c.kind == "bound";
+  if (bound)
+    n.requireOnlyKeys({"id", "label", "kind", "scenarios", "metrics", "controllers"});
+  else
+    n.requireOnlyKeys(
+        {"id", "label", "kind", "scenario", "twin", "metrics", "factor", "controllers"});
   c.id = n.at("id").asString();
   if (!isName(c.id))
     n.at("id").fail("an id of letters, digits, '_' and '-'", n.at("id").describe());
   c.label = n.at("label").asString();
-  const YamlNode kind = n.at("kind");
-  c.kind = kind.asString();
-  if (c.kind != "twin" && c.kind != "exceeds_twin" && c.kind != "goal")
-    kind.fail("twin, exceeds_twin or goal", kind.describe());
-  c.scenario = nameOf(n.at("scenario"), "scenario name");
-  c.twin = nameOf(n.at("twin"), "scenario name");
-  if (c.twin == c.scenario) n.at("twin").failMessage("the twin must be another scenario");
-  const YamlNode metrics = n.at("metrics");
-  if (!metrics.isSequence() || metrics.size() == 0)
-    metrics.fail("a non-empty sequence of {name, floor}", metrics.describe());
-  for (std::size_t i = 0; i < metrics.size(); ++i) {
-    const YamlNode m = metrics.at(i);
-    m.requireOnlyKeys({"name", "floor"});
-    const std::string name = m.at("name").asString();
-    if (!isName(name)) m.at("name").fail("a summary column name", m.at("name").describe());
-    c.metrics.emplace_back(name, m.at("floor").asDoubleIn(0.0, 1e6));
+  if (bound) {
+    c.scenarios = parseNames(n.at("scenarios"), "scenario name");
+  } else {
+    c.scenario = nameOf(n.at("scenario"), "scenario name");
+    c.twin = nameOf(n.at("twin"), "scenario name");
+    if (c.twin == c.scenario) n.at("twin").failMessage("the twin must be another scenario");
+    if (n.has("factor")) c.factor = n.at("factor").asDoubleIn(1.0, 1e3);
   }
-  if (n.has("factor")) c.factor = n.at("factor").asDoubleIn(1.0, 1e3);
-  const YamlNode ctrls = n.at("controllers");
-  if (!ctrls.isSequence() || ctrls.size() == 0)
-    ctrls.fail("a non-empty sequence of controller labels", ctrls.describe());
-  for (std::size_t i = 0; i < ctrls.size(); ++i)
-    c.controllers.push_back(nameOf(ctrls.at(i), "controller label"));
+  parseMetrics(n.at("metrics"), bound, c);
+  c.controllers = parseNames(n.at("controllers"), "controller label");
   return c;
 }
 
@@ -74,21 +92,28 @@ std::vector<BenchClaim> parseClaims(const YamlNode& claims) {
 void writeClaimsJson(JsonWriter& w, const std::vector<BenchClaim>& claims) {
   w.beginArray();
   for (const BenchClaim& c : claims) {
+    const bool bound = c.kind == "bound";
     w.beginObject();
     w.key("id").value(c.id);
     w.key("label").value(c.label);
     w.key("kind").value(c.kind);
-    w.key("scenario").value(c.scenario);
-    w.key("twin").value(c.twin);
+    if (bound) {
+      w.key("scenarios").beginArray();
+      for (const std::string& s : c.scenarios) w.value(s);
+      w.endArray();
+    } else {
+      w.key("scenario").value(c.scenario);
+      w.key("twin").value(c.twin);
+    }
     w.key("metrics").beginArray();
-    for (const auto& [name, floor] : c.metrics) {
+    for (const auto& [name, limit] : c.metrics) {
       w.beginObject();
       w.key("name").value(name);
-      w.key("floor").value(floor);
+      w.key(bound ? "max" : "floor").value(limit);
       w.endObject();
     }
     w.endArray();
-    w.key("factor").value(c.factor);
+    if (!bound) w.key("factor").value(c.factor);
     w.key("controllers").beginArray();
     for (const std::string& l : c.controllers) w.value(l);
     w.endArray();

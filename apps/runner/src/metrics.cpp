@@ -24,6 +24,8 @@ const char* runFlagName(RunFlag f) {
       return "diverged";
     case kRunFailed:
       return "failed";
+    case kRunUnreachable:
+      return "unreachable";
   }
   return "?";
 }
@@ -70,7 +72,10 @@ void MetricsAccumulator::addCycle(const CycleSample& c) {
   last_ori_ = c.ori_err_rad;
   const double ratio = c.tau_cmd.cwiseAbs().cwiseQuotient(set_.tau_limit).maxCoeff();
   peak_ratio_ = std::max(peak_ratio_, ratio);
-  if (c.reanchored) exit_left_ = set_.exit_cycles + 1;  // this cycle and the window after it
+  if (c.reanchored) {
+    exit_left_ = set_.exit_cycles + 1;  // this cycle and the window after it
+    any_reanchor_ = true;
+  }
   if (exit_left_ > 0) {
     peak_exit_ratio_ = std::max(peak_exit_ratio_, ratio);
     --exit_left_;
@@ -80,6 +85,7 @@ void MetricsAccumulator::addCycle(const CycleSample& c) {
   prev_tau_ = c.tau_cmd;
   peak_speed_ = std::max(peak_speed_, c.qd.cwiseAbs().maxCoeff());
   if (c.host_singular) singular_s_ += set_.dt;
+  unreachable_m_ += c.unreachable_m_s * set_.dt;
   if (c.saturated) ++saturated_;
   any_singular_solve_ = any_singular_solve_ || c.singular_solve;
   const bool under = c.goal_pos_err_m * kMm <= set_.goal.pos_floor_mm &&
@@ -126,12 +132,15 @@ void MetricsAccumulator::finish(RunMetrics& m, double reference_end_s) const {
   if (!m.goal_reached) m.flags |= kRunGoalNotReached;
   m.peak_cmd_torque_ratio = peak_ratio_;
   m.peak_exit_torque_ratio = peak_exit_ratio_;
+  m.has_exit = any_reanchor_;
   m.saturated_fraction = static_cast<double>(saturated_) / std::max<long>(cycles_, 1);
   if (saturated_ > 0) m.flags |= kRunSaturated;
   if (any_singular_solve_) m.flags |= kRunSingular;
   m.peak_torque_rate_Nm_s = peak_rate_;
   m.peak_joint_speed_rad_s = peak_speed_;
   m.time_singular_s = singular_s_;
+  m.unreachable_mm = kMm * unreachable_m_;
+  if (m.unreachable_mm > set_.goal.pos_floor_mm) m.flags |= kRunUnreachable;
   m.cycles = cycles_;
 }
 

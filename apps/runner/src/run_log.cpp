@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "opspace/osc.hpp"
+#include "opspace/potential_util.hpp"
 #include "opspace/runner/singular_window.hpp"
 
 namespace opspace {
@@ -57,6 +58,8 @@ unsigned RunLog::add(const LoggedCycle& c) {
   cs.singular_solve = c.out.status == SolveStatus::kSingular;
   cs.host_singular = host_active != 0;
   cs.reanchored = c.reanchored;
+  cs.unreachable_m_s =
+      unreachableSpeed(truth_, truth_data_, c.reference.twist.head<3>(), host_active);
   acc_.addCycle(cs);
   if (!write_trace_) return host_active;
 

@@ -1,6 +1,7 @@
 // When a run has reached its goal: the floors and the settling allowance, defined once here and
 // used by the run status (goal_not_reached), time_to_goal_s / goal_reached in summary.json and,
-// through those, the benchmark's claims.
+// through those, the benchmark's goal claims (which extend the deadline to what the run's
+// nonsingular twin measured when that is later: docs/benchmark-claims.md).
 //
 // A run reaches its goal when, from some time on until its end, the errors against the original
 // goal pose stay under both floors, and that time is at most the end of the reference in use

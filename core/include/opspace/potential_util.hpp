@@ -29,16 +29,16 @@ double jointLimitProfile(double s);
 
 /// The parameters every escape potential shares (schema defaults differ per potential).
 struct EscapeSchemaDefaults {
-  const char* measure_unit;   ///< Unit of the eq. 6 measure ("m" or "").
-  const char* measure_text;   ///< Its formula, for the descriptions.
+  const char* measure_unit;  ///< Unit of the eq. 6 measure ("m" or "").
+  const char* measure_text;  ///< Its formula, for the descriptions.
   double measure_full, measure_off;
-  const char* need_unit;      ///< "rad/s^2" or "m/s^2".
+  const char* need_unit;  ///< "rad/s^2" or "m/s^2".
   double need_min, need_full;
   double kp, kv;              ///< N m, N m s/rad.
   const char* direction_key;  ///< "turn_direction" or "bend_direction" (int in [-1, 1]).
   long direction_default;
   const char* direction_text;
-  double tie_break_deg;       ///< Default of the tie band.
+  double tie_break_deg;  ///< Default of the tie band.
 };
 
 /// Adds: activation, measure_full, measure_off, need_min, need_full, velocity_gain, kp, kv,
@@ -54,7 +54,7 @@ struct EscapeConfig {
   double kp = 0.0, kv = 0.0;
   double friction_factor = 0.0;  ///< Magnitude >= this x the friction along the null motion.
   long direction = 0;
-  double tie_band = 0.0;       ///< tie_break_deg in rad: below it the configured sense is taken.
+  double tie_band = 0.0;  ///< tie_break_deg in rad: below it the configured sense is taken.
 };
 
 /// Reads them and checks the pairs (measure_full < measure_off, need_min < need_full); throws
@@ -101,6 +101,20 @@ double escapeMagnitude(const EscapeConfig& c, const Model& model, int joint, dou
 /// Sets the latch's sign, magnitude and damping for a latch taken this cycle (sign 0: clears it).
 void setEscapeLatch(const EscapeConfig& c, const Model& model, const Data& data,
                     const Vec6& degenerate, int joint, double sign, EscapeLatch& latch);
+
+/// The senses in which a lock can be left along its lost direction (paper Section 7.2; one
+/// definition for the escapes and the host's `unreachable_mm`). Head lock is an inner boundary:
+/// the wrist centre is at (head_m, d2 + d3, z) in {1}, never nearer than |d2 + d3| to z0, so
+/// only a motion along sign(d2 + d3) y1 (outward) can be met: returns that sign (0: no offset).
+double headReachableSense(const Model& model);
+/// Elbow lock along p_hat = p_04 / |p_04| (x_B at the lock): the wrist-centre distance from the
+/// base origin is largest stretched and smallest folded (elbow_escape.cpp), so only inward at the
+/// stretch, only outward at the fold: returns -sign(cos s), cos s = (a3 C3 + d4 S3) / R.
+double elbowReachableSense(const Model& model, const Data& data);
+/// The part of the wrist-centre velocity v (m/s, in {0}) along the lost direction of each lock
+/// of `locks` (SingularityFlag bits; head and elbow, the wrist's is a rotation that both senses
+/// leave) in its unreachable sense, summed: sum max(0, -sense v . d). data: forward kinematics.
+double unreachableSpeed(const Model& model, const Data& data, const Vec3& v, unsigned locks);
 
 /// A type-2 escape (wrist_escape on joint 4, head_escape on joint 1), one cycle.
 /// d: degenerate axis in {0}; d_q = dd/dq of the joint (the axis turns about z_j: d_q = z_j x d);

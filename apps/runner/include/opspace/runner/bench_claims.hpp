@@ -1,5 +1,6 @@
 // The `claims:` block of a bench file: per paper claim, what scripts/report.py judges and how
-// (kind, scenario and its nonsingular twin, metrics with floors, factor, controllers). Read and
+// (kind, scenario and its nonsingular twin, metrics with floors, factor, controllers; or, kind
+// bound, scenarios and metrics with their maxima). Read and
 // checked here, written to bench.json as given; the criteria themselves are in scripts/report.py
 // and docs/benchmark-claims.md.
 #pragma once
@@ -15,12 +16,14 @@ namespace opspace {
 class JsonWriter;
 
 struct BenchClaim {
-  std::string id;     ///< Short name (letters, digits, '_', '-').
-  std::string label;  ///< What the claim says, with its place in the paper.
-  std::string kind;   ///< "twin", "exceeds_twin" or "goal".
-  std::string scenario;
-  std::string twin;
-  std::vector<std::pair<std::string, double>> metrics;  ///< Summary column and its floor.
+  std::string id;                      ///< Short name (letters, digits, '_', '-').
+  std::string label;                   ///< What the claim says, with its place in the paper.
+  std::string kind;                    ///< "twin", "exceeds_twin", "goal" or "bound".
+  std::string scenario;                ///< Not for kind bound.
+  std::string twin;                    ///< Not for kind bound.
+  std::vector<std::string> scenarios;  ///< Kind bound only.
+  /// Summary column and its floor (kind bound: its maximum).
+  std::vector<std::pair<std::string, double>> metrics;
   double factor = 1.5;
   std::vector<std::string> controllers;
 };

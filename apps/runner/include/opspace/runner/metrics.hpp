@@ -38,12 +38,17 @@ enum RunFlag : unsigned {
   kRunGoalNotReached = 1u << 2,  ///< Not under the goal floors by the deadline (goal.hpp).
   kRunDiverged = 1u << 3,        ///< Non-finite output, or the plant failed.
   kRunFailed = 1u << 4,          ///< A plugin threw or went over the compute budget.
+  /// The path asked for more than the goal floor along a lost direction in a sense the arm
+  /// cannot take there (unreachable_mm); not in the summary word's precedence.
+  kRunUnreachable = 1u << 5,
 };
-inline constexpr int kRunFlagCount = 5;
+inline constexpr int kRunFlagCount = 6;
 
-/// Name of one flag ("singular", "saturated", "goal_not_reached", "diverged", "failed").
+/// Name of one flag ("singular", "saturated", "goal_not_reached", "diverged", "failed",
+/// "unreachable").
 const char* runFlagName(RunFlag f);
-/// The summary word: failed > diverged > goal_not_reached > saturated > singular > ok.
+/// The summary word: failed > diverged > goal_not_reached > saturated > singular > ok
+/// (unreachable is a flag only).
 const char* statusWord(unsigned flags);
 /// The flags' names joined by '+' in bit order ("singular+saturated"), "" for none.
 std::string flagsText(unsigned flags);
@@ -80,10 +85,12 @@ struct RunMetrics {
   // Torques and speeds.
   double peak_cmd_torque_ratio = 0;   ///< max_i,k |tau_cmd,i| / tau_max,i before saturation
   double peak_exit_torque_ratio = 0;  ///< The same over re-anchor cycles + exit window; 0: none
+  bool has_exit = false;              ///< The reference was re-anchored at least once.
   double saturated_fraction = 0;      ///< Cycles with any joint saturated / all cycles.
   double peak_torque_rate_Nm_s = 0;   ///< max_i,k |tau_cmd,i(k) - tau_cmd,i(k-1)| / dt
   double peak_joint_speed_rad_s = 0;
   double time_singular_s = 0;  ///< Host detector.
+  double unreachable_mm = 0;   ///< Path motion asked in an unreachable sense (unreachableSpeed).
   long restarts = 0;
   long cycles = 0;
 };
@@ -119,6 +126,9 @@ struct CycleSample {
   bool singular_solve = false;  ///< The strategy's SolveStatus::kSingular.
   bool host_singular = false;   ///< HostDetector on the true state.
   bool reanchored = false;      ///< The reference was restarted (re-anchored) this cycle.
+  /// unreachableSpeed (potential_util.hpp) of the reference's linear velocity at the locks the
+  /// host detector sees on the true state (m/s).
+  double unreachable_m_s = 0;
 };
 
 /// Accumulates the metrics cycle by cycle (no allocation).
@@ -141,10 +151,10 @@ class MetricsAccumulator {
   Errors path_, ref_, win_path_, win_ref_;
   double last_pos_ = 0, last_ori_ = 0;
   double peak_ratio_ = 0, peak_exit_ratio_ = 0, peak_rate_ = 0, peak_speed_ = 0;
-  double singular_s_ = 0;
+  double singular_s_ = 0, unreachable_m_ = 0;
   double goal_since_ = -1;  ///< Start of the current run of cycles under the floors; -1: none.
   long cycles_ = 0, saturated_ = 0, exit_left_ = 0;
-  bool any_singular_solve_ = false;
+  bool any_singular_solve_ = false, any_reanchor_ = false;
   Vec6 prev_tau_ = Vec6::Zero();
 };
 
