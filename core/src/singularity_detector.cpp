@@ -50,7 +50,7 @@ SingularityDetector::SingularityDetector(const SingularityDetectorConfig& config
 }
 
 void SingularityDetector::reset() {
-  active_ = full_weight_ = released_ = weight_released_ = kNoSingularity;
+  active_ = full_weight_ = released_ = entered_ = weight_released_ = weight_armed_ = kNoSingularity;
   exited_ = false;
 }
 
@@ -64,7 +64,9 @@ void SingularityDetector::update(const Model& model, const Data& data, Singulari
   if ((on & kWristLock) && latch(active_ & kWristLock, m.wrist, config_.wrist)) next |= kWristLock;
   exited_ = active_ != kNoSingularity && next == kNoSingularity;
   released_ = active_ & ~next;
+  entered_ = next & ~active_;
   active_ = next;
+  weight_armed_ |= entered_;
 
   computeDegenerateDirections(model, data, set);
   set.active = next;
@@ -74,7 +76,8 @@ void SingularityDetector::update(const Model& model, const Data& data, Singulari
   const unsigned full = (set.head_weight >= 1.0 ? kHeadLock : 0u) |
                         (set.elbow_weight >= 1.0 ? kElbowLock : 0u) |
                         (set.wrist_weight >= 1.0 ? kWristLock : 0u);
-  weight_released_ = full_weight_ & ~full;
+  weight_released_ = full_weight_ & ~full & weight_armed_;
+  weight_armed_ &= ~weight_released_;
   full_weight_ = full;
 }
 

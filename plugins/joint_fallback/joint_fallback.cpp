@@ -6,8 +6,17 @@
 // q_t = IK(desired pose at t) nearest (weighted, 2 pi wrapped) to the previous target (the
 // measured q on entry), qd_d = (q_t - q_t,prev) / dt (0 on entry and while the pose is
 // unreachable, when the last target is held), qdd_d = 0. The switch is decided before the torque
-// (decide); on the switch back to OSC the host is asked to re-anchor the reference at the
-// current pose and twist first (paper Section 8), so OSC resumes with zero task error.
+// (decide); on either switch the host is asked to re-anchor the reference at the current pose
+// and twist first (paper Section 8), so OSC resumes with zero task error and the joint target
+// starts from the pose the arm is at.
+// Its torque peaks at the wrist lock are this law's, not the switch's and not a metric's: at
+// q5 ~ 0 a rotation about x of {4} needs q4, q6 turned by about 90 deg at once (the IK of the
+// first desired poses) and the two wrist branches are then nearly equidistant, so q_t jumps
+// between cycles and qd_d = jump / dt is thousands of rad/s (ideal wrist_escape: tau2 = 2.5e5
+// N m, 1345 x its limit, at t = 4 ms in joint mode). The host clips it; the arm is thrown through
+// the elbow region (q3' = -10 rad/s), where joint mode already commands 7.8 x on joint 2, and the
+// switch back to OSC there (zero PD error after the re-anchor) commands 14 x from the speed
+// terms alone (b, J^T Lambda J'q' with sigma_min 0.02 just past elbow_exit).
 #include <cmath>
 
 #include "opspace/error.hpp"
@@ -74,7 +83,9 @@ class JointFallback final : public opspace::Strategy {
     joint_ = use_sigma_ ? sigma_ < (was_joint ? sigma_exit_ : sigma_enter_)
                         : detector_.active() != opspace::kNoSingularity;
     entry_ = joint_ && !was_joint;
-    decision.reanchor = was_joint && !joint_;  // back to OSC: every task row returns
+    // Every change of mode (Section 8): back to OSC every task row returns against a reference
+    // that starts at the measured pose; into joint mode the IK target starts there too.
+    decision.reanchor = was_joint != joint_;
   }
 
   void compute(const opspace::StrategyInput& in, opspace::StrategyOutput& out) override {

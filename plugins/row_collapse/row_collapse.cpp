@@ -14,7 +14,11 @@ ParamSchema RowCollapse::schema() {
               "mu of the blend over the mean diagonal of the linear/angular block of J A^-1 J^T");
   s.addBool("restart_on_exit", true,
             "Ask the host to re-anchor the reference (Sec. 8) before a removed row regains "
-            "weight: a lock released (full or partial exit) or, with blend, a weight leaving 1");
+            "weight: a lock released (full or partial exit) or, with blend, a weight leaving 1 "
+            "(once per activation)");
+  s.addBool("restart_on_entry", true,
+            "Ask the host to re-anchor the reference when a lock becomes active (full or "
+            "partial entry): the kept rows continue with zero PD error");
   addOscFallbackParams(s);
   s.addBool("report_sigma_min", false,
             "Report sigma_min of the homogeneous collapsed J (k x k eigenvalues; else NaN)");
@@ -28,6 +32,7 @@ void RowCollapse::configure(const Params& p, const Model& /*model*/) {
   blend_ = p.getBool("blend");
   blend_damping_ = p.getDouble("blend_damping");
   restart_on_exit_ = p.getBool("restart_on_exit");
+  restart_on_entry_ = p.getBool("restart_on_entry");
   fallback_ = oscFallbackFromParams(p);
   report_sigma_ = p.getBool("report_sigma_min");
   length_m_ = p.getDouble("sigma_length_m");
@@ -41,10 +46,13 @@ void RowCollapse::reset() {
 
 void RowCollapse::decide(const DecisionInput& in, StrategyDecision& decision) {
   detector_.update(in.model, in.data, singular_);
-  // Switched, a row returns whole when its lock is released; blended, it starts to return when
-  // its weight leaves 1 (it fades in from there, against the re-anchored reference).
-  const unsigned returning = blend_ ? detector_.weightReleased() : detector_.released();
-  decision.reanchor = restart_on_exit_ && returning != kNoSingularity;
+  // On every change of the active set (Section 8). Switched, a row returns whole when its lock is
+  // released; blended, it starts to return when its weight leaves 1 (it fades in from there,
+  // against the re-anchored reference) and the lock is released when the weight is back at 0.
+  const unsigned returning =
+      detector_.released() | (blend_ ? detector_.weightReleased() : kNoSingularity);
+  decision.reanchor = (restart_on_exit_ && returning != kNoSingularity) ||
+                      (restart_on_entry_ && detector_.entered() != kNoSingularity);
 }
 
 void RowCollapse::compute(const StrategyInput& in, StrategyOutput& out) {

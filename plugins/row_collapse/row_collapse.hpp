@@ -2,7 +2,8 @@
 // singularities; their analytic degenerate directions (y of {1}, x_B, rotation about x of {4})
 // are removed from J_0, F* and J'q' in the rotated frame of eq. 12-13 (core/collapse.hpp); OSC
 // on the remaining rows, potentials through the null space of the collapsed J, and a re-anchor of
-// the reference, decided before the torque, when a removed row regains weight (Section 8).
+// the reference, decided before the torque, on every change of the active set: when a removed
+// row regains weight and when a lock becomes active (Section 8).
 #pragma once
 
 #include "opspace/collapse.hpp"
@@ -23,7 +24,7 @@ class RowCollapse final : public Strategy {
   SingularitySet singular_;  // decide's detector state, used by compute
   CollapseSpec spec_;
   CollapseWorkspace ws_;
-  bool blend_ = false, restart_on_exit_ = true, report_sigma_ = false;
+  bool blend_ = false, restart_on_exit_ = true, restart_on_entry_ = true, report_sigma_ = false;
   double blend_damping_ = 1.0, length_m_ = 0.5;
   OscFallback fallback_;
 };

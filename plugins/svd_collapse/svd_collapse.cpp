@@ -23,7 +23,11 @@ ParamSchema SvdCollapse::schema() {
               "mu of the blend over the mean diagonal of J_h A^-1 J_h^T");
   s.addBool("restart_on_exit", true,
             "Ask the host to re-anchor the reference (Sec. 8) before a removed direction "
-            "regains weight: fewer directions removed or, with blend, fewer of weight 1");
+            "regains weight: fewer directions removed or, with blend, fewer of weight 1 (once "
+            "per rise of the removed count)");
+  s.addBool("restart_on_entry", true,
+            "Ask the host to re-anchor the reference when more directions are removed (the "
+            "hysteresis count rises): the kept rows continue with zero PD error");
   addOscFallbackParams(s);
   addSingularityDetectorParams(s);  // out.singular (reported, read by the potentials)
   return s;
@@ -41,6 +45,7 @@ void SvdCollapse::configure(const Params& p, const Model& /*model*/) {
   blend_ = p.getBool("blend");
   blend_damping_ = p.getDouble("blend_damping");
   restart_on_exit_ = p.getBool("restart_on_exit");
+  restart_on_entry_ = p.getBool("restart_on_entry");
   fallback_ = oscFallbackFromParams(p);
   reset();
 }
@@ -49,6 +54,7 @@ void SvdCollapse::reset() {
   detector_.reset();
   singular_ = SingularitySet{};
   removed_ = full_ = 0;
+  weight_armed_ = false;
 }
 
 void SvdCollapse::decompose(const Data& data) {
@@ -82,8 +88,15 @@ void SvdCollapse::decide(const DecisionInput& in, StrategyDecision& decision) {
   const int removed_before = removed_, full_before = full_;
   removed_ = std::clamp(removed_, n_enter, n_exit);
   full_ = n_full;
-  const bool returning = blend_ ? full_ < full_before : removed_ < removed_before;
-  decision.reanchor = restart_on_exit_ && returning;
+  // Every change of the active set (the hysteresis count); blended, also the first fall of the
+  // weight-1 count after a rise of it (noise at sigma_enter cannot repeat it:
+  // singularity_detector.hpp).
+  const bool entering = removed_ > removed_before;
+  weight_armed_ = weight_armed_ || entering;
+  const bool weight_returning = blend_ && weight_armed_ && full_ < full_before;
+  if (weight_returning) weight_armed_ = false;
+  const bool returning = removed_ < removed_before || weight_returning;
+  decision.reanchor = (restart_on_exit_ && returning) || (restart_on_entry_ && entering);
 }
 
 void SvdCollapse::compute(const StrategyInput& in, StrategyOutput& out) {

@@ -8,8 +8,9 @@
 // Gamma = (TJ)^T (T M T^T)^-1 T f = J^T M^-1 f for any invertible T: exactly osc_plain.
 // decomposition = inertia uses the eigenvectors of J_h A^-1 J_h^T instead (the directions of
 // small task-space mobility), with "singular values" sqrt(lambda_i trace(A) / 6).
-// Section 8: decide() asks the host to re-anchor the reference when the count of removed
-// directions falls (switched) or the count of weight-1 directions falls (blended).
+// Section 8: decide() asks the host to re-anchor the reference on every change of the count of
+// removed directions (rise: entry, fall: exit) and, blended, when the count of weight-1
+// directions first falls after a rise of the removed count.
 #pragma once
 
 #include <Eigen/Eigenvalues>
@@ -47,7 +48,8 @@ class SvdCollapse final : public Strategy {
   SingularityThresholds th_{0.04, 0.06};
   int removed_ = 0;  // switched: directions removed (hysteresis on the count)
   int full_ = 0;     // blended: directions of weight 1 (sigma <= sigma_enter)
-  bool inertia_ = false, blend_ = false, restart_on_exit_ = true;
+  bool inertia_ = false, blend_ = false, restart_on_exit_ = true, restart_on_entry_ = true;
+  bool weight_armed_ = false;  // blended: a weight-1 fall may still re-anchor (see decide)
   double blend_damping_ = 1.0;
   OscFallback fallback_;
 };

@@ -1,5 +1,5 @@
 // joint_fallback plugin: osc_plain away from singularities; computed torque toward the IK of the
-// desired pose inside the singular region (hysteresis, held target, restart on exit).
+// desired pose inside the singular region (hysteresis, held target, re-anchor on entry and exit).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -59,7 +59,7 @@ TEST(JointFallback, EqualsOscPlainAwayFromSingularities) {
   std::printf("  joint_fallback vs osc_plain, 200 regular states: max rel diff %.1e\n", worst);
 }
 
-TEST(JointFallback, JointModeInsideWristLockAndRestartOnExit) {
+TEST(JointFallback, JointModeInsideWristLockAndReanchorOnEntryAndExit) {
   auto jf = test::loadStrategy(model(), "joint_fallback");
   auto plain = test::loadStrategy(model(), "osc_plain");
   Scene s(model());
@@ -74,13 +74,14 @@ TEST(JointFallback, JointModeInsideWristLockAndRestartOnExit) {
   ASSERT_STREQ(out.mode, "joint");
   EXPECT_TRUE(out.singular.active & kWristLock);
   EXPECT_EQ(out.singularity_type, 2);
-  EXPECT_FALSE(s.reanchored);
+  EXPECT_TRUE(s.reanchored);  // a change of mode: the host re-anchors the reference first
   EXPECT_LT(test::relDiff(out.tau, computedTorque(s.data, q_star, Vec6::Zero())), 1e-9);
   // Next cycle: the target moves by delta, qd_d = delta / dt.
   const Vec6 delta = Vec6::Constant(1e-4);
   s.desired.pose = poseOf(q_star + delta);
   out = s.run(*jf);
   ASSERT_STREQ(out.mode, "joint");
+  EXPECT_FALSE(s.reanchored);
   EXPECT_LT(test::relDiff(out.tau, computedTorque(s.data, q_star + delta, delta / s.dt)), 1e-7);
   q_star += delta;
   // Unreachable pose: the last target is held, qd_d = 0.

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <random>
 
 #include "opspace/error.hpp"
 #include "strategy_fixture.hpp"
@@ -51,6 +52,48 @@ TEST(Detector, HysteresisAndExitFlag) {
   EXPECT_NEAR(set.wrist_dir.dot(d.T_0[4].linear().col(0)), 1.0, 1e-15);
 }
 
+// entered() and released() on every change of the active set; weightReleased() at most once per
+// activation: S5 held at wrist_enter with noise of sigma 1e-3 (about 30 times the realistic
+// encoder's 3.5e-5 rad, and 3 sigma still 23 times under the 0.07 gap of the hysteresis) makes
+// the weight leave and regain 1 on many cycles, but the release fires once, re-armed only by a
+// new entry after the lock was released.
+TEST(Detector, EntriesExitsAndOneWeightReleasePerActivationUnderNoise) {
+  const Model& m = pumaModel();
+  Data d(m);
+  SingularityDetector det{SingularityDetectorConfig{}};  // wrist: enter 0.10, exit 0.17
+  SingularitySet set;
+  Vec6 q = singularPoses()[2].q;
+  auto at = [&](double s5) {
+    q[4] = std::asin(s5);
+    computeForwardKinematics(m, d, q);
+    det.update(m, d, set);
+  };
+  std::mt19937 rng(12);
+  std::normal_distribution<double> noise(0.0, 1e-3);
+  for (int activation = 0; activation < 2; ++activation) {
+    SCOPED_TRACE(activation);
+    at(0.5);
+    EXPECT_EQ(det.entered(), kNoSingularity);
+    at(0.09);
+    EXPECT_EQ(det.entered(), kWristLock);
+    EXPECT_EQ(det.released(), kNoSingularity);
+    int fired = 0, left_one = 0;
+    bool was_full = true;
+    for (int k = 0; k < 500; ++k) {
+      at(0.10 + noise(rng));
+      EXPECT_EQ(det.entered() | det.released(), kNoSingularity);  // inside the hysteresis
+      fired += det.weightReleased() == kWristLock ? 1 : 0;
+      left_one += was_full && set.wrist_weight < 1.0 ? 1 : 0;
+      was_full = set.wrist_weight >= 1.0;
+    }
+    EXPECT_EQ(fired, 1);
+    EXPECT_GT(left_one, 50);  // the noise does cross wrist_enter
+    at(0.18);
+    EXPECT_EQ(det.released(), kWristLock);
+    EXPECT_EQ(det.entered(), kNoSingularity);
+  }
+}
+
 TEST(Detector, SelectableSetTypesAndConfigErrors) {
   const Model& m = pumaModel();
   Data d(m);
@@ -75,7 +118,7 @@ TEST(Detector, SelectableSetTypesAndConfigErrors) {
   EXPECT_THROW(strategies::RowCollapse().configure(p, m), ConfigError);
 }
 
-TEST(RowCollapse, RestartOnceOnLeavingTheSingularRegion) {
+TEST(RowCollapse, RestartOnEnteringAndOnLeavingTheSingularRegion) {
   auto s = makeStrategy<strategies::RowCollapse>();
   Vec6 q = singularPoses()[2].q;
   int restarts = 0;
@@ -87,13 +130,14 @@ TEST(RowCollapse, RestartOnceOnLeavingTheSingularRegion) {
     const bool reanchor = decideAndCompute(*s, c.input(), out);
     restarts += reanchor ? 1 : 0;
     if (reanchor) {
-      EXPECT_EQ(s5, 0.2);
+      EXPECT_TRUE(s5 == 0.05 || s5 == 0.2) << s5;  // the entry and the exit, once each
     }
     modes += std::string(out.mode) + " ";
   }
-  EXPECT_EQ(restarts, 1);
+  EXPECT_EQ(restarts, 2);
   EXPECT_EQ(modes, "osc collapsed collapsed collapsed osc osc ");
-  auto no_restart = makeStrategy<strategies::RowCollapse>({{"restart_on_exit", false}});
+  auto no_restart = makeStrategy<strategies::RowCollapse>(
+      {{"restart_on_exit", false}, {"restart_on_entry", false}});
   for (double s5 : {0.0, 0.3}) {
     q[4] = std::asin(s5);
     Cycle c(q, Vec6::Zero());
@@ -118,7 +162,7 @@ TEST(SvdCollapse, HysteresisOnSigmaAndRestartOnExit) {
       EXPECT_LT(svd.sigma()[5], 0.06);
     }
   }
-  EXPECT_EQ(seq, "0 1 1 0r 1 ");
+  EXPECT_EQ(seq, "0 1r 1 0r 1r ");  // re-anchored on every change of the count
 }
 
 // Torque along a path of q5 through the wrist ramp, switched and blended.

@@ -52,15 +52,25 @@ class SingularityDetector {
   /// Bits active before the last update and not after it: a full or a partial exit (one of two
   /// locks released while the other stays), the cycle a switched row regains its weight.
   unsigned released() const { return released_; }
+  /// Bits active after the last update and not before it: an entry (full or partial, one lock
+  /// added to another), the cycle a switched row loses its weight.
+  unsigned entered() const { return entered_; }
   /// Bits whose blend weight was 1 at the previous update and is below 1 now: the cycle a blended
-  /// row starts to come back (its weight keeps falling to 0 over the next cycles).
+  /// row starts to come back (its weight keeps falling to 0 over the next cycles). At most once
+  /// per activation of the hysteresis (armed when the bit enters, disarmed when it fires): the
+  /// weight leaves 1 where |m| crosses `enter`, and measurement noise there would make it leave
+  /// and regain 1 on successive cycles; re-arming needs |m| > exit and then < enter again, a
+  /// gap (exit - enter: 0.07 in |S5|, 0.02 m in elbow_m, 0.03 m in head_m) hundreds of times the
+  /// noise of the measures (3 sigma of the realistic encoder, 1.05e-4 rad of q, is 1.05e-4 in S5).
   unsigned weightReleased() const { return weight_released_; }
 
  private:
   SingularityDetectorConfig config_;
   unsigned active_ = kNoSingularity;
   unsigned full_weight_ = kNoSingularity;  ///< Bits whose weight was 1 at the last update.
-  unsigned released_ = kNoSingularity, weight_released_ = kNoSingularity;
+  unsigned released_ = kNoSingularity, entered_ = kNoSingularity;
+  unsigned weight_released_ = kNoSingularity;
+  unsigned weight_armed_ = kNoSingularity;  ///< Bits whose weight release may still fire.
   bool exited_ = false;
 };
 

@@ -53,9 +53,10 @@ struct DecisionInput {
 /// What a strategy decides before the host evaluates the desired motion.
 struct StrategyDecision {
   /// Paper Section 8: restart the reference at t from the pose and twist of data (with the
-  /// outgoing desired acceleration) before compute(). Set it on the cycle a removed task row
-  /// starts to regain weight: a full or partial exit from the singular set, or a blended row's
-  /// weight leaving 1. The host re-anchors first, so that row's PD error is zero when it returns.
+  /// outgoing desired acceleration) before compute(). Set it on every change of the active set:
+  /// the cycle a removed task row starts to regain weight (a full or partial exit, or a blended
+  /// row's weight leaving 1) and the cycle a row is removed (an entry). The host re-anchors
+  /// first, so the PD error of every row that keeps or regains weight is zero on that cycle.
   bool reanchor = false;
 };
 
