@@ -11,6 +11,7 @@ add_executable(opspace
   data_dir.cpp
   cmd_snapshot.cpp
   cmd_sweep.cpp
+  snapshot_frames.cpp
 )
 target_link_libraries(opspace PRIVATE opspace_core opspace_runner opspace_sweep opspace_alloc_counter CLI11::CLI11
                                       opspace_warnings)

@@ -9,6 +9,7 @@
 namespace opspace::sim {
 
 ArmatureForce::ArmatureForce(const SimTK::SimbodyMatterSubsystem& matter,
+                             const std::array<SimTK::MobilizedBody, kDof>& links,
                              const SimTK::Force::Gravity& gravity,
                              const SimTK::Force::DiscreteForces& torques,
                              const std::array<JointDescription, kDof>& joints, bool friction,
@@ -20,10 +21,7 @@ ArmatureForce::ArmatureForce(const SimTK::SimbodyMatterSubsystem& matter,
       friction_(friction),
       law_(law),
       armature_(armature),
-      applied_(kDof, 0.0),
-      zero_udot_(kDof, 0.0),
-      residual_(kDof, 0.0),
-      m_(kDof, kDof, 0.0) {}
+      chain_(links) {}
 
 void checkArmatureLayout(const std::array<SimTK::MobilizedBody, kDof>& links,
                          const SimTK::State& state) {
@@ -37,27 +35,18 @@ void ArmatureForce::calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::Spati
                               SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector& mobility_forces) const {
   // f: held torques (an empty Vector until the first setOneMobilityForce) plus friction.
   const SimTK::Vector& held = torques_.getAllMobilityForces(s);
+  Vec6 f = Vec6::Zero();
   if (held.size() == kDof)
-    applied_ = held;
-  else
-    applied_ = 0.0;
-  const SimTK::Vector& u = s.getU();
+    for (int k = 0; k < kDof; ++k) f[k] = held[k];
   if (friction_) {
+    const SimTK::Vector& u = s.getU();
     Vec6 qd;
     for (int k = 0; k < kDof; ++k) qd[k] = u[k];
-    const Vec6 tau_f = jointFrictionTorque(joints_, law_, qd);
-    for (int k = 0; k < kDof; ++k) applied_[k] += tau_f[k];
+    f += jointFrictionTorque(joints_, law_, qd);
   }
   // r0 = c - g - f, then (M + D) u' = -r0.
-  matter_.calcResidualForceIgnoringConstraints(s, applied_, gravity_.getBodyForces(s), zero_udot_,
-                                               residual_);
-  matter_.calcM(s, m_);
-  Mat6 a;
-  Vec6 r;
-  for (int i = 0; i < kDof; ++i) {
-    r[i] = residual_[i];
-    for (int j = 0; j < kDof; ++j) a(i, j) = m_(i, j);
-  }
+  const Vec6 r = chain_.residual(s, gravity_.getBodyForces(s), f);
+  Mat6 a = chain_.massMatrix(s);
   a.diagonal() += armature_;
   const Vec6 udot = a.llt().solve(-r);
   for (int k = 0; k < kDof; ++k) mobility_forces[k] -= armature_[k] * udot[k];

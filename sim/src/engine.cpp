@@ -24,6 +24,7 @@ class SimbodyEngine final : public PlantEngine {
   double kineticEnergy() const override { return p_.kineticEnergy(); }
   double potentialEnergy() const override { return p_.potentialEnergy(); }
   long integratorSteps() const override { return p_.integratorSteps(); }
+  long rejectedSteps() const override { return p_.rejectedSteps(); }
 
  private:
   Plant p_;

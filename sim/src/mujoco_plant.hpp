@@ -30,6 +30,7 @@ class MujocoPlant final : public PlantEngine {
   double kineticEnergy() const override;
   double potentialEnergy() const override;
   long integratorSteps() const override;
+  long rejectedSteps() const override { return 0; }  // fixed-step RK4
 
  private:
   /// The scratch data at the current state (qfrc_applied = tau) after mj_forward.

@@ -6,3 +6,9 @@ add_dependencies(test_cross_engine_run opspace_row_collapse opspace_wrist_escape
                  opspace_head_escape opspace_elbow_escape)
 opspace_add_test(test_engine_bench SOURCES test_engine_bench.cpp LIBS opspace_runner Boost::filesystem)
 add_dependencies(test_engine_bench opspace_osc_plain)
+# Internal (sim/src) pieces against Simbody itself: includes Simbody, so never with NDEBUG.
+opspace_add_test(test_chain_dynamics SOURCES test_chain_dynamics.cpp
+                 LIBS opspace_sim ${Simbody_LIBRARIES})
+target_include_directories(test_chain_dynamics PRIVATE ${CMAKE_SOURCE_DIR}/sim/src)
+target_include_directories(test_chain_dynamics SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})
+target_compile_options(test_chain_dynamics PRIVATE -UNDEBUG)

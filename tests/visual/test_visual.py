@@ -7,6 +7,7 @@ Environment: OPSPACE_EXE (the opspace program), VISUALTEST_DIR (this folder). A 
 tests need Xvfb exits 77 (CTest: skipped) when Xvfb is not installed, saying so.
 """
 import csv
+import json
 import os
 import re
 import shutil
@@ -45,6 +46,11 @@ def png_size(path):
     if len(head) < 24 or head[:8] != b"\x89PNG\r\n\x1a\n" or head[12:16] != b"IHDR":
         raise AssertionError("%s is not a PNG file" % path)
     return struct.unpack(">II", head[16:24])
+
+
+def read_bytes(path):
+    with open(path, "rb") as f:
+        return f.read()
 
 
 def pixel_std(path):
@@ -123,8 +129,56 @@ class SnapshotQz(VisualTest):
         p = run(["snapshot", QZ, "--at", "0.02,0", "--out", self.tmp, "--size", "400x300",
                  "--xvfb"], env=env_without_display(DISPLAY=":4242"))
         self.assertEqual(p.returncode, 0, "snapshot failed:\n%s\n%s" % (p.stdout, p.stderr))
-        for t in ("0.000", "0.020"):
-            self.assertRendered(os.path.join(self.tmp, "qz_t%s.png" % t), (400, 300))
+        paths = [os.path.join(self.tmp, "qz_t%s.png" % t) for t in ("0.000", "0.020")]
+        for path in paths:
+            self.assertRendered(path, (400, 300))
+        # Each picture is its own frame (its time is on it), not the window's previous content.
+        self.assertNotEqual(read_bytes(paths[0]), read_bytes(paths[1]))
+
+
+class SnapshotFrames(VisualTest):
+    """`opspace run --snapshot-frames` records the start and (qz starts wrist-singular) the
+    middle of the run, deterministically; `opspace snapshot --frames` draws them, from a file or
+    from file names on stdin; a broken frames file is one line naming file, line and key."""
+    needs_xvfb = True
+
+    def record(self, name):
+        out = os.path.join(self.tmp, name)
+        p = run(["run", QZ, "--out", out, "--snapshot-frames", "--quiet"])
+        self.assertEqual(p.returncode, 0, p.stderr)
+        return os.path.join(out, "snapshot_frames.json")
+
+    def test_recorded_and_drawn(self):
+        a, b = self.record("a"), self.record("b")
+        self.assertEqual(read_bytes(a), read_bytes(b))
+        with open(a) as f:
+            frames = json.load(f)
+        self.assertEqual(frames["scenario"], "qz")
+        self.assertEqual([fr["at"] for fr in frames["frames"]], [0, 0.025])
+        pics = os.path.join(self.tmp, "pics")
+        p = run(["snapshot", "--frames", a, "--out", pics, "--size", "320x240"])
+        self.assertEqual(p.returncode, 0, "snapshot failed:\n%s\n%s" % (p.stdout, p.stderr))
+        for t in ("0.000", "0.025"):
+            self.assertRendered(os.path.join(pics, "qz_t%s.png" % t), (320, 240))
+
+    def test_stdin_and_bad_file(self):
+        good = self.record("a")
+        bad = os.path.join(self.tmp, "bad.json")
+        with open(good) as f:
+            text = f.read()
+        with open(bad, "w") as f:
+            f.write(text.replace('"q":[', '"q":[9,', 1))
+        pics = os.path.join(self.tmp, "pics")
+        p = subprocess.run([EXE, "snapshot", "--frames", "-", "--out", pics, "--size", "320x240"],
+                           input=bad + "\n" + good + "\n", capture_output=True, text=True,
+                           timeout=200, env=env_without_display())
+        self.assertNotEqual(p.returncode, 0, p.stdout + p.stderr)
+        errors = [ln for ln in p.stderr.splitlines() if bad in ln]
+        self.assertEqual(len(errors), 1, p.stderr)
+        self.assertIn("key 'frames[0].q'", errors[0])
+        self.assertIn("expected", errors[0])
+        for t in ("0.000", "0.025"):  # the good file after the bad one is drawn all the same
+            self.assertRendered(os.path.join(pics, "qz_t%s.png" % t), (320, 240))
 
 
 class VisualizeNoDisplay(VisualTest):
@@ -241,7 +295,15 @@ class BenchSnapshots(VisualTest):
         out = os.path.join(self.tmp, "b")
         p = run(["bench", os.path.join(HERE, "bench.yaml"), "--out", out, "--jobs", "2"])
         self.assertEqual(p.returncode, 0, "bench failed:\n%s\n%s" % (p.stdout, p.stderr))
-        self.assertIn("snapshots: 2 picture(s)", p.stdout)
+        # One line with the count and what the pictures cost beside the runs and after them.
+        self.assertRegex(p.stdout, r"snapshots: 2 picture\(s\) in .*; drawn beside the runs "
+                                   r"\([0-9.]+ s\), [0-9.]+ s after them, [0-9.]+ s CPU")
+        # Only the picture run recorded frames, and the marker lists its file.
+        runs = os.path.join(out, "runs", "wrist_feasible")
+        self.assertTrue(os.path.isfile(os.path.join(runs, "row_collapse", "0", "snapshot_frames.json")))
+        self.assertFalse(os.path.exists(os.path.join(runs, "osc_plain", "0", "snapshot_frames.json")))
+        with open(os.path.join(out, ".opspace-bench.json")) as f:
+            self.assertIn("runs/wrist_feasible/row_collapse/0/snapshot_frames.json", f.read())
         # The singular moment: the first host_singular row of the scenario's own controller.
         with open(os.path.join(out, "runs", "wrist_feasible", "row_collapse", "0", "trace.csv")) as f:
             rows = list(csv.DictReader(f))
@@ -254,6 +316,73 @@ class BenchSnapshots(VisualTest):
         for n in names:
             self.assertRendered(os.path.join(figs, n), (640, 480))
             self.assertIn("![%s](figures/%s)" % (n[:-4], n), report)
+        self.assertNotEqual(read_bytes(os.path.join(figs, names[0])),
+                            read_bytes(os.path.join(figs, names[1])))
+
+
+def children_of(pid):
+    """The pids whose parent is pid (from /proc)."""
+    out = []
+    for d in os.listdir("/proc"):
+        if not d.isdigit():
+            continue
+        try:
+            with open("/proc/%s/stat" % d) as f:
+                stat = f.read()
+        except OSError:
+            continue
+        if int(stat[stat.rindex(")") + 2:].split()[1]) == pid:
+            out.append(int(d))
+    return out
+
+
+def alive(pid):
+    """True while pid runs (a zombie, reaped by nobody yet, counts as gone)."""
+    try:
+        with open("/proc/%d/stat" % pid) as f:
+            stat = f.read()
+    except OSError:
+        return False
+    return stat[stat.rindex(")") + 2] != "Z"
+
+
+class BenchPicturesSignal(VisualTest):
+    """SIGTERM while the bench's drawing process lives: the bench ends by the signal, and the
+    drawing process, its Xvfb and its visualizer are gone with the staging folder."""
+    needs_xvfb = True
+
+    def test_sigterm(self):
+        bench = os.path.join(self.tmp, "long.yaml")
+        with open(os.path.join(HERE, "bench.yaml")) as f:
+            text = f.read()
+        scen = os.path.abspath(os.path.join(HERE, "..", "..", "configs", "scenarios"))
+        with open(bench, "w") as f:
+            f.write(text.replace("../../configs/scenarios", scen)
+                    .replace("duration_s: 2.0", "duration_s: 8.0"))
+        out = os.path.join(self.tmp, "X")
+        p = subprocess.Popen([EXE, "bench", bench, "--out", out, "--jobs", "1", "--snapshots"],
+                             stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                             env=env_without_display())
+        staging = out + ".partial-%d" % p.pid
+        drawer, helpers = None, []
+        deadline = time.monotonic() + 120
+        while p.poll() is None and time.monotonic() < deadline:
+            drawer = next((c for c in children_of(p.pid)
+                           if b"--frames" in open("/proc/%d/cmdline" % c, "rb").read()), None)
+            helpers = children_of(drawer) if drawer else []
+            if helpers:  # its Xvfb is up (and the first run goes on)
+                break
+            time.sleep(0.05)
+        self.assertTrue(helpers, "no drawing process with an Xvfb came up")
+        p.send_signal(signal.SIGTERM)
+        _, err = p.communicate(timeout=60)
+        self.assertEqual(p.returncode, -signal.SIGTERM, err)
+        self.assertFalse(os.path.exists(staging))
+        self.assertFalse(os.path.exists(out))
+        deadline = time.monotonic() + 20
+        while any(alive(x) for x in [drawer] + helpers):
+            self.assertLess(time.monotonic(), deadline, "the drawing process or its Xvfb lives on")
+            time.sleep(0.05)
 
 
 def main():
