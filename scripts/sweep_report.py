@@ -153,7 +153,8 @@ def main(d):
     meta, runs, sweep = load(d)
     axes = [a["column"] for a in meta["axes"]]
     os.makedirs(os.path.join(d, "figures"), exist_ok=True)
-    specs = rc.claim_specs(meta) or []
+    # Claims of one scenario and its twin; kind "bound" (a list of scenarios) is not mapped yet.
+    specs = [c for c in rc.claim_specs(meta) or [] if c["kind"] != "bound"]
     scenarios = set(meta["scenarios"])
     controllers = [c["label"] for c in meta["controllers"]]
     columns = set(runs[0].keys()) if runs else set()
