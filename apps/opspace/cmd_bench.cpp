@@ -1,9 +1,6 @@
 // `opspace bench [BENCH.yaml] [--out DIR] [--jobs N] [--engine E]`: the comparative benchmark.
-#include <climits>
 #include <cstdio>
 #include <string>
-
-#include <unistd.h>
 
 #include "commands.hpp"
 #include "data_dir.hpp"
@@ -25,14 +22,6 @@ struct BenchCmdOptions {
   bool no_report = false;
   bool snapshots = false, no_snapshots = false;
 };
-
-std::string selfExe() {
-  char buf[PATH_MAX];
-  const ssize_t n = ::readlink("/proc/self/exe", buf, sizeof buf - 1);
-  if (n <= 0) throw ConfigError("cannot find the opspace program (/proc/self/exe)");
-  buf[n] = '\0';
-  return buf;
-}
 
 void runBenchCmd(const BenchCmdOptions& o) {
   checkBenchOutDir(benchOutDir(o.out));  // before loading: refused folders fail at once

@@ -1,5 +1,4 @@
 // `opspace sweep plan|run|status|missing|slurm|merge|local` (docs/sweeps.md).
-#include <climits>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -28,14 +27,6 @@ struct SweepCmdOptions {
   sweep::SlurmOptions slurm;
   bool no_report = false;
 };
-
-std::string selfExe() {
-  char buf[PATH_MAX];
-  const ssize_t n = ::readlink("/proc/self/exe", buf, sizeof buf - 1);
-  if (n <= 0) throw ConfigError("cannot find the opspace program (/proc/self/exe)");
-  buf[n] = '\0';
-  return buf;
-}
 
 void plan(const SweepCmdOptions& o) {
   const std::string dir = sweep::sweepDir(o.dir, false);

@@ -5,6 +5,8 @@
 
 #include <unistd.h>
 
+#include "opspace/error.hpp"
+
 namespace opspace::cli {
 
 namespace {
@@ -33,6 +35,14 @@ std::string findDataDir() {
 const std::string& dataDir() {
   static const std::string dir = findDataDir();
   return dir;
+}
+
+std::string selfExe() {
+  char buf[PATH_MAX];
+  const ssize_t n = ::readlink("/proc/self/exe", buf, sizeof buf - 1);
+  if (n <= 0) throw ConfigError("cannot find the opspace program (/proc/self/exe)");
+  buf[n] = '\0';
+  return buf;
 }
 
 std::string dataPath(const std::string& relative) {

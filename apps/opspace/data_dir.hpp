@@ -10,6 +10,10 @@ namespace opspace::cli {
 /// install prefix's share/opspace.
 const std::string& dataDir();
 
+/// The running program's path (/proc/self/exe), to start it again as a child (bench runs,
+/// sweep workers); throws ConfigError when it cannot be read.
+std::string selfExe();
+
 /// dataDir() + "/" + relative.
 std::string dataPath(const std::string& relative);
 
