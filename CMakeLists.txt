@@ -54,6 +54,9 @@ endif()
 set(OPSPACE_PLUGIN_DIR "${CMAKE_BINARY_DIR}/plugins" CACHE INTERNAL "")
 set(OPSPACE_SOURCE_DIR "${CMAKE_SOURCE_DIR}")
 
+if(OPSPACE_BUILD_TESTS)
+  enable_testing()  # before plugins/: opspace_add_plugin(... TESTS ...) registers their tests
+endif()
 add_subdirectory(core)
 add_subdirectory(plugins)
 add_subdirectory(sim)
@@ -61,7 +64,6 @@ add_subdirectory(apps)
 include(cmake/OpspacePackage.cmake)  # install rules and the CMake package (find_package(opspace))
 
 if(OPSPACE_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)
 endif()
 

@@ -21,7 +21,11 @@ set_target_properties(opspace_core PROPERTIES EXPORT_NAME core)
 install(TARGETS opspace_core EXPORT opspaceTargets
         LIBRARY DESTINATION lib
         INCLUDES DESTINATION include)
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/core/include/opspace DESTINATION include)
+# The SDK headers: exactly those hashed into the fingerprint (OPSPACE_SDK_INCLUDE_DIRS, set in
+# plugins/CMakeLists.txt), each root's opspace/ folder into include/.
+foreach(_opspace_sdk_root IN LISTS OPSPACE_SDK_INCLUDE_DIRS)
+  install(DIRECTORY ${_opspace_sdk_root}/opspace DESTINATION include)
+endforeach()
 
 set_target_properties(opspace PROPERTIES INSTALL_RPATH "$ORIGIN/../lib")
 install(TARGETS opspace EXPORT opspaceTargets RUNTIME DESTINATION bin)

@@ -1,9 +1,19 @@
-# opspace_add_plugin(<name> SOURCES a.cpp ... [OUTPUT_DIR dir] [TARGET target] [NO_INSTALL])
+# opspace_add_plugin(<name> SOURCES a.cpp ... [TESTS test_a.cpp ...] [TEST_LIBS lib ...]
+#                    [OUTPUT_DIR dir] [TARGET target] [NO_INSTALL])
 #
 # Builds the plugin library opspace_<name>.so (a MODULE: loaded, never linked). One definition for
 # the opspace build tree (plugins/, tests/) and for projects that do find_package(opspace): the
-# package installs this file and its opspaceConfig.cmake includes it.
+# package installs this file and its opspaceConfig.cmake includes it. Every plugin has the same
+# layout: <name>/{<name>.hpp, <name>.cpp, register.cpp (the registration line), test_<name>.cpp}.
 #
+#   TESTS       GoogleTest sources of the plugin's own test: one program test_<name> (GTest::gtest
+#               and gtest_main) built from them and the plugin's SOURCES but register.cpp (so a test
+#               may use the class directly), linked to opspace::core and TEST_LIBS, registered
+#               with CTest per test case (gtest_discover_tests; call enable_testing() first). It
+#               depends on the plugin library, which a test can also load through the host from
+#               OPSPACE_TEST_PLUGIN_FILE (the library's path). Not built when OPSPACE_BUILD_TESTS
+#               is defined and OFF. In the opspace tree the variables OPSPACE_PLUGIN_TEST_LIBS and
+#               OPSPACE_PLUGIN_TEST_INCLUDES (plugins/CMakeLists.txt) add the shared fixtures.
 #   OUTPUT_DIR  where the library goes. Default: ${OPSPACE_PLUGIN_DIR} (in the opspace build tree,
 #               the folder the host searches; another project may set the variable too), else
 #               ${CMAKE_BINARY_DIR}/plugins.
@@ -26,6 +36,30 @@
 # compiles a probe with this project's flags and compares the interface version and ABI tag it
 # gets with the host's (opspaceAbi.cmake, written by the built libopspace_core); a difference
 # stops with both values named, instead of a plugin the host refuses at load.
+
+# opspace_sdk_headers_hash(<out> <root>...): the first 16 hex digits of the SHA-256 of every
+# <root>/opspace/**/*.hpp, by path relative to its root and content (sorted by path): the headers
+# part of the fingerprint (plugin_info.hpp). The same text in the opspace tree (core/include) and
+# in an installed prefix (include/) gives the same hash. Editing one of them re-runs CMake.
+function(opspace_sdk_headers_hash out)
+  set(entries "")
+  foreach(root IN LISTS ARGN)
+    file(GLOB_RECURSE headers RELATIVE "${root}" CONFIGURE_DEPENDS "${root}/opspace/*.hpp")
+    foreach(h IN LISTS headers)
+      file(SHA256 "${root}/${h}" sum)
+      list(APPEND entries "${h} ${sum}")
+      set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${root}/${h}")
+    endforeach()
+  endforeach()
+  if(NOT entries)
+    _opspace_plugin_fail("no SDK headers under '${ARGN}' (opspace/*.hpp)")
+  endif()
+  list(SORT entries)
+  string(JOIN "\n" text ${entries})
+  string(SHA256 hash "${text}")
+  string(SUBSTRING "${hash}" 0 16 hash)
+  set(${out} "${hash}" PARENT_SCOPE)
+endfunction()
 
 function(_opspace_plugin_fail)
   string(JOIN "" msg ${ARGV})
@@ -129,8 +163,45 @@ const char opspace_probe_iface[] = "OPSPACE_PROBE_IFACE[" OPSPACE_STR(OPSPACE_IN
   endif()
 endfunction()
 
+# The test program of opspace_add_plugin's TESTS (see above).
+function(_opspace_add_plugin_test name plugin_target)
+  if(DEFINED OPSPACE_BUILD_TESTS AND NOT OPSPACE_BUILD_TESTS)
+    return()
+  endif()
+  if(NOT TARGET GTest::gtest_main)
+    find_package(GTest REQUIRED)
+  endif()
+  include(GoogleTest)
+  set(sources ${ARGN})
+  list(FILTER sources EXCLUDE REGEX "(^|/)register\\.cpp$")
+  set(test test_${name})
+  add_executable(${test} ${sources})
+  set_target_properties(${test} PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON
+                                           CXX_EXTENSIONS OFF)
+  target_link_libraries(${test} PRIVATE opspace::core ${OPSPACE_PLUGIN_TEST_LIBS} ${P_TEST_LIBS}
+                                        GTest::gtest GTest::gtest_main)
+  target_include_directories(${test} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+                                             ${OPSPACE_PLUGIN_TEST_INCLUDES})
+  target_compile_definitions(${test} PRIVATE
+    OPSPACE_TEST_PLUGIN_FILE="$<TARGET_FILE:${plugin_target}>")
+  if(TARGET opspace_warnings)
+    target_link_libraries(${test} PRIVATE opspace_warnings)
+    target_compile_definitions(${test} PRIVATE OPSPACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                               OPSPACE_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  else()
+    _opspace_host_match_flags(options definitions link_options)
+    target_compile_options(${test} PRIVATE ${options})
+    target_compile_definitions(${test} PRIVATE ${definitions} $<$<CONFIG:Release>:EIGEN_NO_DEBUG>)
+    if(link_options)
+      target_link_options(${test} PRIVATE ${link_options})
+    endif()
+  endif()
+  add_dependencies(${test} ${plugin_target})
+  gtest_discover_tests(${test} DISCOVERY_TIMEOUT 60)
+endfunction()
+
 function(opspace_add_plugin name)
-  cmake_parse_arguments(P "NO_INSTALL" "OUTPUT_DIR;TARGET" "SOURCES" ${ARGN})
+  cmake_parse_arguments(P "NO_INSTALL" "OUTPUT_DIR;TARGET" "SOURCES;TESTS;TEST_LIBS" ${ARGN})
   if(P_UNPARSED_ARGUMENTS)
     _opspace_plugin_fail("opspace_add_plugin(${name}): unknown arguments '${P_UNPARSED_ARGUMENTS}'")
   endif()
@@ -176,6 +247,14 @@ function(opspace_add_plugin name)
   # and a plugin object outliving its handle fails loudly in tests instead of by luck.
   target_compile_options(${P_TARGET} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-fno-gnu-unique>)
   target_link_libraries(${P_TARGET} PRIVATE opspace::core)
+  # The headers' hash of the fingerprint: the opspace tree's (plugins/CMakeLists.txt), else that
+  # of the installed headers this plugin compiles against (opspaceConfig.cmake).
+  if(NOT OPSPACE_SDK_HEADERS_HASH)
+    opspace_sdk_headers_hash(OPSPACE_SDK_HEADERS_HASH ${OPSPACE_SDK_INCLUDE_DIRS})
+    set(OPSPACE_SDK_HEADERS_HASH "${OPSPACE_SDK_HEADERS_HASH}" PARENT_SCOPE)
+  endif()
+  target_compile_definitions(${P_TARGET} PRIVATE
+                             OPSPACE_SDK_HEADERS_HASH="${OPSPACE_SDK_HEADERS_HASH}")
 
   if(TARGET opspace_warnings)
     # The opspace build tree: its own flags and warnings (-Werror unless OPSPACE_WERROR is OFF).
@@ -200,5 +279,8 @@ function(opspace_add_plugin name)
 
   if(install_it)
     install(TARGETS ${P_TARGET} LIBRARY DESTINATION lib/opspace/plugins)
+  endif()
+  if(P_TESTS)
+    _opspace_add_plugin_test(${name} ${P_TARGET} ${P_TESTS} ${P_SOURCES})
   endif()
 endfunction()

@@ -8,6 +8,7 @@ add_executable(opspace
   cmd_bench.cpp
   cmd_validate.cpp
   cmd_new_plugin.cpp
+  new_plugin_sources.cpp
   data_dir.cpp
   cmd_snapshot.cpp
   cmd_sweep.cpp

@@ -1,7 +1,8 @@
 // `opspace new-plugin [--kind strategy|potential] NAME [--out DIR] [--force]`: writes a buildable
-// plugin folder DIR/NAME/ (CMakeLists.txt on find_package(opspace), NAME.cpp, README.md and a
-// CTest smoke test) outside the opspace source tree (docs/writing-plugins.md). DIR is the parent,
-// the working directory by default: --out . and no --out write the same ./NAME/.
+// plugin folder DIR/NAME/ in the layout of every plugin (NAME.hpp, NAME.cpp, register.cpp,
+// test_NAME.cpp; new_plugin_sources.cpp), with CMakeLists.txt on find_package(opspace), README.md
+// and CTest smoke tests, outside the opspace source tree (docs/writing-plugins.md). DIR is the
+// parent, the working directory by default: --out . and no --out write the same ./NAME/.
 #include <cctype>
 #include <climits>
 #include <cstdio>
@@ -15,6 +16,7 @@
 #include <unistd.h>
 
 #include "commands.hpp"
+#include "new_plugin_sources.hpp"
 #include "opspace/error.hpp"
 #include "opspace/plugin/host.hpp"
 
@@ -31,7 +33,8 @@ struct NewPluginOptions {
   bool force = false;
 };
 
-const char* const kCMakeLists = R"tpl(# @NAME@: an opspace @KIND@ plugin, built against the installed opspace package.
+const char* const kCMakeLists =
+    R"tpl(# @NAME@: an opspace @KIND@ plugin, built against the installed opspace package.
 #   cmake -S . -B build -DCMAKE_PREFIX_PATH=<opspace prefix>
 #   cmake --build build
 #   (cd build && ctest --output-on-failure)
@@ -43,12 +46,13 @@ endif()
 
 find_package(opspace 0.1 REQUIRED)
 
-# build/plugins/opspace_@NAME@.so: hidden visibility, the host's compiler checks and flags.
-opspace_add_plugin(@NAME@ SOURCES @NAME@.cpp)
-
-# Tests: the host loads the library and prints its schema; then 0.2 s of the installed
-# nonsingular scenario with the plugin (test/smoke.yaml.in), found through OPSPACE_PLUGIN_PATH.
 enable_testing()
+# build/plugins/opspace_@NAME@.so: hidden visibility, the host's compiler checks and flags; and
+# test_@NAME@, the plugin's own GoogleTest test (test_@NAME@.cpp with @NAME@.cpp).
+opspace_add_plugin(@NAME@ SOURCES @NAME@.cpp register.cpp TESTS test_@NAME@.cpp)
+
+# Smoke tests: the host loads the library and prints its schema; then 0.2 s of the installed
+# nonsingular scenario with the plugin (test/smoke.yaml.in), found through OPSPACE_PLUGIN_PATH.
 configure_file(test/smoke.yaml.in ${CMAKE_CURRENT_BINARY_DIR}/smoke.yaml @ONLY)
 add_test(NAME @NAME@_describe
          COMMAND opspace::opspace plugins --describe $<TARGET_FILE:opspace_@NAME@>)
@@ -61,123 +65,8 @@ set_tests_properties(@NAME@_run PROPERTIES
   FAIL_REGULAR_EXPRESSION "status (failed|diverged)")
 )tpl";
 
-const char* const kStrategySource = R"tpl(// @NAME@: TODO say what this strategy does and write its equations here.
-// Written by `opspace new-plugin --kind strategy @NAME@`. It starts as plain operational space
-// control of the wrist centre, Gamma = J^T Lambda (F* - J'q') + b + g + N^T Gamma0; symbols and
-// frames: docs/notation.md, lifecycle rules: docs/writing-plugins.md.
-#include "opspace/osc.hpp"
-#include "opspace/plugin/register.hpp"
-
-namespace {
-
-class @CLASS@ final : public opspace::Strategy {
- public:
-  // What a scenario may set under `strategy: {name: @NAME@, params: {...}}`. The host checks
-  // every key, type and range against it before the run; `opspace plugins --describe` prints it.
-  static opspace::ParamSchema schema() {
-    opspace::ParamSchema s;
-    s.addDouble("rcond_min", 1e-12, "", 0.0, 1e-2,
-                "Reciprocal condition of J A^-1 J^T below which the torque falls back to "
-                "b + g - A kd q'");
-    s.addDouble("fallback_kd", 20.0, "1/s", 0.0, 1e3,
-                "Joint damping of the fallback torque when the solve is singular");
-    return s;
-  }
-
-  // Once, before the run: read the parameters, size workspaces. The only place that may
-  // allocate (or throw opspace::ConfigError for a bad combination of parameters).
-  void configure(const opspace::Params& p, const opspace::Model& /*model*/) override {
-    rcond_min_ = p.getDouble("rcond_min");
-    fallback_kd_ = p.getDouble("fallback_kd");
-    ws_.resize(6);
-  }
-
-  // Before the run starts: forget what earlier cycles left (filters, hysteresis, counters).
-  void reset() override {}
-
-  // Every control cycle, first, before the host evaluates the desired motion: update what this
-  // strategy keeps from the measured state (a detector, the active set, blend weights) and set
-  // decision.reanchor on the cycle a task row it had removed starts to regain weight; the host
-  // then restarts the reference at the measured pose and twist before compute (the paper's
-  // Section 8). No allocation, no exception. This one removes nothing, so it never re-anchors.
-  void decide(const opspace::DecisionInput& /*in*/,
-              opspace::StrategyDecision& /*decision*/) override {}
-
-  // Every control cycle, after decide: no allocation, no exception, no I/O. Write out.tau (N m,
-  // before the host's saturation) and the diagnostics the host records (mode, status, ...).
-  void compute(const opspace::StrategyInput& in, opspace::StrategyOutput& out) override {
-    const opspace::Vec6 f_star = opspace::computeTaskAccel(in.gains, in.data, in.desired);
-    ws_.J = in.data.J_0;  // 6x6 Jacobian of the wrist centre in {0}, rows vx vy vz wx wy wz
-    ws_.F_star = f_star;
-    ws_.Jdot_qdot = in.data.Jdot_qdot_0;
-    out.mode = "osc";
-    out.status = opspace::computeTaskInertia(in.data, ws_, 0.0, rcond_min_);
-    if (out.status != opspace::SolveStatus::kOk) {  // Lambda^-1 cannot be factored: hold
-      out.mode = "singular_hold";
-      out.tau = opspace::computeSafeHoldTorque(in.data, fallback_kd_);
-      return;
-    }
-    const opspace::Vec6 gamma0 = opspace::computePotentialsTorque(in, f_star, out.singular);
-    out.tau = opspace::computeOscTorque(in.data, ws_, gamma0, in.compensation);
-  }
-
- private:
-  opspace::OscWorkspace ws_;  // fixed maximum sizes: resized once, never allocates
-  double rcond_min_ = 1e-12;
-  double fallback_kd_ = 20.0;
-};
-
-}  // namespace
-
-// The one registration line: class, name (= the file name opspace_@NAME@.so), version, description.
-OPSPACE_REGISTER_STRATEGY(@CLASS@, "@NAME@", "0.1.0", "TODO: what @NAME@ does")
-)tpl";
-
-const char* const kPotentialSource = R"tpl(// @NAME@: TODO say what this potential does and write its equations here.
-// Written by `opspace new-plugin --kind potential @NAME@`. It starts as joint damping,
-// Gamma0 = -kv q'; the strategy projects Gamma0 through the null space of its task (N^T), so it
-// only moves the arm where the strategy leaves freedom. Symbols and frames: docs/notation.md,
-// lifecycle rules: docs/writing-plugins.md.
-#include "opspace/plugin/register.hpp"
-
-namespace {
-
-class @CLASS@ final : public opspace::NullSpacePotential {
- public:
-  // What a scenario may set under `potentials: [{name: @NAME@, params: {...}}]`. The host checks
-  // every key, type and range against it before the run; `opspace plugins --describe` prints it.
-  static opspace::ParamSchema schema() {
-    opspace::ParamSchema s;
-    s.addDouble("kv", 1.0, "N m s/rad", 0.0, 1e3, "Joint damping");
-    return s;
-  }
-
-  // Once, before the run: read the parameters, size workspaces. The only place that may
-  // allocate (or throw opspace::ConfigError for a bad combination of parameters).
-  void configure(const opspace::Params& p, const opspace::Model& /*model*/) override {
-    kv_ = p.getDouble("kv");
-  }
-
-  // Before the run starts: forget what earlier cycles left.
-  void reset() override {}
-
-  // Every control cycle: no allocation, no exception, no I/O. Gamma0 (N m) must be finite and
-  // continuous in the state (blend any activation in and out).
-  void compute(const opspace::PotentialInput& in, opspace::Vec6& gamma0) override {
-    gamma0 = -kv_ * in.data.qd;
-  }
-
- private:
-  double kv_ = 1.0;
-};
-
-}  // namespace
-
-// The one registration line: class, name (= the file name opspace_@NAME@.so), version, description.
-OPSPACE_REGISTER_POTENTIAL(@CLASS@, "@NAME@", "0.1.0", "TODO: what @NAME@ does")
-)tpl";
-
-const char* const kStrategySmoke = R"tpl(# Configured by CMakeLists.txt: 0.2 s of the installed nonsingular scenario under @NAME@,
+const char* const kStrategySmoke =
+    R"tpl(# Configured by CMakeLists.txt: 0.2 s of the installed nonsingular scenario under @NAME@,
 # found through OPSPACE_PLUGIN_PATH (the test sets it to this build's plugin folder).
 base: @OPSPACE_DATA_DIR@/configs/scenarios/nonsingular.yaml
 scenario: @NAME@_smoke
@@ -186,7 +75,8 @@ potentials: []
 duration_s: 0.2
 )tpl";
 
-const char* const kPotentialSmoke = R"tpl(# Configured by CMakeLists.txt: 0.2 s of the installed nonsingular scenario with @NAME@ under
+const char* const kPotentialSmoke =
+    R"tpl(# Configured by CMakeLists.txt: 0.2 s of the installed nonsingular scenario with @NAME@ under
 # plain OSC, found through OPSPACE_PLUGIN_PATH (the test sets it to this build's plugin folder).
 # A full-rank 6-row task leaves no null space: try row_collapse on a singular scenario to see it.
 base: @OPSPACE_DATA_DIR@/configs/scenarios/nonsingular.yaml
@@ -204,8 +94,11 @@ docs/writing-plugins.md (installed as share/doc/opspace/writing-plugins.md).
 
 | file | holds |
 |---|---|
-| `@NAME@.cpp` | the class, its parameter schema and the registration line |
-| `CMakeLists.txt` | `find_package(opspace)`, `opspace_add_plugin(@NAME@ ...)` and two tests |
+| `@NAME@.hpp` | the class, its Config and its parameter table (declared once: schema and fields) |
+| `@NAME@.cpp` | the table, configure and compute |
+| `register.cpp` | the registration line |
+| `test_@NAME@.cpp` | its own GoogleTest test |
+| `CMakeLists.txt` | `find_package(opspace)`, `opspace_add_plugin(@NAME@ ... TESTS ...)`, two smoke tests |
 | `test/smoke.yaml.in` | 0.2 s of the installed nonsingular scenario with the plugin |
 
 ## Build and test
@@ -298,19 +191,23 @@ void runNewPlugin(const NewPluginOptions& o) {
                         f.string() + "); choose another name");
   }
   const fs::path dir = o.out.empty() ? fs::path(o.name) : fs::path(o.out) / o.name;
-  const std::vector<fs::path> files{dir / "CMakeLists.txt", dir / (o.name + ".cpp"),
-                                    dir / "README.md", dir / "test" / "smoke.yaml.in"};
+  const std::vector<fs::path> files{
+      dir / "CMakeLists.txt",        dir / (o.name + ".hpp"),           dir / (o.name + ".cpp"),
+      dir / "register.cpp",          dir / ("test_" + o.name + ".cpp"), dir / "README.md",
+      dir / "test" / "smoke.yaml.in"};
   std::error_code ec;
   if (!o.force)
     for (const auto& f : files)
       if (fs::exists(f, ec))
         throw ConfigError("new-plugin: " + f.string() + " exists (--force overwrites)");
   fs::create_directories(dir / "test", ec);
-  if (ec) throw ConfigError("new-plugin: cannot create " + (dir / "test").string() + ": " + ec.message());
+  if (ec)
+    throw ConfigError("new-plugin: cannot create " + (dir / "test").string() + ": " + ec.message());
 
   const std::string prefix = installPrefix();
   const std::string prefix_text = prefix.empty() ? "<opspace prefix>" : prefix;
-  const std::string data = prefix.empty() ? "<opspace prefix>/share/opspace" : prefix + "/share/opspace";
+  const std::string data =
+      prefix.empty() ? "<opspace prefix>/share/opspace" : prefix + "/share/opspace";
   const std::string use =
       strategy ? "strategy: {name: @NAME@}        # or {name: build/plugins/opspace_@NAME@.so}"
                : "strategy: {name: row_collapse}\npotentials: [{name: @NAME@}]";
@@ -327,20 +224,29 @@ void runNewPlugin(const NewPluginOptions& o) {
     text = replaceAll(text, "@CLASS@", className(o.name));
     return replaceAll(text, "@NAME@", o.name);
   };
+  const PluginSources& src = strategy ? strategySources() : potentialSources();
   writeFile(files[0], fill(kCMakeLists));
-  writeFile(files[1], fill(strategy ? kStrategySource : kPotentialSource));
-  writeFile(files[2], fill(kReadme));
-  writeFile(files[3], fill(strategy ? kStrategySmoke : kPotentialSmoke));
+  writeFile(files[1], fill(src.header));
+  writeFile(files[2], fill(src.source));
+  writeFile(files[3], fill(src.registration));
+  writeFile(files[4], fill(src.test));
+  writeFile(files[5], fill(kReadme));
+  writeFile(files[6], fill(strategy ? kStrategySmoke : kPotentialSmoke));
 
   const std::string d = dir.string();
-  std::printf("wrote %s/: CMakeLists.txt, %s.cpp, README.md, test/smoke.yaml.in\n", d.c_str(),
-              o.name.c_str());
-  std::printf("build and test it:\n  cmake -S %s -B %s/build -DCMAKE_PREFIX_PATH=%s\n"
-              "  cmake --build %s/build\n  (cd %s/build && ctest --output-on-failure)\n",
-              d.c_str(), d.c_str(), prefix_text.c_str(), d.c_str(), d.c_str());
+  const char* n = o.name.c_str();
+  std::printf(
+      "wrote %s/: CMakeLists.txt, %s.hpp, %s.cpp, register.cpp, test_%s.cpp, README.md, "
+      "test/smoke.yaml.in\n",
+      d.c_str(), n, n, n);
+  std::printf(
+      "build and test it:\n  cmake -S %s -B %s/build -DCMAKE_PREFIX_PATH=%s\n"
+      "  cmake --build %s/build\n  (cd %s/build && ctest --output-on-failure)\n",
+      d.c_str(), d.c_str(), prefix_text.c_str(), d.c_str(), d.c_str());
   if (prefix.empty())
-    std::printf("(this opspace is not an installed one: install it first, "
-                "cmake --install build --prefix <opspace prefix>)\n");
+    std::printf(
+        "(this opspace is not an installed one: install it first, "
+        "cmake --install build --prefix <opspace prefix>)\n");
 }
 
 }  // namespace

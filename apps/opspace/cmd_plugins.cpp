@@ -2,7 +2,6 @@
 // one plugin's parameter schema with --describe.
 #include <algorithm>
 #include <cstdio>
-#include <filesystem>
 #include <limits>
 
 #include "commands.hpp"
@@ -12,8 +11,6 @@
 namespace opspace::cli {
 
 namespace {
-
-namespace fs = std::filesystem;
 
 struct PluginsOptions {
   std::string describe;
@@ -39,11 +36,11 @@ void printTable(const std::vector<std::vector<std::string>>& rows) {
 }
 
 void listPlugins(const PluginHost& host) {
-  std::printf("search path:\n");
-  for (const auto& d : host.searchPath())
-    std::printf("  %s%s\n", d.c_str(), fs::is_directory(d) ? "" : " (missing)");
-
   const PluginIndex index = host.index();  // the host's own view: what find() accepts
+  std::printf("search path:\n");
+  for (const auto& d : index.search_path)
+    std::printf("  %s%s\n", d.path.c_str(), d.exists ? "" : " (missing)");
+
   std::vector<std::vector<std::string>> rows{{"KIND", "NAME", "VERSION", "FILE", "DESCRIPTION"}};
   for (const auto& r : index.plugins)
     rows.push_back({pluginKindName(r.kind), r.name, r.version, r.file, r.description});

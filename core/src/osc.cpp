@@ -95,16 +95,25 @@ Vec6 computePotentialsTorque(const StrategyInput& in, const Vec6& task_accel,
   return sum;
 }
 
+const ParamTable<OscFallback>& oscFallbackParams() {
+  static const ParamTable<OscFallback> t =
+      ParamTable<OscFallback>()
+          .real("rcond_min", 1e-12, "", 0.0, 1e-2,
+                "Reciprocal condition of J A^-1 J^T below which the solve reports 'singular' "
+                "and the torque falls back to b + g - A kd q'",
+                &OscFallback::rcond_min)
+          .real("fallback_kd", 20.0, "1/s", 0.0, 1e3,
+                "Joint damping of the fallback torque when the solve is singular",
+                &OscFallback::fallback_kd);
+  return t;
+}
+
 void addOscFallbackParams(ParamSchema& s) {
-  s.addDouble("rcond_min", 1e-12, "", 0.0, 1e-2,
-              "Reciprocal condition of J A^-1 J^T below which the solve reports 'singular' and "
-              "the torque falls back to b + g - A kd q'");
-  s.addDouble("fallback_kd", 20.0, "1/s", 0.0, 1e3,
-              "Joint damping of the fallback torque when the solve is singular");
+  for (const auto& spec : oscFallbackParams().schema().specs()) s.add(spec);
 }
 
 OscFallback oscFallbackFromParams(const Params& p) {
-  return OscFallback{p.getDouble("rcond_min"), p.getDouble("fallback_kd")};
+  return oscFallbackParams().read(p);
 }
 
 void finishOscCycle(const StrategyInput& in, const OscWorkspace& ws, SolveStatus status,

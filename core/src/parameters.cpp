@@ -62,13 +62,12 @@ void checkDefault(const ParamSpec& s) {
 
 // --- ParamSchema -------------------------------------------------------------------------
 
-static ParamSchema& add(ParamSchema& schema, std::vector<ParamSpec>& specs, ParamSpec spec) {
+ParamSchema& ParamSchema::add(ParamSpec spec) {
   if (spec.name.empty()) throw std::logic_error("parameter with an empty name");
-  if (schema.find(spec.name))
-    throw std::logic_error("parameter '" + spec.name + "' declared twice");
+  if (find(spec.name)) throw std::logic_error("parameter '" + spec.name + "' declared twice");
   checkDefault(spec);
-  specs.push_back(std::move(spec));
-  return schema;
+  specs_.push_back(std::move(spec));
+  return *this;
 }
 
 ParamSchema& ParamSchema::addDouble(std::string name, double def, std::string unit, double min,
@@ -81,7 +80,7 @@ ParamSchema& ParamSchema::addDouble(std::string name, double def, std::string un
   s.min = min;
   s.max = max;
   s.description = std::move(description);
-  return add(*this, specs_, std::move(s));
+  return add(std::move(s));
 }
 
 ParamSchema& ParamSchema::addInt(std::string name, long def, long min, long max,
@@ -93,7 +92,7 @@ ParamSchema& ParamSchema::addInt(std::string name, long def, long min, long max,
   s.min = static_cast<double>(min);
   s.max = static_cast<double>(max);
   s.description = std::move(description);
-  return add(*this, specs_, std::move(s));
+  return add(std::move(s));
 }
 
 ParamSchema& ParamSchema::addBool(std::string name, bool def, std::string description) {
@@ -102,7 +101,7 @@ ParamSchema& ParamSchema::addBool(std::string name, bool def, std::string descri
   s.type = ParamType::kBool;
   s.default_value = def;
   s.description = std::move(description);
-  return add(*this, specs_, std::move(s));
+  return add(std::move(s));
 }
 
 ParamSchema& ParamSchema::addChoice(std::string name, std::string def,
@@ -113,7 +112,7 @@ ParamSchema& ParamSchema::addChoice(std::string name, std::string def,
   s.default_value = std::move(def);
   s.choices = std::move(choices);
   s.description = std::move(description);
-  return add(*this, specs_, std::move(s));
+  return add(std::move(s));
 }
 
 ParamSchema& ParamSchema::addVector(std::string name, std::vector<double> def, std::size_t size,
@@ -128,7 +127,7 @@ ParamSchema& ParamSchema::addVector(std::string name, std::vector<double> def, s
   s.min = min;
   s.max = max;
   s.description = std::move(description);
-  return add(*this, specs_, std::move(s));
+  return add(std::move(s));
 }
 
 const ParamSpec* ParamSchema::find(const std::string& name) const {

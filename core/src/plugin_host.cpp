@@ -151,6 +151,9 @@ Loaded loadChecked(const std::string& file, const PluginKind* kind) {
                       ", host expects " + std::to_string(hostInterfaceVersion()));
   if (str(info->abi_tag) != hostAbiTag())
     throw PluginError(who + ": ABI tag '" + str(info->abi_tag) + "', host '" + hostAbiTag() + "'");
+  if (str(info->fingerprint) != hostFingerprint())
+    throw PluginError(who + ": SDK fingerprint '" + str(info->fingerprint) + "', host expects '" +
+                      hostFingerprint() + "' (built against other opspace headers or compiler)");
   const std::optional<PluginKind> k = kindFromText(str(info->kind));
   if (!k)
     throw PluginError(who + ": unknown kind '" + str(info->kind) +
@@ -287,6 +290,10 @@ PluginHost::PluginHost(std::vector<std::string> extra_dirs) {
 
 PluginIndex PluginHost::index() const {
   PluginIndex out;
+  for (const auto& d : dirs_) {
+    std::error_code ec;
+    out.search_path.push_back({d, fs::is_directory(d, ec)});
+  }
   for (const auto& f : candidates(dirs_)) {
     try {
       out.plugins.push_back(loadChecked(f, nullptr).record);

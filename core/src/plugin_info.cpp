@@ -1,4 +1,5 @@
-// The interface version and ABI tag as compiled into the host (core), for checking plugins.
+// The interface version, ABI tag and fingerprint as compiled into the host (core), for checking
+// plugins.
 #include "opspace/plugin/plugin_info.hpp"
 
 namespace opspace {
@@ -8,6 +9,9 @@ int hostInterfaceVersion() {
 }
 const char* hostAbiTag() {
   return OPSPACE_ABI_TAG;
+}
+const char* hostFingerprint() {
+  return OPSPACE_FINGERPRINT;
 }
 
 }  // namespace opspace

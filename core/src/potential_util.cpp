@@ -10,10 +10,6 @@
 
 namespace opspace {
 
-namespace {
-constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
-}  // namespace
-
 double smoothStep(double x, double e0, double e1) {
   if (x <= e0) return 0.0;
   if (x >= e1) return 1.0;
@@ -148,58 +144,66 @@ double jointLimitProfile(double s) {
   return s <= 1.0 ? s * s : 2.0 * s - 1.0;
 }
 
-void addEscapeParams(ParamSchema& s, const EscapeSchemaDefaults& d) {
-  const std::string m = d.measure_text;
-  s.addChoice("activation", "max", {"measure", "weight", "max"},
-              "Singular activation: measure = own smoothstep on |" + m +
-                  "| (1 below measure_full, 0 above measure_off); weight = the strategy's "
-                  "SingularitySet weight; max = the larger");
-  s.addDouble("measure_full", d.measure_full, d.measure_unit, 0.0, 1.0,
-              "Fully active below this |" + m + "|");
-  s.addDouble("measure_off", d.measure_off, d.measure_unit, 0.0, 1.0,
-              "Inactive above this |" + m + "|");
-  s.addDouble("need_min", d.need_min, d.need_unit, 1e-9, 1e6,
-              "Needed motion along the degenerate direction below which the drive is zero");
-  s.addDouble("need_full", d.need_full, d.need_unit, 1e-9, 1e6,
-              "Needed motion along the degenerate direction from which the drive is full");
-  s.addDouble("velocity_gain", 10.0, "1/s", 0.0, 1e4,
-              "need = F* part + velocity_gain * desired velocity part (in {0})");
-  s.addDouble("kp", d.kp, "N m", 0.0, 1e4,
-              "Drive: joint torque of a full escape, raised to friction_factor x the model's "
-              "friction along the null-space motion when larger (capped at the torque limit)");
-  s.addDouble("kv", d.kv, "N m s/rad", 0.0, 1e4,
-              "Joint damping while singular (scaled with the drive: speed request kp / kv)");
-  s.addDouble("friction_factor", 2.0, "", 0.0, 10.0,
-              "Escape drive >= this x the Coulomb friction along the null-space motion: the "
-              "plant's breakaway up to 1.5 x Coulomb over a model level up to 20 % low is "
-              "1.5 / 0.8 = 1.9 x the model's level (0: kp alone)");
-  s.addInt(d.direction_key, d.direction_default, -1, 1, d.direction_text);
-  s.addDouble("tie_break_deg", d.tie_break_deg, "deg", 0.0, 45.0,
-              "Tie band: when the need is within this angle of the degenerate direction at the "
-              "latch, the configured direction is taken");
+namespace {
+
+void checkLess(const std::string& plugin, const char* lo_key, double lo, const char* hi_key,
+               double hi) {
+  if (!(lo < hi))
+    throw ConfigError("plugin '" + plugin + "': need " + lo_key + " < " + hi_key + ", got " +
+                      std::to_string(lo) + " and " + std::to_string(hi));
 }
 
-EscapeConfig escapeConfigFromParams(const Params& p, const EscapeSchemaDefaults& d,
-                                    const std::string& plugin) {
-  EscapeConfig c;
-  c.source = activationSourceFromString(p.getString("activation"));
-  c.measure_full = p.getDouble("measure_full");
-  c.measure_off = p.getDouble("measure_off");
-  c.need_min = p.getDouble("need_min");
-  c.need_full = p.getDouble("need_full");
-  c.velocity_gain = p.getDouble("velocity_gain");
-  c.kp = p.getDouble("kp");
-  c.kv = p.getDouble("kv");
-  c.friction_factor = p.getDouble("friction_factor");
-  c.direction = p.getInt(d.direction_key);
-  c.tie_band = p.getDouble("tie_break_deg") * kDegToRad;
-  if (!(c.measure_full < c.measure_off))
-    throw ConfigError("plugin '" + plugin + "': need measure_full < measure_off, got " +
-                      std::to_string(c.measure_full) + " and " + std::to_string(c.measure_off));
-  if (!(c.need_min < c.need_full))
-    throw ConfigError("plugin '" + plugin + "': need need_min < need_full, got " +
-                      std::to_string(c.need_min) + " and " + std::to_string(c.need_full));
-  return c;
+}  // namespace
+
+ParamTable<EscapeConfig> escapeParams(const EscapeDefaults& d) {
+  using C = EscapeConfig;
+  const std::string m = d.measure_text;
+  const std::string plugin = d.plugin;
+  ParamTable<C> t;
+  t.choice<ActivationSource>(
+       "activation", "max",
+       {{"measure", ActivationSource::kMeasure},
+        {"weight", ActivationSource::kWeight},
+        {"max", ActivationSource::kMax}},
+       "Singular activation: measure = own smoothstep on |" + m +
+           "| (1 below measure_full, 0 above measure_off); weight = the strategy's "
+           "SingularitySet weight; max = the larger",
+       &C::source)
+      .real("measure_full", d.measure_full, d.measure_unit, 0.0, 1.0,
+            "Fully active below this |" + m + "|", &C::measure_full)
+      .real("measure_off", d.measure_off, d.measure_unit, 0.0, 1.0,
+            "Inactive above this |" + m + "|", &C::measure_off)
+      .real("need_min", d.need_min, d.need_unit, 1e-9, 1e6,
+            "Needed motion along the degenerate direction below which the drive is zero",
+            &C::need_min)
+      .real("need_full", d.need_full, d.need_unit, 1e-9, 1e6,
+            "Needed motion along the degenerate direction from which the drive is full",
+            &C::need_full)
+      .real("velocity_gain", 10.0, "1/s", 0.0, 1e4,
+            "need = F* part + velocity_gain * desired velocity part (in {0})", &C::velocity_gain)
+      .real("kp", d.kp, "N m", 0.0, 1e4,
+            "Drive: joint torque of a full escape, raised to friction_factor x the model's "
+            "friction along the null-space motion when larger (capped at the torque limit)",
+            &C::kp)
+      .real("kv", d.kv, "N m s/rad", 0.0, 1e4,
+            "Joint damping while singular (scaled with the drive: speed request kp / kv)", &C::kv)
+      .real("friction_factor", 2.0, "", 0.0, 10.0,
+            "Escape drive >= this x the Coulomb friction along the null-space motion: the "
+            "plant's breakaway up to 1.5 x Coulomb over a model level up to 20 % low is "
+            "1.5 / 0.8 = 1.9 x the model's level (0: kp alone)",
+            &C::friction_factor)
+      .integer(d.direction_key, d.direction, -1, 1, d.direction_text, &C::direction)
+      .real("tie_break_deg", d.tie_break_deg, "deg", 0.0, 45.0,
+            "Tie band: when the need is within this angle of the degenerate direction at the "
+            "latch, the configured direction is taken",
+            degToRad(&C::tie_band))
+      .check([plugin](const C& c) {
+        checkLess(plugin, "measure_full", c.measure_full, "measure_off", c.measure_off);
+      })
+      .check([plugin](const C& c) {
+        checkLess(plugin, "need_min", c.need_min, "need_full", c.need_full);
+      });
+  return t;
 }
 
 }  // namespace opspace

@@ -16,6 +16,7 @@
 // Frames and symbols: docs/notation.md.
 #include <optional>
 
+#include "opspace/plugin/param_table.hpp"
 #include "opspace/plugin/register.hpp"
 #include "opspace/robot_model.hpp"
 
@@ -23,23 +24,31 @@ namespace {
 
 class Manipulability final : public opspace::NullSpacePotential {
  public:
-  static opspace::ParamSchema schema() {
-    opspace::ParamSchema s;
-    s.addDouble("gain", 5.0, "N m", 0.0, 1e3, "Scale of the log-manipulability gradient");
-    s.addDouble("epsilon", 0.05, "", 1e-6, 10.0,
-                "Regularisation eps of log(w^2 + eps^2); the torque is largest near |w| = eps");
-    s.addDouble("length_m", 0.5, "m", 1e-3, 10.0,
-                "Characteristic length L: the linear rows of J_0 divided by L");
-    s.addDouble("kv", 0.5, "N m s/rad", 0.0, 1e3, "Joint damping of the null-space motion");
-    return s;
+  struct Config {
+    double gain = 5.0, eps = 0.05, inv_l3 = 8.0, kv = 0.5;  // inv_l3 = 1 / L^3
+  };
+  // Each parameter once: its schema line and where its value goes (length_m through a setter).
+  static const opspace::ParamTable<Config>& params() {
+    static const auto t =
+        opspace::ParamTable<Config>()
+            .real("gain", 5.0, "N m", 0.0, 1e3, "Scale of the log-manipulability gradient",
+                  &Config::gain)
+            .real("epsilon", 0.05, "", 1e-6, 10.0,
+                  "Regularisation eps of log(w^2 + eps^2); the torque is largest near |w| = eps",
+                  &Config::eps)
+            .real("length_m", 0.5, "m", 1e-3, 10.0,
+                  "Characteristic length L: the linear rows of J_0 divided by L",
+                  [](Config& c, double l) {
+                    c.inv_l3 = 1.0 / (l * l * l);
+                  })  // det(D J) = det(J) / L^3
+            .real("kv", 0.5, "N m s/rad", 0.0, 1e3, "Joint damping of the null-space motion",
+                  &Config::kv);
+    return t;
   }
+  static opspace::ParamSchema schema() { return params().schema(); }
 
   void configure(const opspace::Params& p, const opspace::Model& model) override {
-    gain_ = p.getDouble("gain");
-    eps_ = p.getDouble("epsilon");
-    const double l = p.getDouble("length_m");
-    inv_l3_ = 1.0 / (l * l * l);  // det(D J) = det(J) / L^3
-    kv_ = p.getDouble("kv");
+    c_ = params().read(p);
     scratch_.emplace(model);  // the kinematics workspace: built here, reused every cycle
   }
 
@@ -56,18 +65,18 @@ class Manipulability final : public opspace::NullSpacePotential {
       const double down = measure(in.model, d, q);
       grad[i] = (up - down) / (2.0 * kStep);
     }
-    gamma0 = gain_ * w / (w * w + eps_ * eps_) * grad - kv_ * in.data.qd;
+    gamma0 = c_.gain * w / (w * w + c_.eps * c_.eps) * grad - c_.kv * in.data.qd;
   }
 
  private:
   double measure(const opspace::Model& model, opspace::Data& d, const opspace::Vec6& q) const {
     opspace::computeForwardKinematics(model, d, q);
     opspace::computeJacobian(model, d);
-    return d.J_0.determinant() * inv_l3_;
+    return d.J_0.determinant() * c_.inv_l3;
   }
 
   std::optional<opspace::Data> scratch_;
-  double gain_ = 5.0, eps_ = 0.05, inv_l3_ = 8.0, kv_ = 0.5;
+  Config c_;
 };
 
 }  // namespace

@@ -19,6 +19,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "opspace/osc.hpp"
+#include "opspace/plugin/param_table.hpp"
 #include "opspace/plugin/register.hpp"
 
 namespace {
@@ -28,22 +29,29 @@ using Mat63 = Eigen::Matrix<double, 6, 3>;
 
 class TaskPriority final : public opspace::Strategy {
  public:
-  static opspace::ParamSchema schema() {
-    opspace::ParamSchema s;
-    s.addDouble("ratio_on", 0.02, "", 1e-6, 1.0,
-                "Smallest/mean eigenvalue of a level's J A^-1 J^T below which it is damped");
-    s.addDouble("damping_max", 0.05, "", 0.0, 10.0,
-                "Damping at a singular level, over the mean eigenvalue of its J A^-1 J^T");
-    s.addDouble("fallback_kd", 20.0, "1/s", 0.0, 1e3,
-                "Joint damping of the safe hold b + g - A kd q' if a level cannot be factored");
-    return s;
+  struct Config {
+    double ratio_on = 0.02, damping_max = 0.05, fallback_kd = 20.0;
+  };
+  // Each parameter once: its schema line and the Config field its value goes to.
+  static const opspace::ParamTable<Config>& params() {
+    static const auto t =
+        opspace::ParamTable<Config>()
+            .real("ratio_on", 0.02, "", 1e-6, 1.0,
+                  "Smallest/mean eigenvalue of a level's J A^-1 J^T below which it is damped",
+                  &Config::ratio_on)
+            .real("damping_max", 0.05, "", 0.0, 10.0,
+                  "Damping at a singular level, over the mean eigenvalue of its J A^-1 J^T",
+                  &Config::damping_max)
+            .real("fallback_kd", 20.0, "1/s", 0.0, 1e3,
+                  "Joint damping of the safe hold b + g - A kd q' if a level cannot be factored",
+                  &Config::fallback_kd);
+    return t;
   }
+  static opspace::ParamSchema schema() { return params().schema(); }
 
   // The only place that may allocate: read the parameters (this strategy keeps nothing else).
   void configure(const opspace::Params& p, const opspace::Model& /*model*/) override {
-    ratio_on_ = p.getDouble("ratio_on");
-    damping_max_ = p.getDouble("damping_max");
-    fallback_kd_ = p.getDouble("fallback_kd");
+    c_ = params().read(p);
   }
 
   // Nothing is ever removed from the task: the reference is never re-anchored.
@@ -77,14 +85,13 @@ class TaskPriority final : public opspace::Strategy {
     if (llt_p.info() != Eigen::Success || llt_o.info() != Eigen::Success) {
       out.status = opspace::SolveStatus::kSingular;
       out.mode = "singular_hold";
-      out.tau = opspace::computeSafeHoldTorque(d, fallback_kd_);
+      out.tau = opspace::computeSafeHoldTorque(d, c_.fallback_kd);
       return;
     }
     opspace::Mat3 Lo = opspace::Mat3::Identity();
     llt_o.solveInPlace(Lo);
     const opspace::Vec3 accel_from_p = Jo * d.A_llt.solve(tau_p);
-    const opspace::Vec3 Fo =
-        Lo * (f_star.tail<3>() - d.Jdot_qdot_0.tail<3>() - accel_from_p);
+    const opspace::Vec3 Fo = Lo * (f_star.tail<3>() - d.Jdot_qdot_0.tail<3>() - accel_from_p);
 
     // Potentials: through the null space of both levels.
     const opspace::Vec6 gamma0 = opspace::computePotentialsTorque(in, f_star, out.singular);
@@ -105,12 +112,12 @@ class TaskPriority final : public opspace::Strategy {
     const double mean = mu.sum() / 3.0;
     if (!(mean > 0.0)) return 0.0;
     const double r = mu[0] / mean;
-    if (r >= ratio_on_) return 0.0;
-    const double x = 1.0 - r / ratio_on_;
-    return damping_max_ * mean * x * x;
+    if (r >= c_.ratio_on) return 0.0;
+    const double x = 1.0 - r / c_.ratio_on;
+    return c_.damping_max * mean * x * x;
   }
 
-  double ratio_on_ = 0.02, damping_max_ = 0.05, fallback_kd_ = 20.0;
+  Config c_;
 };
 
 }  // namespace

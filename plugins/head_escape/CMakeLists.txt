@@ -1,1 +1,1 @@
-opspace_add_plugin(head_escape SOURCES head_escape.cpp)
+opspace_add_plugin(head_escape SOURCES head_escape.cpp register.cpp TESTS test_head_escape.cpp)

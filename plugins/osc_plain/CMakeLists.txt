@@ -1,1 +1,1 @@
-opspace_add_plugin(osc_plain SOURCES osc_plain.cpp)
+opspace_add_plugin(osc_plain SOURCES osc_plain.cpp register.cpp TESTS test_osc_plain.cpp)

@@ -13,7 +13,17 @@ namespace opspace::strategies {
 
 class RowCollapse final : public Strategy {
  public:
-  static ParamSchema schema();
+  struct Config {
+    SingularityDetectorConfig detector;
+    bool blend = false;
+    double blend_damping = 1.0;
+    bool restart_on_exit = true, restart_on_entry = true;
+    OscFallback fallback;
+    bool report_sigma = false;
+    double sigma_length_m = 0.5;
+  };
+  static const ParamTable<Config>& params();
+  static ParamSchema schema() { return params().schema(); }
   void configure(const Params& params, const Model& model) override;
   void reset() override;
   void decide(const DecisionInput& in, StrategyDecision& decision) override;
@@ -24,9 +34,7 @@ class RowCollapse final : public Strategy {
   SingularitySet singular_;  // decide's detector state, used by compute
   CollapseSpec spec_;
   CollapseWorkspace ws_;
-  bool blend_ = false, restart_on_exit_ = true, restart_on_entry_ = true, report_sigma_ = false;
-  double blend_damping_ = 1.0, length_m_ = 0.5;
-  OscFallback fallback_;
+  Config c_;
 };
 
 }  // namespace opspace::strategies

@@ -7,46 +7,50 @@
 
 namespace opspace::strategies {
 
-ParamSchema SvdCollapse::schema() {
-  ParamSchema s;
-  s.addDouble("length_m", 0.5, "m", 1e-3, 10.0,
-              "Characteristic length L: linear rows of J_0 divided by L before the SVD");
-  s.addChoice("decomposition", "svd", {"svd", "inertia"},
-              "svd: left singular vectors of diag(I/L, I) J_0; inertia: eigenvectors of "
-              "J_h A^-1 J_h^T, values sqrt(lambda trace(A)/6)");
-  s.addDouble("sigma_enter", 0.04, "", 0.0, 10.0, "A direction is removed below this value");
-  s.addDouble("sigma_exit", 0.06, "", 0.0, 10.0, "A removed direction returns above this value");
-  s.addBool("blend", false,
-            "Ramp each direction out between sigma_exit and sigma_enter (C1 weight; soft "
-            "constraint of core/collapse.hpp) instead of switching");
-  s.addDouble("blend_damping", 1.0, "", 1e-6, 1e6,
-              "mu of the blend over the mean diagonal of J_h A^-1 J_h^T");
-  s.addBool("restart_on_exit", true,
-            "Ask the host to re-anchor the reference (Sec. 8) before a removed direction "
-            "regains weight: fewer directions removed or, with blend, fewer of weight 1 (once "
-            "per rise of the removed count)");
-  s.addBool("restart_on_entry", true,
-            "Ask the host to re-anchor the reference when more directions are removed (the "
-            "hysteresis count rises): the kept rows continue with zero PD error");
-  addOscFallbackParams(s);
-  addSingularityDetectorParams(s);  // out.singular (reported, read by the potentials)
-  return s;
+const ParamTable<SvdCollapse::Config>& SvdCollapse::params() {
+  using C = Config;
+  static const auto t =
+      ParamTable<C>()
+          .real("length_m", 0.5, "m", 1e-3, 10.0,
+                "Characteristic length L: linear rows of J_0 divided by L before the SVD",
+                &C::length_m)
+          .choice<bool>("decomposition", "svd", {{"svd", false}, {"inertia", true}},
+                        "svd: left singular vectors of diag(I/L, I) J_0; inertia: eigenvectors of "
+                        "J_h A^-1 J_h^T, values sqrt(lambda trace(A)/6)",
+                        &C::inertia)
+          .real("sigma_enter", 0.04, "", 0.0, 10.0, "A direction is removed below this value",
+                [](C& c, double v) { c.th.enter = v; })
+          .real("sigma_exit", 0.06, "", 0.0, 10.0, "A removed direction returns above this value",
+                [](C& c, double v) { c.th.exit = v; })
+          .flag("blend", false,
+                "Ramp each direction out between sigma_exit and sigma_enter (C1 weight; soft "
+                "constraint of core/collapse.hpp) instead of switching",
+                &C::blend)
+          .real("blend_damping", 1.0, "", 1e-6, 1e6,
+                "mu of the blend over the mean diagonal of J_h A^-1 J_h^T", &C::blend_damping)
+          .flag("restart_on_exit", true,
+                "Ask the host to re-anchor the reference (Sec. 8) before a removed direction "
+                "regains weight: fewer directions removed or, with blend, fewer of weight 1 "
+                "(once per rise of the removed count)",
+                &C::restart_on_exit)
+          .flag("restart_on_entry", true,
+                "Ask the host to re-anchor the reference when more directions are removed (the "
+                "hysteresis count rises): the kept rows continue with zero PD error",
+                &C::restart_on_entry)
+          .include(&C::fallback, oscFallbackParams())
+          .include(&C::detector, singularityDetectorParams())
+          .check([](const C& c) {
+            if (!(c.th.enter > 0.0) || !(c.th.exit > c.th.enter))
+              throw ConfigError("svd_collapse: need 0 < sigma_enter < sigma_exit");
+          });
+  return t;
 }
 
 void SvdCollapse::configure(const Params& p, const Model& /*model*/) {
-  detector_ = SingularityDetector(singularityDetectorConfig(p));
-  const double L = p.getDouble("length_m");
+  c_ = params().read(p);
+  detector_ = SingularityDetector(c_.detector);
   H_.setIdentity();
-  H_.topLeftCorner<3, 3>() /= L;
-  inertia_ = p.getString("decomposition") == "inertia";
-  th_ = {p.getDouble("sigma_enter"), p.getDouble("sigma_exit")};
-  if (!(th_.enter > 0.0) || !(th_.exit > th_.enter))
-    throw ConfigError("svd_collapse: need 0 < sigma_enter < sigma_exit");
-  blend_ = p.getBool("blend");
-  blend_damping_ = p.getDouble("blend_damping");
-  restart_on_exit_ = p.getBool("restart_on_exit");
-  restart_on_entry_ = p.getBool("restart_on_entry");
-  fallback_ = oscFallbackFromParams(p);
+  H_.topLeftCorner<3, 3>() /= c_.length_m;
   reset();
 }
 
@@ -59,7 +63,7 @@ void SvdCollapse::reset() {
 
 void SvdCollapse::decompose(const Data& data) {
   const Mat6 Jh = H_ * data.J_0;
-  if (!inertia_) {
+  if (!c_.inertia) {
     svd_.compute(Jh, Eigen::ComputeFullU);  // fixed size: no allocation
     sigma_ = svd_.singularValues();         // descending
     U_ = svd_.matrixU();
@@ -81,9 +85,9 @@ void SvdCollapse::decide(const DecisionInput& in, StrategyDecision& decision) {
   // most those not above exit.
   int n_enter = 0, n_exit = 0, n_full = 0;
   for (int i = 0; i < 6; ++i) {
-    n_enter += sigma_[i] < th_.enter ? 1 : 0;
-    n_exit += sigma_[i] <= th_.exit ? 1 : 0;
-    n_full += singularityWeight(sigma_[i], th_) >= 1.0 ? 1 : 0;
+    n_enter += sigma_[i] < c_.th.enter ? 1 : 0;
+    n_exit += sigma_[i] <= c_.th.exit ? 1 : 0;
+    n_full += singularityWeight(sigma_[i], c_.th) >= 1.0 ? 1 : 0;
   }
   const int removed_before = removed_, full_before = full_;
   removed_ = std::clamp(removed_, n_enter, n_exit);
@@ -93,10 +97,10 @@ void SvdCollapse::decide(const DecisionInput& in, StrategyDecision& decision) {
   // singularity_detector.hpp).
   const bool entering = removed_ > removed_before;
   weight_armed_ = weight_armed_ || entering;
-  const bool weight_returning = blend_ && weight_armed_ && full_ < full_before;
+  const bool weight_returning = c_.blend && weight_armed_ && full_ < full_before;
   if (weight_returning) weight_armed_ = false;
   const bool returning = removed_ < removed_before || weight_returning;
-  decision.reanchor = (restart_on_exit_ && returning) || (restart_on_entry_ && entering);
+  decision.reanchor = (c_.restart_on_exit && returning) || (c_.restart_on_entry && entering);
 }
 
 void SvdCollapse::compute(const StrategyInput& in, StrategyOutput& out) {
@@ -104,13 +108,14 @@ void SvdCollapse::compute(const StrategyInput& in, StrategyOutput& out) {
   spec_.T.noalias() = U_.transpose() * H_;  // rows u_i^T H: the rotated homogeneous task
   spec_.mu.setZero();
   for (int i = 0; i < 6; ++i)
-    spec_.weight[i] = blend_ ? singularityWeight(sigma_[i], th_) : (i >= 6 - removed_ ? 1.0 : 0.0);
-  if (blend_) {
+    spec_.weight[i] =
+        c_.blend ? singularityWeight(sigma_[i], c_.th) : (i >= 6 - removed_ ? 1.0 : 0.0);
+  if (c_.blend) {
     const Mat6 Jh = H_ * in.data.J_0;
     const Mat6 M = Jh * in.data.A_llt.solve(Jh.transpose());
-    spec_.mu.setConstant(blend_damping_ * M.trace() / 6.0);
+    spec_.mu.setConstant(c_.blend_damping * M.trace() / 6.0);
   }
-  computeCollapsedControl(in, spec_, ws_, fallback_, out);
+  computeCollapsedControl(in, spec_, ws_, c_.fallback, out);
   out.singularity_type = singularityType(out.singular.active);  // PUMA names, reporting only
   const int last_kept = 5 - out.rows_removed;
   out.sigma_min = last_kept >= 0 ? sigma_[last_kept] : 0.0;

@@ -23,7 +23,18 @@ namespace opspace::strategies {
 
 class SvdCollapse final : public Strategy {
  public:
-  static ParamSchema schema();
+  struct Config {
+    double length_m = 0.5;
+    bool inertia = false;                  ///< decomposition: inertia (true) or svd.
+    SingularityThresholds th{0.04, 0.06};  ///< sigma_enter, sigma_exit.
+    bool blend = false;
+    double blend_damping = 1.0;
+    bool restart_on_exit = true, restart_on_entry = true;
+    OscFallback fallback;
+    SingularityDetectorConfig detector;  ///< reporting only: out.singular for the potentials.
+  };
+  static const ParamTable<Config>& params();
+  static ParamSchema schema() { return params().schema(); }
   void configure(const Params& params, const Model& model) override;
   void reset() override;
   void decide(const DecisionInput& in, StrategyDecision& decision) override;
@@ -45,13 +56,10 @@ class SvdCollapse final : public Strategy {
   CollapseWorkspace ws_;
   Mat6 H_ = Mat6::Identity(), U_ = Mat6::Identity();
   Vec6 sigma_ = Vec6::Zero();
-  SingularityThresholds th_{0.04, 0.06};
-  int removed_ = 0;  // switched: directions removed (hysteresis on the count)
-  int full_ = 0;     // blended: directions of weight 1 (sigma <= sigma_enter)
-  bool inertia_ = false, blend_ = false, restart_on_exit_ = true, restart_on_entry_ = true;
+  int removed_ = 0;            // switched: directions removed (hysteresis on the count)
+  int full_ = 0;               // blended: directions of weight 1 (sigma <= sigma_enter)
   bool weight_armed_ = false;  // blended: a weight-1 fall may still re-anchor (see decide)
-  double blend_damping_ = 1.0;
-  OscFallback fallback_;
+  Config c_;
 };
 
 }  // namespace opspace::strategies

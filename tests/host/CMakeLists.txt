@@ -2,7 +2,8 @@
 # real plugin folder, one folder per situation the host must handle:
 #   good/    valid: test_good, test_potential, test_nan, test_throw
 #   shadow/  a second opspace_test_good.so (version 2.0.0): first in the search path wins
-#   bad/     refused: other interface version, other ABI tag, no info record, a text file, a
+#   bad/     refused: other interface version, other ABI tag, other fingerprint (as built against
+#            other SDK headers), no info record, a text file, a
 #            directory named like a plugin, a name that does not match the file name
 #   dup/     opspace_dup.so and a misnamed copy, opspace_dup_copy.so, declaring 'dup' too
 include(${PROJECT_SOURCE_DIR}/cmake/OpspacePlugin.cmake)
@@ -30,6 +31,8 @@ host_test_plugin(bad test_iface test_good.cpp TEST_PLUGIN_NAME="test_iface"
                  OPSPACE_INTERFACE_VERSION=999)
 host_test_plugin(bad test_abi test_good.cpp TEST_PLUGIN_NAME="test_abi"
                  OPSPACE_ABI_TAG="other-abi")
+host_test_plugin(bad test_fingerprint test_good.cpp TEST_PLUGIN_NAME="test_fingerprint"
+                 OPSPACE_FINGERPRINT="sdk-0123456789abcdef/other")
 host_test_plugin(bad test_misnamed test_good.cpp TEST_PLUGIN_NAME="test_other_name")
 host_test_plugin(dup dup test_good.cpp TEST_PLUGIN_NAME="dup")
 host_test_plugin(dup dup_copy test_good.cpp TEST_PLUGIN_NAME="dup")

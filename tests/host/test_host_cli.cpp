@@ -157,7 +157,8 @@ TEST_F(Cli, NewPluginOutIsTheParentFolder) {
       opspace({"new-plugin", "--kind", "strategy", "cli_thing", "--out", parent.string()});
   ASSERT_EQ(r.exitCode(), 0) << r.err;
   EXPECT_HAS(r.out, "wrote " + (parent / "cli_thing").string() + "/:");
-  for (const char* rel : {"CMakeLists.txt", "cli_thing.cpp", "README.md", "test/smoke.yaml.in"})
+  for (const char* rel : {"CMakeLists.txt", "cli_thing.hpp", "cli_thing.cpp", "register.cpp",
+                          "test_cli_thing.cpp", "README.md", "test/smoke.yaml.in"})
     EXPECT_TRUE(fs::is_regular_file(parent / "cli_thing" / rel)) << rel;
   EXPECT_FALSE(fs::exists(parent / "CMakeLists.txt"));
   std::ifstream readme(parent / "cli_thing" / "README.md");

@@ -101,6 +101,13 @@ TEST_F(Host, SearchPathOrderAndPluginPathVariable) {
   EXPECT_EQ(path.size(), 4u);
   EXPECT_EQ(host.find("test_good", PluginKind::kStrategy).version, "2.0.0");
   EXPECT_EQ(host.find("test_nan", PluginKind::kStrategy).file, lib("good", "test_nan"));
+  // The index (what `opspace plugins` prints) holds the same path, each folder's existence read.
+  const PluginIndex index = PluginHost({dir("bad"), dir("missing")}).index();
+  ASSERT_EQ(index.search_path.size(), 5u);
+  EXPECT_EQ(index.search_path[0].path, dir("bad"));
+  EXPECT_TRUE(index.search_path[0].exists);
+  EXPECT_EQ(index.search_path[1].path, dir("missing"));
+  EXPECT_FALSE(index.search_path[1].exists);
 }
 
 TEST_F(Host, ListsEveryKind) {
@@ -157,6 +164,26 @@ TEST_F(Host, OtherAbiTagNamesBoth) {
                                                         hostAbiTag() + "'");
 }
 
+// Built with another fingerprint (as against other SDK headers): refused in one line naming the
+// plugin, the fingerprint found and the host's; the host's names the headers' hash, Eigen's static
+// alignment, the std::string ABI and the compiler.
+TEST_F(Host, OtherFingerprintNamesPluginFoundAndExpected) {
+  const std::string e = findError({dir("bad")}, "test_fingerprint");
+  EXPECT_HAS(e, "plugin 'test_fingerprint' (" + lib("bad", "test_fingerprint") +
+                    "): SDK fingerprint 'sdk-0123456789abcdef/other', host expects '" +
+                    hostFingerprint() + "'");
+  EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+  const std::string host = hostFingerprint();
+  EXPECT_EQ(host.rfind("sdk-", 0), 0u) << host;
+  EXPECT_EQ(host.find("unknown"), std::string::npos) << host;  // the tree's headers were hashed
+  EXPECT_HAS(host, "/static-align-");
+  EXPECT_HAS(host, "/cxx11-abi-");
+  EXPECT_TRUE(host.find("/gcc-") != std::string::npos || host.find("/clang-") != std::string::npos)
+      << host;
+  // Every plugin of the tree carries the host's fingerprint.
+  EXPECT_EQ(PluginHost({dir("good")}).find("test_good").name, "test_good");
+}
+
 // dup/ holds opspace_dup.so and a misnamed copy, opspace_dup_copy.so, that declares 'dup' too
 // (the opspace_foo.so declaring sr_inverse). One rule everywhere: a file's declared name
 // must be its file name's. The right one is found; the copy is refused by name, by path and in
@@ -195,8 +222,8 @@ TEST_F(Host, IndexListsEveryRefusedFileWithItsReason) {
     files.push_back(r.file);
     EXPECT_EQ(r.reason, findError({}, r.file));
   }
-  for (const char* name :
-       {"garbage", "test_abi", "test_dir", "test_iface", "test_misnamed", "test_noinfo"})
+  for (const char* name : {"garbage", "test_abi", "test_dir", "test_fingerprint", "test_iface",
+                           "test_misnamed", "test_noinfo"})
     EXPECT_NE(std::find(files.begin(), files.end(), lib("bad", name)), files.end()) << name;
   for (const auto& r : index.plugins) EXPECT_EQ(r.file.find(dir("bad")), std::string::npos);
 }

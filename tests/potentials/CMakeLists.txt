@@ -1,8 +1,5 @@
-# Null-space potentials: the real plugins of build/plugins, loaded by the host, and the shared
-# maths of core potential_util. opspace_alloc_counter counts every operator new.
-opspace_add_test(test_potentials
-  SOURCES test_potential_util.cpp test_wrist_escape.cpp test_head_escape.cpp
-          test_elbow_escape.cpp test_posture_limits.cpp test_joint_limits_wrap.cpp
+# The shared maths of core potential_util and joint_range; each potential plugin's own test is
+# next to it (plugins/<name>/test_<name>.cpp) and shares potential_fixture.hpp.
+# opspace_alloc_counter counts every operator new.
+opspace_add_test(test_potentials SOURCES test_potential_util.cpp test_joint_range.cpp
   LIBS opspace_core opspace_alloc_counter)
-add_dependencies(test_potentials opspace_wrist_escape opspace_head_escape opspace_elbow_escape
-                 opspace_posture opspace_joint_limits)

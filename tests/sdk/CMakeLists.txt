@@ -6,8 +6,10 @@
 # its helper declarations against the installed headers and docs/robot-description.md against
 # the robot loader's keys (sdk_doc_reference), and the package's compiler / Eigen / flag checks
 # (sdk_mismatch).
-# The refusal of plugins of another interface version or ABI tag at load is test_host's
-# (tests/host: Host.OtherInterfaceVersionNamesBoth, Host.OtherAbiTagNamesBoth).
+# The refusal at load of a plugin built against other SDK headers: sdk_fingerprint (edited
+# installed headers); of another interface version, ABI tag or fingerprint: test_host's
+# (tests/host: Host.OtherInterfaceVersionNamesBoth, Host.OtherAbiTagNamesBoth,
+# Host.OtherFingerprintNamesPluginFoundAndExpected).
 # ctest runs after the whole build (scripts/test), which the install needs.
 find_package(Python3 COMPONENTS Interpreter QUIET)
 if(Python3_Interpreter_FOUND)
@@ -26,7 +28,7 @@ set(SDKTEST_ENV
   "SDKTEST_ROOT=${SDKTEST_ROOT}")
 
 foreach(pair IN ITEMS install:Install examples:Examples new_plugin:NewPlugin doc:DocWalkthrough
-                      doc_reference:DocReference mismatch:Mismatch)
+                      doc_reference:DocReference fingerprint:Fingerprint mismatch:Mismatch)
   string(REPLACE ":" ";" pair ${pair})
   list(GET pair 0 name)
   list(GET pair 1 class)

@@ -12,6 +12,8 @@ DocWalkthrough  docs/writing-plugins.md's code blocks, as written: a strategy an
              built, run, refused a bad parameter, and benched next to the bundled controllers.
 DocReference writing-plugins.md's helper declarations against the installed headers;
              docs/robot-description.md against every key of the robot loader and the shipped file.
+Fingerprint  a plugin built against edited SDK headers is refused at load, naming both
+             fingerprints.
 Mismatch     the package's checks: another compiler major version or Eigen version (a copy of
              the package with another record) stops find_package with both values named;
              another minor version warns; -mavx2 gives another ABI tag, refused at configure.
@@ -209,10 +211,14 @@ class NewPlugin(SdkTest):
         p = self.ok(run([OPSPACE, "new-plugin", "--kind", kind, name, "--out", work]),
                     "new-plugin")
         self.assertIn(f"-DCMAKE_PREFIX_PATH={PREFIX}", p.stdout)
-        for rel in ["CMakeLists.txt", name + ".cpp", "README.md", "test/smoke.yaml.in"]:
+        # The layout of every plugin: NAME.hpp, NAME.cpp, register.cpp, test_NAME.cpp.
+        for rel in ["CMakeLists.txt", name + ".hpp", name + ".cpp", "register.cpp",
+                    f"test_{name}.cpp", "README.md", "test/smoke.yaml.in"]:
             self.assertTrue(os.path.isfile(os.path.join(src, rel)), rel)
-        with open(os.path.join(src, name + ".cpp")) as f:
+        with open(os.path.join(src, "register.cpp")) as f:
             self.assertIn(f'OPSPACE_REGISTER_{kind.upper()}(', f.read())
+        with open(os.path.join(src, "CMakeLists.txt")) as f:
+            self.assertIn(f"TESTS test_{name}.cpp", f.read())
         # Not over an existing folder, unless --force.
         p = run([OPSPACE, "new-plugin", "--kind", kind, name, "--out", work])
         self.assertNotEqual(p.returncode, 0)
@@ -221,7 +227,9 @@ class NewPlugin(SdkTest):
         self.build_project(src, build)
         self.assertTrue(os.path.isfile(os.path.join(build, "plugins", f"opspace_{name}.so")))
         p = self.ok(run([CTEST, "--output-on-failure"], cwd=build), "the skeleton's ctest")
-        self.assertIn("100% tests passed, 0 tests failed out of 2", p.stdout)
+        self.assertTrue(os.path.isfile(os.path.join(build, f"test_{name}")))
+        self.assertIn("SchemaAndDefaultsAreTheTable", p.stdout)  # the plugin's own test ran
+        self.assertIn("100% tests passed, 0 tests failed out of 3", p.stdout)
 
     def test_strategy(self):
         self.check_skeleton("strategy", "my_strategy")
@@ -354,6 +362,43 @@ class DocReference(SdkTest):
             self.assertRegex(doc, r"`[^`\n]*\b" + k + r"\b", k)
         for cited in ["modified", "Rx(alpha_{i-1}) Tx(a_{i-1}) Rz(q_i) Tz(d_i)", "erratum"]:
             self.assertIn(cited, doc.lower() if cited == "erratum" else doc)
+
+
+class Fingerprint(SdkTest):
+    """A plugin built against other SDK headers (the installed ones with one header edited, as a
+    member added or reordered would be, same sizes and ABI tag) is refused at load by the
+    installed opspace with one line naming the plugin, the fingerprint found and the expected."""
+
+    def test_other_headers_are_refused_naming_both_fingerprints(self):
+        fake = fresh("fingerprint_prefix")
+        for d in ["bin", "lib", "share"]:
+            os.symlink(os.path.join(PREFIX, d), os.path.join(fake, d))
+        shutil.copytree(os.path.join(PREFIX, "include"), os.path.join(fake, "include"))
+        with open(os.path.join(fake, "include", "opspace", "plugin", "strategy.hpp"), "a") as f:
+            f.write("// edited after the host was built\n")
+        src = fresh("fingerprint_src")
+        shutil.copy(os.path.join(SOURCE, "examples", "plugins", "task_priority.cpp"), src)
+        with open(os.path.join(src, "CMakeLists.txt"), "w") as f:
+            f.write("cmake_minimum_required(VERSION 3.22)\nproject(f LANGUAGES CXX)\n"
+                    "find_package(opspace REQUIRED)\n"
+                    "opspace_add_plugin(task_priority SOURCES task_priority.cpp)\n")
+        build = os.path.join(ROOT, "fingerprint_build")
+        shutil.rmtree(build, ignore_errors=True)
+        self.ok(run([CMAKE, "-S", src, "-B", build, f"-DCMAKE_PREFIX_PATH={fake}",
+                     f"-DCMAKE_CXX_COMPILER={CXX}"]), "configure against the edited headers")
+        self.ok(run([CMAKE, "--build", build, "-j", "2"]), "build against the edited headers")
+        so = os.path.join(build, "plugins", "opspace_task_priority.so")
+        p = run([OPSPACE, "plugins", "--describe", so])
+        self.assertNotEqual(p.returncode, 0)
+        lines = p.stderr.strip().splitlines()
+        self.assertEqual(len(lines), 1, p.stderr)
+        m = re.search(r"plugin 'task_priority' \(" + re.escape(so) + r"\): SDK fingerprint "
+                      r"'(sdk-[0-9a-f]{16}/[^']+)', host expects '(sdk-[0-9a-f]{16}/[^']+)'",
+                      lines[0])
+        self.assertIsNotNone(m, lines[0])
+        found, expected = m.groups()
+        self.assertNotEqual(found.split("/")[0], expected.split("/")[0])  # the headers' hash
+        self.assertEqual(found.split("/", 1)[1], expected.split("/", 1)[1])  # the rest agrees
 
 
 class Mismatch(SdkTest):

@@ -1,12 +1,13 @@
-# Strategy maths (detector, collapse, row_collapse, svd_collapse) tested directly: the plugins'
-# classes and osc_plain (the reference, through its register.hpp factory) are compiled in.
+# Strategy maths (detector, collapse) and what compares strategies, tested directly: the plugins'
+# classes (row_collapse, svd_collapse and osc_plain, the reference) are compiled in. Each
+# strategy's own test is next to it (plugins/<name>/test_<name>.cpp) and shares this fixture.
 # Loading the plugins by name through the host is tested elsewhere.
 set(STRATEGY_TEST_SOURCES
   ${PROJECT_SOURCE_DIR}/plugins/row_collapse/row_collapse.cpp
   ${PROJECT_SOURCE_DIR}/plugins/svd_collapse/svd_collapse.cpp
   ${PROJECT_SOURCE_DIR}/plugins/osc_plain/osc_plain.cpp)
-set(STRATEGY_TEST_INCLUDES
-  ${PROJECT_SOURCE_DIR}/plugins/row_collapse ${PROJECT_SOURCE_DIR}/plugins/svd_collapse)
+set(STRATEGY_TEST_INCLUDES ${PROJECT_SOURCE_DIR}/plugins/row_collapse
+  ${PROJECT_SOURCE_DIR}/plugins/svd_collapse ${PROJECT_SOURCE_DIR}/plugins/osc_plain)
 
 opspace_add_test(test_strategies
   SOURCES test_detector.cpp test_singular_rows.cpp test_equivalence.cpp ${STRATEGY_TEST_SOURCES}

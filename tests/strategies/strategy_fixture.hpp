@@ -11,15 +11,10 @@
 
 #include "opspace/collapse.hpp"
 #include "opspace/singularity_detector.hpp"
+#include "osc_plain.hpp"
 #include "puma_fixture.hpp"
 #include "row_collapse.hpp"
 #include "svd_collapse.hpp"
-
-// The factory of plugins/osc_plain/osc_plain.cpp (compiled into the test), from register.hpp.
-namespace opspace_plugin_entry {
-std::unique_ptr<opspace::Strategy> create();
-opspace::ParamSchema schema();
-}  // namespace opspace_plugin_entry
 
 namespace opspace::test {
 
@@ -131,9 +126,7 @@ std::unique_ptr<Strategy> makeStrategy(
 }
 
 inline std::unique_ptr<Strategy> makeOscPlain() {
-  auto s = opspace_plugin_entry::create();
-  s->configure(defaultParams(opspace_plugin_entry::schema()), pumaModel());
-  return s;
+  return makeStrategy<strategies::OscPlain>();
 }
 
 inline Mat6 blockRotation(const Mat3& R) {  // diag(R^T, R^T): J_0 -> J in the frame of R

@@ -118,53 +118,6 @@ TEST(Detector, SelectableSetTypesAndConfigErrors) {
   EXPECT_THROW(strategies::RowCollapse().configure(p, m), ConfigError);
 }
 
-TEST(RowCollapse, RestartOnEnteringAndOnLeavingTheSingularRegion) {
-  auto s = makeStrategy<strategies::RowCollapse>();
-  Vec6 q = singularPoses()[2].q;
-  int restarts = 0;
-  std::string modes;
-  for (double s5 : {0.5, 0.05, 0.0, 0.12, 0.2, 0.3}) {
-    q[4] = std::asin(s5);
-    Cycle c(q, Vec6::Zero());
-    StrategyOutput out;
-    const bool reanchor = decideAndCompute(*s, c.input(), out);
-    restarts += reanchor ? 1 : 0;
-    if (reanchor) {
-      EXPECT_TRUE(s5 == 0.05 || s5 == 0.2) << s5;  // the entry and the exit, once each
-    }
-    modes += std::string(out.mode) + " ";
-  }
-  EXPECT_EQ(restarts, 2);
-  EXPECT_EQ(modes, "osc collapsed collapsed collapsed osc osc ");
-  auto no_restart = makeStrategy<strategies::RowCollapse>(
-      {{"restart_on_exit", false}, {"restart_on_entry", false}});
-  for (double s5 : {0.0, 0.3}) {
-    q[4] = std::asin(s5);
-    Cycle c(q, Vec6::Zero());
-    StrategyOutput out;
-    EXPECT_FALSE(decideAndCompute(*no_restart, c.input(), out));
-  }
-}
-
-TEST(SvdCollapse, HysteresisOnSigmaAndRestartOnExit) {
-  auto s = makeStrategy<strategies::SvdCollapse>();  // sigma_enter 0.04, sigma_exit 0.06
-  auto& svd = static_cast<strategies::SvdCollapse&>(*s);
-  Vec6 q = singularPoses()[2].q;
-  std::string seq;
-  for (double q5 : {0.5, 0.0, 0.12, 0.5, 0.0}) {
-    q[4] = q5;
-    Cycle c(q, Vec6::Zero());
-    StrategyOutput out;
-    const bool reanchor = decideAndCompute(*s, c.input(), out);
-    seq += std::to_string(out.rows_removed) + (reanchor ? "r " : " ");
-    if (q5 == 0.12) {  // sigma_min between the thresholds after removal: still removed
-      EXPECT_GT(svd.sigma()[5], 0.04);
-      EXPECT_LT(svd.sigma()[5], 0.06);
-    }
-  }
-  EXPECT_EQ(seq, "0 1r 1 0r 1r ");  // re-anchored on every change of the count
-}
-
 // Torque along a path of q5 through the wrist ramp, switched and blended.
 std::vector<Vec6> torquePath(Strategy& s, double q5_from, double q5_to, int steps,
                              std::vector<std::string>* modes = nullptr) {

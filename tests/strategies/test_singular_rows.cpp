@@ -78,22 +78,6 @@ TEST(SingularRows, ZeroRowInThePapersFrameAndFullRankCollapse) {
   }
 }
 
-TEST(SingularRows, RowCollapseReportsTheRemovedRows) {
-  for (const Pose& pose : singularPoses()) {
-    SCOPED_TRACE(pose.name);
-    Cycle c(pose.q, Vec6::Zero());
-    auto s = makeStrategy<strategies::RowCollapse>({{"report_sigma_min", true}});
-    StrategyOutput out;
-    decideAndCompute(*s, c.input(), out);
-    EXPECT_EQ(out.rows_removed, singularityCount(pose.expected));
-    EXPECT_STREQ(out.mode, "collapsed");
-    EXPECT_EQ(out.singularity_type, (pose.expected & (kHeadLock | kWristLock)) ? 2 : 1);
-    EXPECT_EQ(out.status, SolveStatus::kOk);
-    EXPECT_GT(out.sigma_min, 0.05);
-    EXPECT_TRUE(out.tau.allFinite());
-  }
-}
-
 // N^T Gamma0 adds no acceleration along the rows J_c that are kept (hard rows in the blend).
 void expectNullSpace(const CollapseWorkspace& ws, const Data& d, std::mt19937& rng) {
   for (int trial = 0; trial < 10; ++trial) {

@@ -5,6 +5,7 @@
 
 #include <Eigen/Cholesky>
 
+#include "opspace/plugin/param_table.hpp"
 #include "opspace/plugin/strategy.hpp"
 #include "opspace/plugin/task.hpp"
 #include "opspace/robot_model.hpp"
@@ -67,6 +68,7 @@ struct OscFallback {
   double rcond_min = 1e-12;   ///< Reciprocal condition of Lambda^-1 below which it is 'singular'.
   double fallback_kd = 20.0;  ///< 1/s: damping of the safe hold b + g - A kd q'.
 };
+const ParamTable<OscFallback>& oscFallbackParams();
 void addOscFallbackParams(ParamSchema& schema);
 OscFallback oscFallbackFromParams(const Params& params);
 

@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "opspace/plugin/parameters.hpp"
+#include "opspace/plugin/param_table.hpp"
 #include "opspace/robot_model.hpp"
 #include "opspace/types.hpp"
 
@@ -27,24 +27,6 @@ double singularActivation(ActivationSource source, double strategy_weight, doubl
 /// 0 (s <= 0), s^2 (0 < s <= 1, inside the band), 2 s - 1 (s > 1, past the limit). C1.
 double jointLimitProfile(double s);
 
-/// The parameters every escape potential shares (schema defaults differ per potential).
-struct EscapeSchemaDefaults {
-  const char* measure_unit;  ///< Unit of the eq. 6 measure ("m" or "").
-  const char* measure_text;  ///< Its formula, for the descriptions.
-  double measure_full, measure_off;
-  const char* need_unit;  ///< "rad/s^2" or "m/s^2".
-  double need_min, need_full;
-  double kp, kv;              ///< N m, N m s/rad.
-  const char* direction_key;  ///< "turn_direction" or "bend_direction" (int in [-1, 1]).
-  long direction_default;
-  const char* direction_text;
-  double tie_break_deg;  ///< Default of the tie band.
-};
-
-/// Adds: activation, measure_full, measure_off, need_min, need_full, velocity_gain, kp, kv,
-/// friction_factor, <direction_key>, tie_break_deg.
-void addEscapeParams(ParamSchema& schema, const EscapeSchemaDefaults& defaults);
-
 /// The shared escape parameters, resolved.
 struct EscapeConfig {
   ActivationSource source = ActivationSource::kMax;
@@ -57,10 +39,25 @@ struct EscapeConfig {
   double tie_band = 0.0;  ///< tie_break_deg in rad: below it the configured sense is taken.
 };
 
-/// Reads them and checks the pairs (measure_full < measure_off, need_min < need_full); throws
-/// ConfigError naming `plugin` and the keys.
-EscapeConfig escapeConfigFromParams(const Params& params, const EscapeSchemaDefaults& defaults,
-                                    const std::string& plugin);
+/// The schema defaults of the shared escape parameters, which differ per potential.
+struct EscapeDefaults {
+  std::string plugin;        ///< The potential's name, for the messages of the checks.
+  std::string measure_unit;  ///< Unit of the eq. 6 measure ("m" or "").
+  std::string measure_text;  ///< Its formula, for the descriptions.
+  double measure_full = 0.0, measure_off = 0.0;
+  std::string need_unit;  ///< "rad/s^2" or "m/s^2".
+  double need_min = 0.0, need_full = 0.0;
+  double kp = 0.0, kv = 0.0;  ///< N m, N m s/rad.
+  std::string direction_key;  ///< "turn_direction" or "bend_direction" (int in [-1, 1]).
+  long direction = 0;
+  std::string direction_text;
+  double tie_break_deg = 0.0;  ///< Default of the tie band.
+};
+
+/// The escape potentials' table: activation, measure_full, measure_off, need_min, need_full,
+/// velocity_gain, kp, kv, friction_factor, <direction_key>, tie_break_deg (read in rad), and the
+/// checks measure_full < measure_off, need_min < need_full (ConfigError naming the plugin).
+ParamTable<EscapeConfig> escapeParams(const EscapeDefaults& defaults);
 
 /// An escape's state between cycles (reset() of the potential clears it).
 /// Latched when the singular activation sigma_s > 0 and the path needs the lost direction
@@ -95,7 +92,7 @@ double escapeTorque(const EscapeConfig& c, const EscapeLatch& latch, double sigm
 double nullMotionFriction(const Model& model, const Data& data, const Vec6& degenerate, int joint,
                           double sign);
 
-/// M = min(max(kp, friction_factor F), torque limit of `joint`) (docs in addEscapeParams).
+/// M = min(max(kp, friction_factor F), torque limit of `joint`) (docs in escapeParams).
 double escapeMagnitude(const EscapeConfig& c, const Model& model, int joint, double friction);
 
 /// Sets the latch's sign, magnitude and damping for a latch taken this cycle (sign 0: clears it).

@@ -3,7 +3,7 @@
 // degenerate directions of computeDegenerateDirections. Shared by the strategies; no allocation.
 #pragma once
 
-#include "opspace/plugin/parameters.hpp"
+#include "opspace/plugin/param_table.hpp"
 #include "opspace/plugin/task.hpp"
 
 namespace opspace {
@@ -74,11 +74,13 @@ class SingularityDetector {
   bool exited_ = false;
 };
 
-/// Adds the detector's parameters to a plugin schema: detect_head, detect_elbow, detect_wrist
-/// (bool), head_enter_m, head_exit_m, elbow_enter_m, elbow_exit_m (m), wrist_enter, wrist_exit
-/// (|S5|), with the defaults of SingularityDetectorConfig.
+/// The detector's parameters, for a plugin's table (include(&Config::detector, ...)):
+/// detect_head, detect_elbow, detect_wrist (bool), head_enter_m, head_exit_m, elbow_enter_m,
+/// elbow_exit_m (m), wrist_enter, wrist_exit (|S5|), with the defaults of
+/// SingularityDetectorConfig; the check 0 < enter < exit (ConfigError).
+const ParamTable<SingularityDetectorConfig>& singularityDetectorParams();
+/// The same added to a schema, and read back.
 void addSingularityDetectorParams(ParamSchema& schema);
-/// Reads them back (throws ConfigError when enter >= exit).
 SingularityDetectorConfig singularityDetectorConfig(const Params& params);
 
 }  // namespace opspace

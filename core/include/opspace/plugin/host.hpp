@@ -52,8 +52,16 @@ struct RefusedPlugin {
   std::string file, reason;
 };
 
-/// What the search path holds: the plugins found, and the library files refused.
+/// A folder of the search path, and whether it exists (is a folder).
+struct SearchDir {
+  std::string path;
+  bool exists = false;
+};
+
+/// What the search path holds: its folders, the plugins found, and the library files refused.
+/// One index for every caller (`opspace plugins` prints it as it is).
 struct PluginIndex {
+  std::vector<SearchDir> search_path;
   std::vector<PluginRecord> plugins;
   std::vector<RefusedPlugin> refused;
 };

@@ -25,8 +25,8 @@ struct ParamSpec {
   std::string unit;  ///< "" for unitless; SI otherwise ("m", "rad", "1/s^2", "N m").
   double min = -std::numeric_limits<double>::infinity();  ///< For numbers and vector elements.
   double max = std::numeric_limits<double>::infinity();
-  std::size_t size = 0;               ///< Required length of a kVector (0: any).
-  std::vector<std::string> choices;   ///< Allowed values of a kString (empty: any).
+  std::size_t size = 0;              ///< Required length of a kVector (0: any).
+  std::vector<std::string> choices;  ///< Allowed values of a kString (empty: any).
   std::string description;
 };
 
@@ -41,6 +41,8 @@ class ParamSchema {
                          std::string description);
   ParamSchema& addVector(std::string name, std::vector<double> def, std::size_t size,
                          std::string unit, double min, double max, std::string description);
+  /// A spec as it is (e.g. another schema's), checked like the others.
+  ParamSchema& add(ParamSpec spec);
 
   const std::vector<ParamSpec>& specs() const { return specs_; }
   const ParamSpec* find(const std::string& name) const;

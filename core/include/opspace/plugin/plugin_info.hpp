@@ -1,15 +1,17 @@
 // What every plugin library exports (through Boost.DLL aliases), and the ABI tag the host checks.
 #pragma once
 
+#include <cstddef>  // _GLIBCXX_USE_CXX11_ABI (libstdc++'s c++config.h)
+
 #include <Eigen/Core>
 
 #include "opspace/plugin/parameters.hpp"
 
 /// Bumped on any change of the Strategy / NullSpacePotential / StrategyInput layouts.
 /// 2: Strategy::decide (the re-anchor decided before compute); StrategyOutput::restart_trajectory
-/// removed.
+/// removed. 3: PluginInfo::fingerprint.
 #ifndef OPSPACE_INTERFACE_VERSION
-#define OPSPACE_INTERFACE_VERSION 2
+#define OPSPACE_INTERFACE_VERSION 3
 #endif
 
 #define OPSPACE_STR_(x) #x
@@ -49,10 +51,35 @@
 /// Compiler, Eigen version, NDEBUG and architecture flags: a plugin built with another set
 /// would disagree with the host on the layout of Eigen types or on assert-dependent classes.
 #ifndef OPSPACE_ABI_TAG
-#define OPSPACE_ABI_TAG                                                                      \
-  OPSPACE_ABI_COMPILER "/eigen-" OPSPACE_STR(EIGEN_WORLD_VERSION) "." OPSPACE_STR(          \
-      EIGEN_MAJOR_VERSION) "." OPSPACE_STR(EIGEN_MINOR_VERSION) "/" OPSPACE_ABI_NDEBUG "/" \
-      OPSPACE_ABI_ARCH "-" OPSPACE_ABI_SIMD "/align-" OPSPACE_STR(EIGEN_MAX_ALIGN_BYTES)
+#define OPSPACE_ABI_TAG                                                                \
+  OPSPACE_ABI_COMPILER "/eigen-" OPSPACE_STR(EIGEN_WORLD_VERSION) "." OPSPACE_STR(     \
+      EIGEN_MAJOR_VERSION) "." OPSPACE_STR(EIGEN_MINOR_VERSION) "/" OPSPACE_ABI_NDEBUG \
+                                                                "/" OPSPACE_ABI_ARCH   \
+                                                                "-" OPSPACE_ABI_SIMD   \
+                                                                "/align-" OPSPACE_STR( \
+                                                                    EIGEN_MAX_ALIGN_BYTES)
+#endif
+
+/// The hash of the SDK headers the code is compiled against (the first 16 hex digits of a
+/// SHA-256 over every opspace/*.hpp by path and content), given on the command line by
+/// opspace_add_plugin and, for the host, by plugins/CMakeLists.txt (cmake/OpspacePlugin.cmake).
+#ifndef OPSPACE_SDK_HEADERS_HASH
+#define OPSPACE_SDK_HEADERS_HASH "unknown"
+#endif
+#if defined(__VERSION__)
+#define OPSPACE_FINGERPRINT_COMPILER OPSPACE_ABI_COMPILER " " __VERSION__
+#else
+#define OPSPACE_FINGERPRINT_COMPILER OPSPACE_ABI_COMPILER
+#endif
+
+/// What the ABI tag's sizes and flags miss: a member added or reordered, a virtual function
+/// changed (the headers' hash), Eigen's static alignment, libstdc++'s std::string ABI and the
+/// exact compiler version. The host refuses a plugin whose fingerprint is not its own.
+#ifndef OPSPACE_FINGERPRINT
+#define OPSPACE_FINGERPRINT                                                             \
+  "sdk-" OPSPACE_SDK_HEADERS_HASH                                                       \
+  "/static-align-" OPSPACE_STR(EIGEN_MAX_STATIC_ALIGN_BYTES) "/cxx11-abi-" OPSPACE_STR( \
+      _GLIBCXX_USE_CXX11_ABI) "/" OPSPACE_FINGERPRINT_COMPILER
 #endif
 
 namespace opspace {
@@ -68,10 +95,12 @@ struct PluginInfo {
   const char* name;
   const char* version;
   const char* description;
+  const char* fingerprint;  ///< OPSPACE_FINGERPRINT (read once interface_version matches).
 };
 
-/// The host's own interface version and ABI tag.
+/// The host's own interface version, ABI tag and fingerprint.
 int hostInterfaceVersion();
 const char* hostAbiTag();
+const char* hostFingerprint();
 
 }  // namespace opspace

@@ -14,25 +14,30 @@
 #include "opspace/plugin/potential.hpp"
 #include "opspace/plugin/strategy.hpp"
 
-#define OPSPACE_REGISTER_PLUGIN_(Class, Base, kind_str, factory, plugin_name, plugin_version,  \
-                                 plugin_description)                                           \
-  namespace opspace_plugin_entry {                                                             \
-  const ::opspace::PluginInfo* info() {                                                        \
-    static const ::opspace::PluginInfo i{OPSPACE_INTERFACE_VERSION, OPSPACE_ABI_TAG, kind_str, \
-                                         plugin_name, plugin_version, plugin_description};     \
-    return &i;                                                                                 \
-  }                                                                                            \
-  ::opspace::ParamSchema schema() { return Class::schema(); }                                  \
-  std::unique_ptr<Base> create() { return std::make_unique<Class>(); }                         \
-  }                                                                                            \
-  BOOST_DLL_ALIAS(opspace_plugin_entry::info, opspace_plugin_info)                             \
-  BOOST_DLL_ALIAS(opspace_plugin_entry::schema, opspace_plugin_schema)                         \
+#define OPSPACE_REGISTER_PLUGIN_(Class, Base, kind_str, factory, plugin_name, plugin_version, \
+                                 plugin_description)                                          \
+  namespace opspace_plugin_entry {                                                            \
+  const ::opspace::PluginInfo* info() {                                                       \
+    static const ::opspace::PluginInfo i{                                                     \
+        OPSPACE_INTERFACE_VERSION, OPSPACE_ABI_TAG,    kind_str, plugin_name, plugin_version, \
+        plugin_description,        OPSPACE_FINGERPRINT};                                      \
+    return &i;                                                                                \
+  }                                                                                           \
+  ::opspace::ParamSchema schema() {                                                           \
+    return Class::schema();                                                                   \
+  }                                                                                           \
+  std::unique_ptr<Base> create() {                                                            \
+    return std::make_unique<Class>();                                                         \
+  }                                                                                           \
+  }                                                                                           \
+  BOOST_DLL_ALIAS(opspace_plugin_entry::info, opspace_plugin_info)                            \
+  BOOST_DLL_ALIAS(opspace_plugin_entry::schema, opspace_plugin_schema)                        \
   BOOST_DLL_ALIAS(opspace_plugin_entry::create, factory)
 
-#define OPSPACE_REGISTER_STRATEGY(Class, name, version, description)                   \
-  OPSPACE_REGISTER_PLUGIN_(Class, ::opspace::Strategy, "strategy", opspace_create_strategy, \
-                           name, version, description)
+#define OPSPACE_REGISTER_STRATEGY(Class, name, version, description)                              \
+  OPSPACE_REGISTER_PLUGIN_(Class, ::opspace::Strategy, "strategy", opspace_create_strategy, name, \
+                           version, description)
 
-#define OPSPACE_REGISTER_POTENTIAL(Class, name, version, description)                          \
-  OPSPACE_REGISTER_PLUGIN_(Class, ::opspace::NullSpacePotential, "potential",                 \
+#define OPSPACE_REGISTER_POTENTIAL(Class, name, version, description)         \
+  OPSPACE_REGISTER_PLUGIN_(Class, ::opspace::NullSpacePotential, "potential", \
                            opspace_create_potential, name, version, description)

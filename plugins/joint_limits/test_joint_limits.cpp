@@ -1,5 +1,7 @@
-// posture: Gamma0 = activation A(q) (w o (kp (q_t - q) - kv q')) drives toward the target;
-// joint_limits: zero away from the ranges, C1 band, pushes away from each limit.
+// joint_limits: zero away from the ranges, C1 band, pushes away from each limit; the range
+// compared wrap-aware: q and q + 2 pi k (the same physical pose of a joint without stops) give the
+// same Gamma0 for a range of less than one turn; a multi-turn joint (range >= 360 deg) is never
+// wrapped.
 #include <cstdio>
 #include <random>
 
@@ -11,56 +13,7 @@ namespace {
 using test::PotScene;
 
 constexpr double kDeg = M_PI / 180.0;
-
-Vec6 postureTarget() { return (Vec6() << 0.0, -45.0, 135.0, 0.0, 45.0, 0.0).finished() * kDeg; }
-
-TEST(Posture, DrivesTowardTheTarget) {
-  auto p = test::loadPotential("posture");
-  PotScene s;
-  std::mt19937 rng(7);
-  for (int k = 0; k < 50; ++k) {
-    s.setState(postureTarget() + test::randomVec6(rng, 1.0));
-    const Vec6 g = s.run(*p);
-    const Vec6 e = postureTarget() - s.data.q;
-    // Joint acceleration A^-1 Gamma0 = kp e (kp = 4 1/s^2), and e . Gamma0 = kp e^T A e > 0.
-    EXPECT_LT((s.data.A_llt.solve(g) - 4.0 * e).norm(), 1e-9 * e.norm());
-    EXPECT_GT(e.dot(g), 0.0);
-  }
-  auto plain = test::loadPotential("posture", "inertia_weighted: false\nkp: 2.0\nkv: 1.0\n"
-                                              "weights: [1, 0, 1, 1, 1, 1]");
-  const Vec6 qd = Vec6::Constant(0.5);
-  s.setState(postureTarget() + Vec6::Constant(0.1), qd);
-  Vec6 expect = 2.0 * Vec6::Constant(-0.1) - 1.0 * qd;
-  expect[1] = 0.0;
-  EXPECT_LT((s.run(*plain) - expect).norm(), 1e-12);
-}
-
-TEST(Posture, ZeroAtRestOnTheTargetOrWhenOff) {
-  PotScene s;
-  s.setState(postureTarget());
-  auto p = test::loadPotential("posture");
-  EXPECT_LT(s.run(*p).norm(), 1e-12);
-  auto off = test::loadPotential("posture", "activation: 0.0");
-  s.setState(postureTarget() + Vec6::Constant(0.3), Vec6::Constant(1.0));
-  EXPECT_EQ(s.run(*off), Vec6::Zero());
-  s.setState(Vec6::Zero(), Vec6::Constant(1.0));  // pure damping: power qd . Gamma0 < 0
-  auto damp = test::loadPotential("posture", "kp: 0.0");
-  EXPECT_LT(s.data.qd.dot(s.run(*damp)), 0.0);
-}
-
-TEST(Posture, SchemaRejectsBadParams) {
-  EXPECT_NO_THROW(test::resolveFor("posture", "target_deg: [0, 10, 20, 30, 40, 50]"));
-  for (const std::string bad : {"target_deg: [0, 1, 2]", "kp: -1", "activation: 1.5",
-                                "weights: [1, 1, 1, 1, 1, -1]", "gain: 3", "inertia_weighted: 3"})
-    EXPECT_THROW(test::resolveFor("posture", bad), ConfigError) << bad;
-}
-
-TEST(Posture, ComputeDoesNotAllocate) {
-  auto p = test::loadPotential("posture");
-  PotScene s;
-  s.setState(Vec6::Constant(0.2), Vec6::Constant(0.3));
-  test::expectNoAllocation(*p, s);
-}
+constexpr double kTurn = 2.0 * M_PI;
 
 // Joint i swept from its lower limit - 1.5 band to + 1.5 band (and the same at the upper limit;
 // not to 2 band: the middle of a 40 deg gap outside a range is as near the other limit);
@@ -127,8 +80,8 @@ TEST(JointLimits, ClampDampingAndWeights) {
   PotScene s;
   Vec6 q = midRange();
   q[0] = test::puma().joints[0].q_min_rad - 15.0 * kDeg;  // f = 4: 40 N m, clamped at 30
-  q[3] = test::puma().joints[3].q_min_rad;        // weight 0
-  q[1] = test::puma().joints[1].q_max_rad - 5.0 * kDeg;  // half into the band, moving out
+  q[3] = test::puma().joints[3].q_min_rad;                // weight 0
+  q[1] = test::puma().joints[1].q_max_rad - 5.0 * kDeg;   // half into the band, moving out
   Vec6 qd = Vec6::Zero();
   qd[1] = 1.0;
   s.setState(q, qd);
@@ -150,6 +103,36 @@ TEST(JointLimits, ComputeDoesNotAllocate) {
   q[2] = test::puma().joints[2].q_max_rad - 0.05;
   s.setState(q, Vec6::Constant(0.3));
   test::expectNoAllocation(*p, s);
+}
+
+// Each joint half way into the band at each limit, and a turn (or two) away from there.
+TEST(JointLimits, SamePhysicalPoseSameTorqueOnlyMultiTurnJointsCountTurns) {
+  auto p = test::loadPotential("joint_limits", "kv: 0.0\nmax_torque: 1000.0");
+  PotScene s;
+  int wrapped = 0, multi = 0;
+  for (int i = 0; i < 6; ++i) {
+    const auto& j = test::puma().joints[static_cast<std::size_t>(i)];
+    const bool multi_turn = j.q_max_rad - j.q_min_rad >= kTurn;
+    for (double q : {j.q_min_rad + 5 * kDeg, j.q_max_rad - 5 * kDeg}) {
+      Vec6 a = midRange(), b = midRange();
+      a[i] = q;
+      b[i] = q + (q > 0 ? -kTurn : kTurn);
+      s.setState(a);
+      const double ga = s.run(*p)[i];
+      s.setState(b);
+      const double gb = s.run(*p)[i];
+      EXPECT_NE(ga, 0.0) << "joint " << i + 1;
+      if (multi_turn) {
+        ++multi;
+        EXPECT_NE(ga, gb) << "joint " << i + 1 << ": a multi-turn joint must count turns";
+      } else {
+        ++wrapped;
+        EXPECT_NEAR(ga, gb, 1e-9 * std::abs(ga)) << "joint " << i + 1 << " at " << q / kDeg;
+      }
+    }
+  }
+  std::printf("  %d limits compared wrapped, %d multi-turn\n", wrapped, multi);
+  EXPECT_GT(wrapped, 0);
 }
 
 }  // namespace

@@ -1,6 +1,5 @@
-// joint_limits compares an angle with its range wrap-aware: q and q + 2 pi k (the same physical
-// pose of a joint without stops) give the same Gamma0 for a range of less than one turn; a
-// multi-turn joint (range >= 360 deg) is never wrapped. And wrapIntoRange itself.
+// wrapIntoRange (core/joint_range.hpp): the nearest equivalent for a range of less than one
+// turn, never for a multi-turn joint (range >= 360 deg).
 #include <cstdio>
 
 #include "opspace/joint_range.hpp"
@@ -36,45 +35,6 @@ TEST(WrapIntoRange, NearestEquivalentForLessThanOneTurnNeverForMultiTurn) {
   EXPECT_EQ(wrapIntoRange(-300 * kDeg, -266 * kDeg, 266 * kDeg), -300 * kDeg);
   EXPECT_FALSE(insideRange(300 * kDeg, -266 * kDeg, 266 * kDeg));
   EXPECT_EQ(wrapIntoRange(-1.0, 0.0, kTurn), -1.0);
-}
-
-Vec6 midRange() {
-  Vec6 q;
-  for (int i = 0; i < 6; ++i) {
-    const auto& j = test::puma().joints[static_cast<std::size_t>(i)];
-    q[i] = 0.5 * (j.q_min_rad + j.q_max_rad);
-  }
-  return q;
-}
-
-// Each joint half way into the band at each limit, and a turn (or two) away from there.
-TEST(JointLimits, SamePhysicalPoseSameTorqueOnlyMultiTurnJointsCountTurns) {
-  auto p = test::loadPotential("joint_limits", "kv: 0.0\nmax_torque: 1000.0");
-  PotScene s;
-  int wrapped = 0, multi = 0;
-  for (int i = 0; i < 6; ++i) {
-    const auto& j = test::puma().joints[static_cast<std::size_t>(i)];
-    const bool multi_turn = j.q_max_rad - j.q_min_rad >= kTurn;
-    for (double q : {j.q_min_rad + 5 * kDeg, j.q_max_rad - 5 * kDeg}) {
-      Vec6 a = midRange(), b = midRange();
-      a[i] = q;
-      b[i] = q + (q > 0 ? -kTurn : kTurn);
-      s.setState(a);
-      const double ga = s.run(*p)[i];
-      s.setState(b);
-      const double gb = s.run(*p)[i];
-      EXPECT_NE(ga, 0.0) << "joint " << i + 1;
-      if (multi_turn) {
-        ++multi;
-        EXPECT_NE(ga, gb) << "joint " << i + 1 << ": a multi-turn joint must count turns";
-      } else {
-        ++wrapped;
-        EXPECT_NEAR(ga, gb, 1e-9 * std::abs(ga)) << "joint " << i + 1 << " at " << q / kDeg;
-      }
-    }
-  }
-  std::printf("  %d limits compared wrapped, %d multi-turn\n", wrapped, multi);
-  EXPECT_GT(wrapped, 0);
 }
 
 }  // namespace
