@@ -3,7 +3,7 @@
 #   P/lib/libopspace_core.so              the core library (exported as opspace::core)
 #   P/lib/opspace/plugins/opspace_*.so    the bundled plugins (install rule in opspace_add_plugin)
 #   P/include/opspace/...                 the public headers
-#   P/share/opspace/{robots,configs,scripts/report.py}
+#   P/share/opspace/{robots,configs,scripts/report.py}, python/opspace_report (the report)
 #   P/share/doc/opspace/                  writing-plugins.md, notation.md, scenario-config.md,
 #                                         robot-description.md
 #   P/lib/cmake/opspace/                  opspaceConfig.cmake, version, targets, OpspacePlugin.cmake,
@@ -28,8 +28,10 @@ install(TARGETS opspace EXPORT opspaceTargets RUNTIME DESTINATION bin)
 
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/robots ${PROJECT_SOURCE_DIR}/configs
         DESTINATION share/opspace)
-install(PROGRAMS ${PROJECT_SOURCE_DIR}/scripts/report.py ${PROJECT_SOURCE_DIR}/scripts/report_claims.py
-                 ${PROJECT_SOURCE_DIR}/scripts/sweep_report.py DESTINATION share/opspace/scripts)
+install(PROGRAMS ${PROJECT_SOURCE_DIR}/scripts/report.py ${PROJECT_SOURCE_DIR}/scripts/sweep_report.py
+        DESTINATION share/opspace/scripts)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/python/opspace_report DESTINATION share/opspace/python
+        PATTERN __pycache__ EXCLUDE)
 install(FILES ${PROJECT_SOURCE_DIR}/docs/writing-plugins.md ${PROJECT_SOURCE_DIR}/docs/notation.md
               ${PROJECT_SOURCE_DIR}/docs/scenario-config.md ${PROJECT_SOURCE_DIR}/docs/robot-description.md
         DESTINATION share/doc/opspace)

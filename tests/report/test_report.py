@@ -1,10 +1,10 @@
 #!/usr/bin/python3
-"""Tests of scripts/report.py and report_claims.py on a synthetic bench folder (unittest only).
+"""Tests of scripts/report.py (python/opspace_report) on a synthetic bench folder, and of the
+claims' criteria on in-memory runs (unittest only).
 
 The synthetic numbers are chosen so that each verdict follows by hand from the criteria (the
 claims block below is what `opspace bench` writes to bench.json)."""
 
-import importlib.util
 import json
 import math
 import os
@@ -15,8 +15,12 @@ import tempfile
 import unittest
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-SCRIPTS = os.path.normpath(os.path.join(HERE, "..", "..", "scripts"))
-SCRIPT = os.path.join(SCRIPTS, "report.py")
+ROOT = os.path.normpath(os.path.join(HERE, "..", ".."))
+SCRIPT = os.path.join(ROOT, "scripts", "report.py")
+sys.path.insert(0, os.path.join(ROOT, "python"))
+sys.path.insert(0, HERE)
+from bench_metrics import metrics_entry  # noqa: E402  (beside this file)
+from opspace_report import claims, stats as report_stats  # noqa: E402
 PYTHON = "/usr/bin/python3" if os.path.exists("/usr/bin/python3") else sys.executable
 
 BASE_COLUMNS = ["scenario", "controller", "strategy", "potentials", "repeat", "seed", "status",
@@ -158,7 +162,7 @@ def write_bench(d, columns, scenarios_dir):
                            for s in SCENARIOS],
              "controllers": [{"label": c, "strategy": c, "potentials": [], "description": c}
                              for c in CTRLS],
-             "claims": CLAIMS, "wall_s": 4.0}
+             "claims": CLAIMS, "wall_s": 4.0, "metrics": metrics_entry(columns)}
     with open(os.path.join(d, "bench.json"), "w") as f:
         json.dump(bench, f, indent=2)
 
@@ -179,14 +183,6 @@ def write_scenarios(d):
 def run(d):
     return subprocess.run([PYTHON, SCRIPT, d], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                           universal_newlines=True, timeout=600)
-
-
-def load(name):
-    sys.path.insert(0, SCRIPTS)
-    spec = importlib.util.spec_from_file_location(name, os.path.join(SCRIPTS, name + ".py"))
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
 
 
 def read_bytes(path):
@@ -305,6 +301,68 @@ class ReportOnSyntheticBench(unittest.TestCase):
         self.assertEqual(len(r.stderr.strip().splitlines()), 1, r.stderr)
         self.assertIn("summary.csv", r.stderr)
 
+    def edited_copy(self, name, edit):
+        """A copy of the bench folder without report.md, its bench.json changed by edit(bench)."""
+        d = os.path.join(self.tmp, name)
+        shutil.copytree(self.dir, d)
+        os.remove(os.path.join(d, "report.md"))
+        path = os.path.join(d, "bench.json")
+        with open(path) as f:
+            bench = json.load(f)
+        edit(bench)
+        with open(path, "w") as f:
+            json.dump(bench, f)
+        return d
+
+    def bad_bench(self, name, edit):
+        """The report on an edited copy: (exit code, its one line on stderr); writes nothing."""
+        d = self.edited_copy(name, edit)
+        r = run(d)
+        self.assertEqual(len(r.stderr.strip().splitlines()), 1, r.stderr)
+        self.assertFalse(os.path.exists(os.path.join(d, "report.md")))
+        return r.returncode, r.stderr
+
+    def test_columns_from_bench_json(self):
+        code, err = self.bad_bench("no_metrics", lambda b: b.pop("metrics"))
+        self.assertEqual(code, 2)
+        self.assertIn("bench.json: no \"metrics\" entry", err)
+        code, err = self.bad_bench("bad_type", lambda b: b["metrics"][9].update(type="float"))
+        self.assertEqual(code, 2)
+        self.assertIn("bench.json: \"metrics\"[9]: expected {name, unit, type (text|int|real|bool)",
+                      err)
+        code, err = self.bad_bench("extra_column", lambda b: b["metrics"].append(
+            {"name": "new_metric_mm", "unit": "mm", "type": "real", "label": "new (mm)",
+             "description": "a column summary.csv lacks"}))
+        self.assertEqual(code, 2)
+        self.assertIn("summary.csv lacks column(s) new_metric_mm", err)
+
+    def test_labels_from_bench_json(self):
+        def relabel(b):
+            next(m for m in b["metrics"] if m["name"] == "rms_pos_err_mm")["label"] = "RMS e (mm)"
+        d = self.edited_copy("relabelled", relabel)
+        self.assertEqual(run(d).returncode, 0)
+        with open(os.path.join(d, "report.md"), encoding="utf-8") as f:
+            text = f.read()
+        self.assertIn("| controller | n | status | RMS e (mm) | max pos (mm) |", text)
+        self.assertIn("| controller | n | status | rms pos (mm) | max pos (mm) |", self.report)
+
+    def test_installed_layout(self):
+        """As cmake --install lays it out: share/opspace/{scripts/report.py, python/opspace_report}."""
+        share = os.path.join(self.tmp, "prefix", "share", "opspace")
+        os.makedirs(os.path.join(share, "scripts"))
+        shutil.copy(SCRIPT, os.path.join(share, "scripts"))
+        shutil.copytree(os.path.join(ROOT, "python", "opspace_report"),
+                        os.path.join(share, "python", "opspace_report"),
+                        ignore=shutil.ignore_patterns("__pycache__"))
+        d = os.path.join(self.tmp, "installed_run")
+        shutil.copytree(self.dir, d)
+        r = subprocess.run([PYTHON, os.path.join(share, "scripts", "report.py"), d],
+                           stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                           universal_newlines=True, timeout=600)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        with open(os.path.join(d, "report.md"), encoding="utf-8") as f:
+            self.assertEqual(f.read(), self.report)
+
 
 class OlderSummary(unittest.TestCase):
     """A summary.csv without the newer columns: a warning, the claims name the missing ones."""
@@ -317,7 +375,7 @@ class OlderSummary(unittest.TestCase):
             write_bench(d, BASE_COLUMNS, os.path.join(tmp, "scenarios"))
             r = run(d)
             self.assertEqual(r.returncode, 0, r.stderr)
-            self.assertIn("warning: summary.csv has no column(s) rms_pos_err_ref_mm", r.stdout)
+            self.assertIn("warning: summary.csv has no column(s) win_rms_pos_err_ref_mm", r.stdout)
             with open(os.path.join(d, "report.md"), encoding="utf-8") as f:
                 rep = f.read()
             self.assertIn("missing: summary.csv column 'win_rms_pos_err_ref_mm', summary.csv column "
@@ -328,11 +386,11 @@ class OlderSummary(unittest.TestCase):
 
 
 class Criteria(unittest.TestCase):
-    """report_claims on in-memory runs: the directions the synthetic bench does not cover."""
+    """The claims' criteria on in-memory runs: the directions the synthetic bench does not cover."""
 
     @classmethod
     def setUpClass(cls):
-        cls.m = load("report_claims")
+        cls.m = claims
 
     def runs(self, scen, ctrl, values, status="ok"):
         return {r: {"scenario": scen, "controller": ctrl, "repeat": r, "seed": str(r),
@@ -452,10 +510,10 @@ class Criteria(unittest.TestCase):
         except ImportError:
             self.skipTest("no scipy: the table is checked against its source only")
         for df in (1, 2, 5, 9, 19, 30, 35, 50, 80, 200, 1000):
-            self.assertAlmostEqual(self.m.t975(df), float(stats.t.ppf(0.975, df)), delta=1.5e-3)
+            self.assertAlmostEqual(report_stats.t975(df), float(stats.t.ppf(0.975, df)), delta=1.5e-3)
 
     def test_mean_ci_closed_form(self):
-        mu, lo, hi = self.m.mean_ci([1.0, 2.0, 3.0])
+        mu, lo, hi = report_stats.mean_ci([1.0, 2.0, 3.0])
         # s = 1, t(0.975, 2) = 4.303: half-width 4.303 / sqrt(3) = 2.4843
         self.assertAlmostEqual(mu, 2.0)
         self.assertAlmostEqual(hi - mu, 4.303 / math.sqrt(3.0), places=9)

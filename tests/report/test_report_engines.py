@@ -1,22 +1,17 @@
 #!/usr/bin/python3
-"""report_claims.engine_comparison and report.py --second-engine's arguments (unittest only)."""
+"""claims_text.engine_comparison and report.py --second-engine's arguments (unittest only)."""
 
-import importlib.util
 import os
 import subprocess
 import sys
 import tempfile
 import unittest
 
-SCRIPTS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts")
-
-
-def load(name):
-    sys.path.insert(0, SCRIPTS)
-    spec = importlib.util.spec_from_file_location(name, os.path.join(SCRIPTS, name + ".py"))
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
+ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")
+SCRIPTS = os.path.join(ROOT, "scripts")
+sys.path.insert(0, os.path.join(ROOT, "python"))
+from opspace_report import claims_text  # noqa: E402
+from opspace_report.criteria import NOT_EVALUATED  # noqa: E402
 
 
 def results(verdicts):
@@ -25,23 +20,18 @@ def results(verdicts):
             for cid, rows in verdicts.items()]
 
 
-def table(_header, rows):
-    return "\n".join("|".join(r) for r in rows)
-
-
 class EngineComparison(unittest.TestCase):
     def test_flags_exactly_the_differing_verdicts(self):
-        rc = load("report_claims")
         a = results({"wrist": {"osc": "holds", "dls": "does not hold"},
                      "head": {"osc": "inconclusive"}})
         b = results({"wrist": {"osc": "holds", "dls": "holds"}})  # head missing in the second
-        lines, differ = rc.engine_comparison(a, "simbody", b, "mujoco", table)
+        lines, differ = claims_text.engine_comparison(a, "simbody", b, "mujoco")
         self.assertEqual(differ, [("wrist", "dls"), ("head", "osc")])
         text = "\n".join(lines)
         self.assertIn("2 of 3 verdicts differ", text)
-        self.assertIn("wrist|dls|does not hold|holds|**DIFFERS**", text)
-        self.assertIn("wrist|osc|holds|holds|", text)
-        self.assertIn("head|osc|inconclusive|%s|**DIFFERS**" % rc.NOT_EVALUATED, text)
+        self.assertIn("| wrist | dls | does not hold | holds | **DIFFERS** |", text)
+        self.assertIn("| wrist | osc | holds | holds |  |", text)
+        self.assertIn("| head | osc | inconclusive | %s | **DIFFERS** |" % NOT_EVALUATED, text)
 
     def test_bad_arguments_give_usage_or_one_line(self):
         script = os.path.join(SCRIPTS, "report.py")
