@@ -1,0 +1,60 @@
+#!/usr/bin/python3
+"""Every repository path named in README.md and docs/*.md exists (file or folder).
+
+A path is a word that starts with a top-level folder of the repository followed by '/'
+(`scripts/report.py`, docs/notation.md, configs/bench/); words with a placeholder or pattern
+(<name>, *, {a,b}, $VAR, ...) are not paths, nor is the file of an example message
+(`configs/scenarios/x.yaml:14: key ...`). Prints each missing one as FILE:LINE: PATH and exits
+1 if there is one.  test_doc_paths.py [ROOT]"""
+
+import os
+import re
+import sys
+
+PLACEHOLDER = re.compile(r"[<>*{}$%\[\]|]|\.\.\.")
+
+
+def top_folders(root):
+    return sorted(n for n in os.listdir(root)
+                  if os.path.isdir(os.path.join(root, n)) and n not in (".git", "build")
+                  and not n.startswith("build"))
+
+
+def named_paths(text, tops):
+    """(line, path) of each repository path named in text."""
+    word = re.compile(r"(?<![\w./-])((?:%s)/[^\s`'\"(),;:]*)" % "|".join(map(re.escape, tops)))
+    for n, ln in enumerate(text.splitlines(), 1):
+        for m in word.finditer(ln):
+            p = m.group(1).rstrip(".")
+            example = re.match(r":\d", ln[m.end():])   # FILE:LINE: of a message shown
+            if not PLACEHOLDER.search(p) and not example:
+                yield n, p
+
+
+def missing(root):
+    tops = top_folders(root)
+    docs = ["README.md"] + sorted(os.path.join("docs", f) for f in os.listdir(os.path.join(root, "docs"))
+                                  if f.endswith(".md"))
+    for doc in docs:
+        with open(os.path.join(root, doc), encoding="utf-8") as f:
+            text = f.read()
+        for n, p in named_paths(text, tops):
+            if not os.path.exists(os.path.join(root, p)):
+                yield "%s:%d: %s" % (doc, n, p)
+
+
+def main(argv):
+    root = argv[1] if len(argv) > 1 else os.path.join(os.path.dirname(os.path.abspath(__file__)),
+                                                     "..", "..")
+    bad = list(missing(os.path.normpath(root)))
+    for b in bad:
+        print(b)
+    if bad:
+        print("%d path(s) named in the docs do not exist" % len(bad))
+        return 1
+    print("every repository path named in README.md and docs/*.md exists")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))
