@@ -3,11 +3,14 @@ file(GLOB OPSPACE_RUNNER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/s
 add_library(opspace_runner STATIC ${OPSPACE_RUNNER_SOURCES})
 target_include_directories(opspace_runner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(opspace_runner PUBLIC opspace_core opspace_sim PRIVATE opspace_warnings)
-execute_process(COMMAND git describe --always --dirty --abbrev=12
-                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE OPSPACE_GIT_REVISION
-                OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT OPSPACE_GIT_REVISION)
-  set(OPSPACE_GIT_REVISION unknown)
-endif()
-set_source_files_properties(src/run_files.cpp PROPERTIES
-  COMPILE_DEFINITIONS OPSPACE_GIT_REVISION="${OPSPACE_GIT_REVISION}")
+# The source revision in provenance (opspaceRevision()), read at every build, not at configure
+# time: the target rewrites revision.cpp only when `git describe` changed, so then only that file
+# recompiles and the programs relink.
+set(OPSPACE_REVISION_CPP ${CMAKE_CURRENT_BINARY_DIR}/generated/revision.cpp)
+add_custom_target(opspace_revision
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUTPUT=${OPSPACE_REVISION_CPP}
+          -P ${CMAKE_SOURCE_DIR}/cmake/Revision.cmake
+  BYPRODUCTS ${OPSPACE_REVISION_CPP}
+  COMMENT "Source revision for provenance" VERBATIM)
+target_sources(opspace_runner PRIVATE ${OPSPACE_REVISION_CPP})
+add_dependencies(opspace_runner opspace_revision)

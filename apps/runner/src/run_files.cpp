@@ -13,13 +13,7 @@
 #include "opspace/json_writer.hpp"
 #include "opspace/runner/singular_window.hpp"
 
-#ifndef OPSPACE_GIT_REVISION
-#define OPSPACE_GIT_REVISION "unknown"
-#endif
-
 namespace opspace {
-
-const char* opspaceRevision() { return OPSPACE_GIT_REVISION; }
 
 namespace {
 std::string tempName(const std::string& path) {
