@@ -32,7 +32,6 @@ class SvdCollapse final : public Strategy {
   /// Singular values (descending) and left singular vectors of the last decide().
   const Vec6& sigma() const { return sigma_; }
   const Mat6& U() const { return U_; }
-  int removed() const { return removed_; }
 
  private:
   void decompose(const Data& data);

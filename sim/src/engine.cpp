@@ -38,10 +38,6 @@ Engine engineFromName(const std::string& name) {
   throw std::invalid_argument("plant: engine must be 'simbody' or 'mujoco', got '" + name + "'");
 }
 
-const char* engineName(Engine engine) {
-  return engine == Engine::kMujoco ? "mujoco" : "simbody";
-}
-
 std::unique_ptr<PlantEngine> makePlant(Engine engine, const RobotDescription& description,
                                        const PlantOptions& options, const MujocoOptions& mujoco) {
   if (engine == Engine::kMujoco) return std::make_unique<MujocoPlant>(description, options, mujoco);

@@ -28,9 +28,6 @@ class Sensors {
   /// sawtooth, mostly filtered out: 0.55 of it measured at 0.37 rad/s, test_sensors).
   double speedNoiseStd() const;
 
-  /// The low-pass's smoothing factor alpha (1 for the noise estimator).
-  double filterAlpha() const { return alpha_; }
-
  private:
   Imperfections im_;
   double dt_;

@@ -17,7 +17,6 @@ enum class Engine { kSimbody, kMujoco };
 
 /// "simbody" or "mujoco" (the scenario's plant.engine); throws std::invalid_argument otherwise.
 Engine engineFromName(const std::string& name);
-const char* engineName(Engine engine);
 
 /// What a run and the cross-engine tests use of a plant (see Plant for each member's meaning).
 class PlantEngine {
