@@ -7,6 +7,7 @@ the report is python/opspace_report/sweep.py."""
 import os
 import sys
 
+sys.dont_write_bytecode = True  # write nothing beside the installed package (only into DIR)
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))),
                                 "python"))
 from opspace_report.sweep import main  # noqa: E402
