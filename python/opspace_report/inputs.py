@@ -35,8 +35,9 @@ def parse_int(s, default=0):
         return default
 
 
-def read_csv(path, columns):
-    """Rows of a CSV file as dicts of `columns`, each of which the header must have."""
+def read_csv(path, columns, named_by=""):
+    """Rows of a CSV file as dicts of `columns`, each of which the header must have (named_by:
+    where the error says they are named)."""
     try:
         with open(path, newline="", encoding="utf-8") as f:
             reader = csv.reader(f)
@@ -46,7 +47,7 @@ def read_csv(path, columns):
             header = [h.strip() for h in header]
             missing = [c for c in columns if c not in header]
             if missing:
-                raise InputError("%s lacks column(s) %s" % (path, ",".join(missing)))
+                raise InputError("%s lacks column(s) %s%s" % (path, ",".join(missing), named_by))
             idx = [header.index(c) for c in columns]
             rows = []
             for rec in reader:
@@ -91,7 +92,8 @@ def summary_columns(d, bench):
     names = [m["name"] for m in ms]
     missing = [c for c in IDENTITY_COLUMNS if c not in names]
     if missing:
-        raise InputError("%s: expected the column(s) %s, got none" % (where, ", ".join(missing)))
+        raise InputError("%s: expected an entry for each of %s (the columns that tell runs apart), "
+                         "got none for %s" % (where, ", ".join(IDENTITY_COLUMNS), ", ".join(missing)))
     return [(m["name"], m["type"]) for m in ms]
 
 
@@ -107,7 +109,7 @@ def load_summary(d, bench):
     if not os.path.isfile(path):
         raise InputError("%s not found" % path)
     columns = summary_columns(d, bench)
-    rows = read_csv(path, [c for c, _ in columns])
+    rows = read_csv(path, [c for c, _ in columns], " named in bench.json's \"metrics\"")
     metrics = [c for c, t in columns if t != "text" and c not in IDENTITY_COLUMNS]
     texts = [c for c, t in columns if t == "text" and c not in IDENTITY_COLUMNS]
     runs = []

@@ -334,7 +334,11 @@ class ReportOnSyntheticBench(unittest.TestCase):
             {"name": "new_metric_mm", "unit": "mm", "type": "real", "label": "new (mm)",
              "description": "a column summary.csv lacks"}))
         self.assertEqual(code, 2)
-        self.assertIn("summary.csv lacks column(s) new_metric_mm", err)
+        self.assertIn("summary.csv lacks column(s) new_metric_mm named in bench.json's \"metrics\"",
+                      err)
+        code, err = self.bad_bench("no_status", lambda b: b["metrics"].pop(6))
+        self.assertEqual(code, 2)
+        self.assertIn("got none for status", err)
 
     def test_labels_from_bench_json(self):
         def relabel(b):
