@@ -10,6 +10,7 @@ A path is a word that starts with a top-level folder of the repository followed 
 import os
 import re
 import sys
+import tempfile
 
 PLACEHOLDER = re.compile(r"[<>*{}$%\[\]|]|\.\.\.")
 
@@ -43,7 +44,25 @@ def missing(root):
                 yield "%s:%d: %s" % (doc, n, p)
 
 
+def self_check():
+    """The checker on a made-up tree: it names the one missing path, and only it."""
+    with tempfile.TemporaryDirectory() as root:
+        os.makedirs(os.path.join(root, "docs"))
+        os.makedirs(os.path.join(root, "scripts"))
+        open(os.path.join(root, "scripts", "here.py"), "w").close()
+        with open(os.path.join(root, "README.md"), "w") as f:
+            f.write("Run `scripts/here.py`, see docs/gone.md, scripts/<name>.py and\n"
+                    "    scripts/x.yaml:3: key 'a': expected a number\n")
+        open(os.path.join(root, "docs", "a.md"), "w").close()
+        got = list(missing(root))
+    return got == ["README.md:1: docs/gone.md"], got
+
+
 def main(argv):
+    ok, got = self_check()
+    if not ok:
+        print("the checker itself is wrong: on its test tree it found %s" % got)
+        return 1
     root = argv[1] if len(argv) > 1 else os.path.join(os.path.dirname(os.path.abspath(__file__)),
                                                      "..", "..")
     bad = list(missing(os.path.normpath(root)))
