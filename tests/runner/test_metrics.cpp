@@ -8,8 +8,11 @@
 #include <sstream>
 #include <string>
 
+#include <yaml-cpp/yaml.h>
+
 #include "alloc_check.hpp"
 #include "opspace/goal.hpp"
+#include "opspace/json_writer.hpp"
 #include "opspace/runner/metrics.hpp"
 
 namespace opspace {
@@ -304,6 +307,67 @@ TEST(SummaryFields, FixedNamesOnceEachAndDocumented) {
   doc << in.rdbuf();
   for (const std::string& n : names)
     EXPECT_NE(doc.str().find("`" + n + "`"), std::string::npos) << n << " not in the docs";
+}
+
+// Each column's declared type is the kind of value it takes (a run with every optional value).
+TEST(SummaryFields, DeclaredTypesMatchTheValues) {
+  RunMetrics m;
+  m.has_window = m.has_time_to_goal = m.has_exit = true;
+  m.failed_plugin = "x";
+  for (const SummaryField& f : summaryFields()) {
+    const SummaryValue::Kind k = f.get(m).kind;
+    switch (f.type) {
+      case ColumnType::kReal:
+        EXPECT_EQ(k, SummaryValue::Kind::kReal) << f.name;
+        break;
+      case ColumnType::kInt:
+      case ColumnType::kBool:
+        EXPECT_EQ(k, SummaryValue::Kind::kInteger) << f.name;
+        break;
+      case ColumnType::kText:
+        EXPECT_TRUE(k == SummaryValue::Kind::kText || k == SummaryValue::Kind::kFlags) << f.name;
+        break;
+    }
+  }
+}
+
+TEST(SummaryFields, FlagsAreAListInJsonAndJoinedForTheSweep) {
+  SummaryValue v;
+  v.kind = SummaryValue::Kind::kFlags;
+  v.flags = kRunSingular | kRunSaturated;
+  JsonWriter list(10, false), joined(10, false);
+  writeSummaryValue(list, v, FlagsFormat::kList);
+  writeSummaryValue(joined, v, FlagsFormat::kJoined);
+  EXPECT_EQ(list.str(), "[\"singular\",\"saturated\"]");
+  EXPECT_EQ(joined.str(), "\"singular+saturated\"");
+}
+
+// bench.json's "metrics": one entry per summary.csv column, in order, each with the agreed keys.
+TEST(SummaryFields, BenchColumnsListEveryCsvColumnInOrder) {
+  JsonWriter w(10);
+  writeColumnsJson(w);
+  const YAML::Node n = YAML::Load(w.str());
+  ASSERT_TRUE(n.IsSequence());
+  std::vector<std::string> want;
+  for (const ColumnInfo& c : benchRunColumns()) want.push_back(c.name);
+  for (const SummaryField& f : summaryFields()) want.push_back(f.name);
+  ASSERT_EQ(n.size(), want.size());
+  EXPECT_EQ(want.front(), "scenario");
+  const std::set<std::string> types = {"text", "int", "real", "bool"};
+  for (std::size_t i = 0; i < want.size(); ++i) {
+    const YAML::Node c = n[i];
+    EXPECT_EQ(c.size(), 5u) << want[i];
+    EXPECT_EQ(c["name"].as<std::string>(), want[i]);
+    EXPECT_TRUE(c["unit"].IsScalar()) << want[i];
+    EXPECT_EQ(types.count(c["type"].as<std::string>()), 1u) << want[i];
+    EXPECT_FALSE(c["label"].as<std::string>().empty()) << want[i];
+    EXPECT_FALSE(c["description"].as<std::string>().empty()) << want[i];
+    // A unit is shown in the label, as the report's tables show it.
+    const std::string unit = c["unit"].as<std::string>();
+    if (!unit.empty()) {
+      EXPECT_NE(c["label"].as<std::string>().find("(" + unit + ")"), std::string::npos) << want[i];
+    }
+  }
 }
 
 }  // namespace

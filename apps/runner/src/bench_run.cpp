@@ -156,6 +156,8 @@ std::string benchJson(const BenchConfig& b, double wall_s) {
   w.key("engine").value(b.engine);
   w.key("claims");
   writeClaimsJson(w, b.claims);
+  w.key("metrics");  // the columns of summary.csv
+  writeColumnsJson(w);
   w.key("wall_s").value(wall_s);
   w.endObject();
   return w.str();
@@ -203,7 +205,9 @@ void runPool(std::vector<RunSlot>& runs, int jobs, const BenchConfig& b, const B
 /// summary.csv and timing.csv in `dir`; returns the number of crashed runs.
 int writeTables(const BenchConfig& b, const std::vector<RunSlot>& runs, const std::string& dir) {
   int crashed = 0;
-  std::string summary = "scenario,controller,strategy,potentials,repeat,seed";
+  std::string summary;
+  for (const ColumnInfo& c : benchRunColumns()) summary += std::string(c.name) + ",";
+  summary.pop_back();
   for (const SummaryField& f : summaryFields()) summary += std::string(",") + f.name;
   summary += "\n";
   std::string timing = "scenario,controller,repeat";

@@ -19,7 +19,9 @@
 
 namespace opspace {
 
-const char* opspaceRevision() { return OPSPACE_GIT_REVISION; }
+const char* opspaceRevision() {
+  return OPSPACE_GIT_REVISION;
+}
 
 namespace {
 std::string tempName(const std::string& path) {
@@ -43,37 +45,12 @@ void writeFileAtomically(const std::string& path, const std::string& text) {
   }
 }
 
-namespace {
-void writeValue(JsonWriter& w, const SummaryValue& v) {
-  switch (v.kind) {
-    case SummaryValue::Kind::kNull:
-      w.nullValue();
-      break;
-    case SummaryValue::Kind::kReal:
-      w.value(v.real);
-      break;
-    case SummaryValue::Kind::kInteger:
-      w.value(v.integer);
-      break;
-    case SummaryValue::Kind::kText:
-      w.value(v.text);
-      break;
-    case SummaryValue::Kind::kFlags:
-      w.beginArray();
-      for (int i = 0; i < kRunFlagCount; ++i)
-        if (v.flags & (1u << i)) w.value(runFlagName(static_cast<RunFlag>(1u << i)));
-      w.endArray();
-      break;
-  }
-}
-}  // namespace
-
 std::string summaryJson(const Scenario& s, const RunResult& r) {
   const RunMetrics& m = r.metrics;
   JsonWriter w(10);
   w.beginObject();
   w.key("scenario").value(s.name);
-  for (const SummaryField& f : summaryFields()) writeValue(w.key(f.name), f.get(m));
+  writeSummaryFields(w, m, FlagsFormat::kList);
   if (!m.failure.empty()) w.key("failure").value(m.failure);
   // The values the goal and the windows were judged with (goal.hpp, metrics.hpp).
   w.key("goal").beginObject();

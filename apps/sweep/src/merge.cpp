@@ -90,18 +90,10 @@ std::string csvJson(const Json* v) {
   return csvField(v->text);
 }
 
-/// The SQLite type of each summary column (from the kinds its getter returns).
+/// The SQLite type of each summary column (its ColumnType).
 std::vector<std::string> metricTypes() {
-  RunMetrics m;
-  m.has_window = m.has_time_to_goal = true;
-  m.failed_plugin = "x";
   std::vector<std::string> t;
-  for (const SummaryField& f : summaryFields()) {
-    const auto k = f.get(m).kind;
-    t.push_back(k == SummaryValue::Kind::kReal      ? "REAL"
-                : k == SummaryValue::Kind::kInteger ? "INTEGER"
-                                                    : "TEXT");
-  }
+  for (const SummaryField& f : summaryFields()) t.push_back(columnSqlType(f.type));
   return t;
 }
 

@@ -47,26 +47,6 @@ ResultSet readResults(const std::string& dir) {
 
 namespace {
 
-void writeMetric(JsonWriter& w, const SummaryValue& v) {
-  switch (v.kind) {
-    case SummaryValue::Kind::kNull:
-      w.nullValue();
-      break;
-    case SummaryValue::Kind::kReal:
-      w.value(v.real);
-      break;
-    case SummaryValue::Kind::kInteger:
-      w.value(v.integer);
-      break;
-    case SummaryValue::Kind::kText:
-      w.value(v.text);
-      break;
-    case SummaryValue::Kind::kFlags:
-      w.value(flagsText(v.flags));
-      break;
-  }
-}
-
 /// One result record; `metrics` null for a run that never ran to its end.
 std::string record(const Json& run, const RunMetrics* metrics, const std::string& status,
                    const std::string& failure, double wall_s, const std::string& trace) {
@@ -85,10 +65,7 @@ std::string record(const Json& run, const RunMetrics* metrics, const std::string
     w.nullValue();
   } else {
     w.beginObject();
-    for (const SummaryField& f : summaryFields()) {
-      w.key(f.name);
-      writeMetric(w, f.get(*metrics));
-    }
+    writeSummaryFields(w, *metrics, FlagsFormat::kJoined);  // SQLite's flags column is text
     w.endObject();
   }
   w.endObject();

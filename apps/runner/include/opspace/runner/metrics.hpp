@@ -2,7 +2,8 @@
 // for every strategy: errors against the ORIGINAL trajectory (a restart cannot flatter a
 // strategy) and against the reference in use (what the controller tracks, what the paper plots),
 // over the whole run and over the singular window of the reference path; the goal, the torques.
-// The columns of summary.json and summary.csv are listed once, in summaryFields().
+// The columns of summary.json and summary.csv are listed once, in summaryFields()
+// (summary_fields.cpp), with their unit, type, table label and description.
 #pragma once
 
 #include <cmath>
@@ -15,6 +16,8 @@
 #include "opspace/types.hpp"
 
 namespace opspace {
+
+class JsonWriter;
 
 /// The host's own singular-region detector (fixed, the same for every strategy): |head| and
 /// |elbow| below 0.03 m, or |S5| below 0.1 (about 5.7 deg).
@@ -167,16 +170,44 @@ struct SummaryValue {
   unsigned flags = 0;
 };
 
-/// A column of summary.json and summary.csv.
-struct SummaryField {
+/// The type of a column's values: text (flags included), integer, real or 0/1.
+enum class ColumnType { kText, kInt, kReal, kBool };
+/// "text", "int", "real" or "bool" (bench.json's "metrics").
+const char* columnTypeName(ColumnType t);
+/// The SQLite column type: TEXT, INTEGER (int and bool) or REAL.
+const char* columnSqlType(ColumnType t);
+
+/// What a column of summary.csv is: bench.json's "metrics" entry lists one per column.
+struct ColumnInfo {
   const char* name;
   const char* unit;  ///< "" for none.
+  ColumnType type;
+  const char* label;  ///< Short table header, e.g. "rms pos (mm)".
   const char* description;
+};
+
+/// A column of summary.json and summary.csv, with the value it takes from the run's metrics.
+struct SummaryField : ColumnInfo {
   SummaryValue (*get)(const RunMetrics&);
 };
 
 /// Every column of the summary, in order (status, flags, failed_plugin, then the metrics). The
-/// only list: summary.json, summary.csv and the docs test read it.
+/// only list: summary.json, summary.csv, bench.json's "metrics", the sweep's records and its
+/// SQLite columns, and the docs test read it.
 const std::vector<SummaryField>& summaryFields();
+/// The columns of the bench's summary.csv before summaryFields(): which run it was (scenario,
+/// controller, strategy, potentials, repeat, seed).
+const std::vector<ColumnInfo>& benchRunColumns();
+
+/// How a set of flags is written: a list of names (summary.json) or one text joined by '+'
+/// (the sweep's records, whose SQLite column is text).
+enum class FlagsFormat { kList, kJoined };
+/// Writes one value (null as null).
+void writeSummaryValue(JsonWriter& w, const SummaryValue& v, FlagsFormat flags);
+/// Writes each summary field of `m` as a key and its value, in order, into an open object.
+void writeSummaryFields(JsonWriter& w, const RunMetrics& m, FlagsFormat flags);
+/// Writes bench.json's "metrics" value: one object {name, unit, type, label, description} per
+/// summary.csv column in column order (benchRunColumns(), then summaryFields()).
+void writeColumnsJson(JsonWriter& w);
 
 }  // namespace opspace
