@@ -20,6 +20,7 @@
 #include "opspace/runner/bench_pictures.hpp"
 #include "opspace/runner/children.hpp"
 #include "opspace/scenario.hpp"
+#include "opspace/scenario_keys.hpp"
 #include "run_files.hpp"
 
 namespace opspace {
@@ -120,22 +121,14 @@ std::string benchJson(const BenchConfig& b, double wall_s) {
   w.key("scenarios").beginArray();
   for (const auto& s : b.scenarios) {
     const Scenario sc = loadScenario(s.file);
-    const Imperfections& im = sc.imperfections;
     w.beginObject();
     w.key("name").value(s.name);
     w.key("file").value(s.file);
     w.key("description").value(s.description);
     w.key("reproduces").value(s.reproduces);
     w.key("duration_s").value(sc.duration_s);
-    w.key("imperfections").beginObject();
-    w.key("plant_friction").value(im.plant_friction);
-    w.key("model_mass_error_pct").value(im.model_mass_error_pct);
-    w.key("model_inertia_error_pct").value(im.model_inertia_error_pct);
-    w.key("q_noise_std_rad").value(im.q_noise_std_rad);
-    w.key("q_quantum_rad").value(im.q_quantum_rad);
-    w.key("qd_noise_std_rad_s").value(im.qd_noise_std_rad_s);
-    w.key("control_delay_cycles").value(im.control_delay_cycles);
-    w.endObject();
+    w.key("imperfections");
+    writeImperfectionsJson(w, sc);
     w.endObject();
   }
   w.endArray();
