@@ -179,6 +179,45 @@ std::string csvHeader(const SweepMeta& m) {
   return h + ",failure\n";
 }
 
+/// Binds one run's row of the runs table to `ins` and returns its summary.csv line; `rec` is its
+/// result record (null: missing), `ctl` its controller.
+std::string insertRun(sqlite3_stmt* ins, const SweepMeta& m, const Json& run, const Json* rec,
+                      const Json* ctl, const std::vector<std::string>& types) {
+  const Json* metrics = rec ? rec->find("metrics") : nullptr;
+  const std::string status = rec ? rec->str("status") : "missing";
+  int i = 1;
+  for (const char* k : {"run_id", "idx", "point"})
+    bindJson(ins, i++, run.find(k), k == std::string("run_id") ? "TEXT" : "INTEGER");
+  bindText(ins, i++, m.name);
+  for (const char* k : {"scenario", "controller", "repeat", "seed"})
+    bindJson(ins, i++, run.find(k), "INTEGER");
+  std::string csv = csvField(run.str("run_id")) + "," + run.str("idx") + "," + run.str("point") +
+                    "," + csvField(run.str("scenario")) + "," + csvField(run.str("controller")) +
+                    "," + csvField(ctl ? ctl->str("strategy") : "") + "," +
+                    csvField(ctl ? ctl->str("potentials") : "") + "," + run.str("repeat") + "," +
+                    run.str("seed");
+  const Json* axes = run.find("axes");
+  for (const auto& a : m.axes) {
+    const Json* v = axes ? axes->find(a.column) : nullptr;
+    bindJson(ins, i++, v, a.type);
+    csv += "," + csvJson(v);
+  }
+  for (std::size_t f = 0; f < summaryFields().size(); ++f) {
+    const std::string name = summaryFields()[f].name;
+    const Json* v = metrics && !metrics->isNull() ? metrics->find(name) : nullptr;
+    Json st;
+    if (name == "status") st.kind = Json::Kind::kString, st.text = status, v = &st;
+    bindJson(ins, i++, v, types[f]);
+    csv += "," + csvJson(v);
+  }
+  bindText(ins, i++, rec ? rec->str("failure") : "");
+  csv += "," + csvField(rec ? rec->str("failure") : "") + "\n";
+  bindJson(ins, i++, rec ? rec->find("revision") : nullptr, "TEXT");
+  bindJson(ins, i++, rec ? rec->find("wall_s") : nullptr, "REAL");
+  bindJson(ins, i++, rec ? rec->find("trace") : nullptr, "TEXT");
+  return csv;
+}
+
 }  // namespace
 
 MergeSummary mergeSweep(const SweepMeta& m) {
@@ -204,41 +243,10 @@ MergeSummary mergeSweep(const SweepMeta& m) {
     forEachRun(m, [&](const Json& run, long) {
       const auto it = records.find(run.str("run_id"));
       const Json* rec = it == records.end() ? nullptr : &it->second;
-      const Json* metrics = rec ? rec->find("metrics") : nullptr;
       const std::string status = rec ? rec->str("status") : "missing";
       (rec ? status == "failed" ? sum.failed : sum.done : sum.missing) += 1;
       if (rec) revisions.insert(rec->str("revision"));
-      const Json* ctl = controllers[run.str("controller")];
-      int i = 1;
-      for (const char* k : {"run_id", "idx", "point"})
-        bindJson(ins, i++, run.find(k), k == std::string("run_id") ? "TEXT" : "INTEGER");
-      bindText(ins, i++, m.name);
-      for (const char* k : {"scenario", "controller", "repeat", "seed"})
-        bindJson(ins, i++, run.find(k), "INTEGER");
-      csv += csvField(run.str("run_id")) + "," + run.str("idx") + "," + run.str("point") + "," +
-             csvField(run.str("scenario")) + "," + csvField(run.str("controller")) + "," +
-             csvField(ctl ? ctl->str("strategy") : "") + "," +
-             csvField(ctl ? ctl->str("potentials") : "") + "," + run.str("repeat") + "," +
-             run.str("seed");
-      const Json* axes = run.find("axes");
-      for (const auto& a : m.axes) {
-        const Json* v = axes ? axes->find(a.column) : nullptr;
-        bindJson(ins, i++, v, a.type);
-        csv += "," + csvJson(v);
-      }
-      for (std::size_t f = 0; f < summaryFields().size(); ++f) {
-        const std::string name = summaryFields()[f].name;
-        const Json* v = metrics && !metrics->isNull() ? metrics->find(name) : nullptr;
-        Json st;
-        if (name == "status") st.kind = Json::Kind::kString, st.text = status, v = &st;
-        bindJson(ins, i++, v, types[f]);
-        csv += "," + csvJson(v);
-      }
-      bindText(ins, i++, rec ? rec->str("failure") : "");
-      csv += "," + csvField(rec ? rec->str("failure") : "") + "\n";
-      bindJson(ins, i++, rec ? rec->find("revision") : nullptr, "TEXT");
-      bindJson(ins, i++, rec ? rec->find("wall_s") : nullptr, "REAL");
-      bindJson(ins, i++, rec ? rec->find("trace") : nullptr, "TEXT");
+      csv += insertRun(ins, m, run, rec, controllers[run.str("controller")], types);
       db.step(ins);
       return true;
     });
