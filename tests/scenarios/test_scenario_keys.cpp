@@ -11,6 +11,7 @@
 #include <string>
 
 #include "opspace/error.hpp"
+#include "opspace/json_writer.hpp"
 #include "opspace/scenario.hpp"
 #include "opspace/scenario_keys.hpp"
 
@@ -196,6 +197,21 @@ TEST(ScenarioKeys, BlocksReplaceTheBaseBlockWholeWhereTheyAlwaysDid) {
   EXPECT_EQ(s.rate_hz, 500.0);
   EXPECT_NE(messageOf("imperfections: {q_quantum_rad: 1.0e-12}\n").find("0 (no quantisation)"),
             std::string::npos);
+}
+
+// The bench's JSON of the imperfections: the seven keys it has always had, in their order.
+TEST(ScenarioKeys, BenchJsonOfTheImperfectionsKeepsItsKeys) {
+  Scenario s;
+  s.imperfections.plant_friction = true;
+  s.imperfections.q_quantum_rad = 1e-4;
+  s.imperfections.control_delay_cycles = 2;
+  s.imperfections.plant_stiction = true;  // a later key: not in the bench's JSON
+  JsonWriter w(10, false);
+  writeImperfectionsJson(w, s);
+  EXPECT_EQ(w.str(),
+            "{\"plant_friction\":true,\"model_mass_error_pct\":0,\"model_inertia_error_pct\":0,"
+            "\"q_noise_std_rad\":0,\"q_quantum_rad\":0.0001,\"qd_noise_std_rad_s\":0,"
+            "\"control_delay_cycles\":2}");
 }
 
 // The hashes `opspace run` wrote for these files at 17774a4, before the table: a realistic
