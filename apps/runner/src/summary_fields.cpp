@@ -120,7 +120,7 @@ std::vector<SummaryField> goalAndEffortFields() {
        [](const RunMetrics& m) {
          return m.has_time_to_goal ? real(m.time_to_goal_s) : SummaryValue{};
        }},
-      {{"goal_reached", "", kInt, "goal reached",
+      {{"goal_reached", "", ColumnType::kBool, "goal reached",
         "1 when time_to_goal_s <= end of the reference in use + goal settle_s"},
        [](const RunMetrics& m) { return integer(m.goal_reached ? 1 : 0); }},
       OPSPACE_REAL(reference_end_s, "s", "reference end (s)",
