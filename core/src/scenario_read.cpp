@@ -216,7 +216,8 @@ void readPluginDirs(const YamlNode& dirs, const std::string& dir, Scenario& s) {
 void readWindowFrom(const YamlNode& w, const std::string& dir, Scenario& s) {
   const std::string given = w.asString();
   s.metrics.window_from = resolvePath(dir, given);
-  s.metrics.node = w;
+  s.metrics.window_from_given = given;
+  s.metrics.window_from_at = w.location();
   if (given.empty() || !boost::filesystem::is_regular_file(s.metrics.window_from))
     w.fail("a scenario file (relative to this file)",
            "'" + given + "'" + (given.empty() ? "" : ", not a file: " + s.metrics.window_from));

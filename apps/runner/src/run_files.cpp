@@ -63,8 +63,8 @@ std::string summaryJson(const Scenario& s, const RunResult& r) {
   w.endObject();
   w.key("windows").beginObject();
   // metrics.window_from as written (relative to its file), or null: the run's own path.
-  if (s.metrics.node) {
-    w.key("singular_from").value(s.metrics.node->asString());
+  if (!s.metrics.window_from_given.empty()) {
+    w.key("singular_from").value(s.metrics.window_from_given);
   } else {
     w.key("singular_from").nullValue();
   }

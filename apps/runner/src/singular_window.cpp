@@ -36,7 +36,8 @@ Scenario windowSibling(const Scenario& s) {
     return loadScenario(s.metrics.window_from);
   } catch (const ConfigError& e) {
     const std::string what = std::string("in the window_from scenario: ") + e.what();
-    if (s.metrics.node) s.metrics.node->failMessage(what);
+    if (!s.metrics.window_from_at.empty())
+      throw ConfigError(s.metrics.window_from_at + ": " + what);
     throw ConfigError(s.metrics.window_from + ": " + what);
   }
 }

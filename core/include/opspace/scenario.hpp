@@ -19,19 +19,19 @@ namespace opspace {
 /// parameters (a YAML map, validated against the plugin's schema when the plugin is created).
 struct PluginConfig {
   std::string name;  ///< A name as written, or a path made absolute against the file's folder.
-  std::optional<YamlNode> params;   ///< Absent: all defaults.
-  std::optional<YamlNode> node;     ///< The block that names it (file, line, key for messages).
+  std::optional<YamlNode> params;  ///< Absent: all defaults.
+  std::optional<YamlNode> node;    ///< The block that names it (file, line, key for messages).
 };
 
 /// A waypoint as written: a joint configuration or a pose change, resolved against the
 /// previous pose (and the frames of the initial configuration).
 struct WaypointSpec {
   double duration_s = 1.0;
-  std::optional<Vec6> q_rad;              ///< Pose = FK(q).
-  std::optional<Vec3> position_m;         ///< Absolute wrist-centre position in {0}.
-  Vec3 delta_position_m = Vec3::Zero();   ///< In `frame`.
-  Vec3 delta_rotation_rad = Vec3::Zero(); ///< Rotation vector in `frame`, pre-multiplied.
-  std::string frame = "0";                ///< "0", "1", "B", "4" or "6", at the initial q.
+  std::optional<Vec6> q_rad;               ///< Pose = FK(q).
+  std::optional<Vec3> position_m;          ///< Absolute wrist-centre position in {0}.
+  Vec3 delta_position_m = Vec3::Zero();    ///< In `frame`.
+  Vec3 delta_rotation_rad = Vec3::Zero();  ///< Rotation vector in `frame`, pre-multiplied.
+  std::string frame = "0";                 ///< "0", "1", "B", "4" or "6", at the initial q.
 };
 
 struct Imperfections {
@@ -61,8 +61,8 @@ struct PlantConfig {
 };
 
 struct SafetyConfig {
-  double fallback_kd_per_s = 20.0;     ///< Damping of the safe hold: b + g - A kd q'.
-  double compute_budget_us = 0.0;      ///< 0: no budget check.
+  double fallback_kd_per_s = 20.0;  ///< Damping of the safe hold: b + g - A kd q'.
+  double compute_budget_us = 0.0;   ///< 0: no budget check.
 };
 
 /// How the run's metrics are taken (docs/scenario-config.md, "Outputs").
@@ -70,7 +70,8 @@ struct MetricsConfig {
   /// A scenario whose singular window this run uses (a nonsingular twin names its singular
   /// sibling), resolved against the file; "": the run's own window.
   std::string window_from;
-  std::optional<YamlNode> node;  ///< The window_from key (file, line, key for messages).
+  std::string window_from_given;  ///< As written (relative to its file); "": the run's own window.
+  std::string window_from_at;     ///< Its file, line and key, for messages.
 };
 
 struct Scenario {
