@@ -136,8 +136,8 @@ std::string runConfigText(const BenchConfig& bench, const BenchScenario& s,
         os << "plugin_dirs: [";
         for (std::size_t i = 0; i < dirs.size(); ++i)
           os << (i ? ", " : "")
-             << JsonWriter::escape(absolute(fs::path(bench.file).parent_path().string(),
-                                            dirs.at(i).asString()));
+             << JsonWriter::escape(
+                    absolute(fs::path(bench.file).parent_path().string(), dirs.at(i).asString()));
         os << "]\n";
         continue;
       }
@@ -160,16 +160,10 @@ std::string runConfigText(const BenchConfig& bench, const BenchScenario& s,
   return os.str();
 }
 
-BenchConfig loadBench(const std::string& path, const std::string& engine) {
-  const YamlNode root = YamlNode::loadFile(path);
-  const std::string dir = fs::path(path).parent_path().string();
-  root.requireOnlyKeys({"bench", "description", "conditions", "repeats", "seed", "scenarios",
-                        "controllers", "overrides", "claims", "claims_from"});
-  BenchConfig b;
-  b.file = path;
-  b.engine_override = engine;
-  b.name = checkedName(root.at("bench"));
-  if (root.has("conditions")) b.conditions = root.at("conditions").asString();
+namespace {
+
+/// `repeats:` and `seed:` of the bench file, into b.
+void loadRepeatsAndSeed(const YamlNode& root, BenchConfig& b) {
   if (root.has("repeats")) {
     const YamlNode r = root.at("repeats");
     const long v = r.asInt();
@@ -177,12 +171,10 @@ BenchConfig loadBench(const std::string& path, const std::string& engine) {
     b.repeats = static_cast<int>(v);
   }
   if (root.has("seed")) b.seed = static_cast<unsigned long>(root.at("seed").asIntIn(0, LONG_MAX));
-  if (root.has("overrides")) {
-    const YamlNode o = root.at("overrides");
-    o.requireOnlyKeys({"duration_s", "imperfections", "control", "plant", "safety",
-                       "plugin_dirs"});
-    b.overrides = o;
-  }
+}
+
+/// `scenarios:`, each file loaded (a bad one fails at its line here), names unique.
+void loadScenarios(const YamlNode& root, const std::string& dir, BenchConfig& b) {
   const YamlNode scenarios = root.at("scenarios");
   if (!scenarios.isSequence() || scenarios.size() == 0)
     scenarios.fail("a non-empty sequence of scenario files", scenarios.describe());
@@ -204,6 +196,10 @@ BenchConfig loadBench(const std::string& path, const std::string& engine) {
       if (other.name == s.name) n.failMessage("duplicate scenario name '" + s.name + "'");
     b.scenarios.push_back(s);
   }
+}
+
+/// `controllers:`, labels unique.
+void loadControllers(const YamlNode& root, BenchConfig& b) {
   const YamlNode controllers = root.at("controllers");
   if (!controllers.isSequence() || controllers.size() == 0)
     controllers.fail("a non-empty sequence of controllers", controllers.describe());
@@ -218,42 +214,68 @@ BenchConfig loadBench(const std::string& path, const std::string& engine) {
     if (n.has("control")) c.control = n.at("control");
     b.controllers.push_back(c);
   }
-  loadClaims(root, dir, b);
+}
 
+/// One run checked as loadBench says (the engine of the bench noted in b.engine); the errors
+/// name the scenario and the controller.
+void validateRun(BenchConfig& b, const BenchScenario& s, const Scenario& base, std::size_t ci,
+                 const std::string& dir) {
+  const BenchController& c = b.controllers[ci];
+  const std::string context = " (scenario '" + s.name + "', controller '" + c.label + "')";
+  try {
+    Scenario sc = base;
+    if (b.overrides) applyScenarioKeys(overridesFor(*b.overrides, c), dir, sc);
+    if (!b.engine_override.empty()) applyEngineOverride(b.engine_override, sc);
+    b.engine = b.engine.empty() || b.engine == sc.plant.engine ? sc.plant.engine : "mixed";
+    const YamlNode keys = controllerKeys(c, b.file, ci);
+    applyScenarioKeys(keys, dir, sc);
+    sc.seed = runSeed(b, s, 0);
+    checkMergedScenario(sc, b.overrides && b.overrides->has("duration_s") ? *b.overrides : keys);
+    validateScenario(sc);
+    // What each run's process reads: the same scenario, from the text written for it.
+    const std::string text = runConfigText(b, s, c, 0);
+    const Scenario run =
+        parseScenario(YamlNode::loadString(text, b.file + " [generated config of scenario " +
+                                                     s.name + ", controller " + c.label + "]"),
+                      dir);
+    if (canonicalText(run) != canonicalText(sc))
+      throw std::logic_error("bench: the generated run config of scenario '" + s.name +
+                             "', controller '" + c.label + "' differs from the validated one:\n" +
+                             text);
+  } catch (const PluginError& e) {
+    throw PluginError(e.what() + context);
+  } catch (const ConfigError& e) {
+    throw ConfigError(e.what() + context);
+  }
+}
+
+}  // namespace
+
+BenchConfig loadBench(const std::string& path, const std::string& engine) {
+  const YamlNode root = YamlNode::loadFile(path);
+  const std::string dir = fs::path(path).parent_path().string();
+  root.requireOnlyKeys({"bench", "description", "conditions", "repeats", "seed", "scenarios",
+                        "controllers", "overrides", "claims", "claims_from"});
+  BenchConfig b;
+  b.file = path;
+  b.engine_override = engine;
+  b.name = checkedName(root.at("bench"));
+  if (root.has("conditions")) b.conditions = root.at("conditions").asString();
+  loadRepeatsAndSeed(root, b);
+  if (root.has("overrides")) {
+    const YamlNode o = root.at("overrides");
+    o.requireOnlyKeys({"duration_s", "imperfections", "control", "plant", "safety", "plugin_dirs"});
+    b.overrides = o;
+  }
+  loadScenarios(root, dir, b);
+  loadControllers(root, b);
+  loadClaims(root, dir, b);
   // Validate every run before the first one starts, each key at its line in this file: the
   // scenario, then the overrides, then the controller's blocks over it (as the run's `base:`
   // does), then each plugin's parameters against its schema, through the plugin host.
   for (const BenchScenario& s : b.scenarios) {
     const Scenario base = loadScenario(s.file);
-    for (std::size_t ci = 0; ci < b.controllers.size(); ++ci) {
-      const BenchController& c = b.controllers[ci];
-      const std::string context = " (scenario '" + s.name + "', controller '" + c.label + "')";
-      try {
-        Scenario sc = base;
-        if (b.overrides) applyScenarioKeys(overridesFor(*b.overrides, c), dir, sc);
-        if (!engine.empty()) applyEngineOverride(engine, sc);
-        b.engine = b.engine.empty() || b.engine == sc.plant.engine ? sc.plant.engine : "mixed";
-        const YamlNode keys = controllerKeys(c, b.file, ci);
-        applyScenarioKeys(keys, dir, sc);
-        sc.seed = runSeed(b, s, 0);
-        checkMergedScenario(sc, b.overrides && b.overrides->has("duration_s") ? *b.overrides : keys);
-        validateScenario(sc);
-        // What each run's process reads: the same scenario, from the text written for it.
-        const std::string text = runConfigText(b, s, c, 0);
-        const Scenario run = parseScenario(
-            YamlNode::loadString(text, b.file + " [generated config of scenario " + s.name +
-                                           ", controller " + c.label + "]"),
-            dir);
-        if (canonicalText(run) != canonicalText(sc))
-          throw std::logic_error("bench: the generated run config of scenario '" + s.name +
-                                 "', controller '" + c.label +
-                                 "' differs from the validated one:\n" + text);
-      } catch (const PluginError& e) {
-        throw PluginError(e.what() + context);
-      } catch (const ConfigError& e) {
-        throw ConfigError(e.what() + context);
-      }
-    }
+    for (std::size_t ci = 0; ci < b.controllers.size(); ++ci) validateRun(b, s, base, ci, dir);
   }
   return b;
 }
