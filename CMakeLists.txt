@@ -54,6 +54,7 @@ endif()
 set(OPSPACE_PLUGIN_DIR "${CMAKE_BINARY_DIR}/plugins" CACHE INTERNAL "")
 set(OPSPACE_SOURCE_DIR "${CMAKE_SOURCE_DIR}")
 
+add_subdirectory(process)  # child processes: no opspace dependency, used by sim and apps
 add_subdirectory(core)
 add_subdirectory(plugins)
 add_subdirectory(sim)

@@ -26,7 +26,8 @@ target_include_directories(opspace_sim SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})
 find_package(X11 REQUIRED)
 find_package(PNG REQUIRED)
 target_link_libraries(opspace_sim PUBLIC opspace_core
-                      PRIVATE ${Simbody_LIBRARIES} X11::X11 PNG::PNG opspace_warnings)
+                      PRIVATE ${Simbody_LIBRARIES} X11::X11 PNG::PNG opspace_process spdlog::spdlog
+                              opspace_warnings)
 # MuJoCo 2.2.2, the second engine (Debian: libmujoco-dev). Its CMake package names a folder that
 # Debian does not ship (/usr/include/libqhull_r), so header and library are found directly.
 find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)

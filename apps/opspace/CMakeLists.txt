@@ -12,8 +12,10 @@ add_executable(opspace
   cmd_snapshot.cpp
   cmd_sweep.cpp
   snapshot_frames.cpp
+  log_options.cpp
 )
 target_link_libraries(opspace PRIVATE opspace_core opspace_runner opspace_sweep opspace_alloc_counter CLI11::CLI11
+                                      spdlog::spdlog
                                       opspace_warnings)
 target_compile_definitions(opspace PRIVATE OPSPACE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_compile_definitions(opspace PRIVATE OPSPACE_INSTALL_DATA_DIR="${CMAKE_INSTALL_PREFIX}/share/opspace")

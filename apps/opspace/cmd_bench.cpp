@@ -5,9 +5,9 @@
 #include "commands.hpp"
 #include "data_dir.hpp"
 #include "opspace/error.hpp"
+#include "opspace/process/children.hpp"
 #include "opspace/runner/bench.hpp"
 #include "opspace/runner/bench_out.hpp"
-#include "opspace/runner/children.hpp"
 #include "option_checks.hpp"
 #include "view_frames.hpp"
 
@@ -48,7 +48,9 @@ void runBenchCmd(const BenchCmdOptions& o) {
     if (o.no_report) return;
     // Run in the folder itself, so that the paths it prints are not the staging folder's.
     const std::string script = dataPath("scripts/report.py");
-    if (runChild({"/usr/bin/python3", script, "."}, "", dir) != 0)
+    ChildIo io;
+    io.cwd = dir;
+    if (runChild({"/usr/bin/python3", script, "."}, io) != 0)
       report_failed = "the report script failed (/usr/bin/python3 " + script + " " + shown + ")";
   };
   const std::size_t n =

@@ -7,7 +7,10 @@
 #include <optional>
 #include <stdexcept>
 
+#include <spdlog/spdlog.h>
+
 #include "commands.hpp"
+#include "log_options.hpp"
 #include "opspace/error.hpp"
 #include "opspace/runner/closed_loop.hpp"
 #include "opspace/sim/viewer.hpp"
@@ -54,7 +57,7 @@ void runRun(const RunCmdOptions& o) {
     try {
       viewer = std::make_unique<sim::Viewer>(s.robot, vo);
     } catch (const sim::ViewerUnavailable& e) {
-      std::fprintf(stderr, "opspace: --visualize: %s; running without the visualizer\n", e.what());
+      spdlog::warn("opspace: --visualize: {}; running without the visualizer", e.what());
     }
     if (viewer) ro.on_cycle = [&viewer](const CycleView& c) { viewer->observe(toViewFrame(c)); };
   }
@@ -77,7 +80,7 @@ void runRun(const RunCmdOptions& o) {
   std::printf(
       "%s: status %s%s%s | pos err rms %.3f max %.3f final %.3f mm | ori err rms %.3f "
       "max %.3f final %.3f deg | peak torque %.2f x limit | cycle %.1f us median\n",
-      s.name.c_str(), m.status.c_str(), m.failed_plugin.empty() ? "" : " by ",
+      s.name.c_str(), statusText(m.status), m.failed_plugin.empty() ? "" : " by ",
       m.failed_plugin.c_str(), m.rms_pos_err_mm, m.max_pos_err_mm, m.final_pos_err_mm,
       m.rms_ori_err_deg, m.max_ori_err_deg, m.final_ori_err_deg, m.peak_cmd_torque_ratio,
       r.timing.cycle_us_median);
@@ -94,7 +97,7 @@ void registerRunCommand(CLI::App& app) {
   CLI::Option* out =
       cmd->add_option("--out", o->out, "Output folder (default results/run/<scenario>)");
   cmd->add_flag("--no-trace", o->no_trace, "Do not write trace.csv");
-  cmd->add_flag("-q,--quiet", o->quiet, "Print nothing on success");
+  quietFlag(*cmd, o->quiet, "Print nothing on success (log errors only)");
   CLI::Option* vis = cmd->add_flag(
       "--visualize", o->visualize,
       "Show the arm in Simbody's visualizer as it runs (without a display: says so, runs anyway)");

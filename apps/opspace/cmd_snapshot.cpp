@@ -17,7 +17,10 @@
 
 #include <filesystem>
 
+#include <spdlog/spdlog.h>
+
 #include "commands.hpp"
+#include "log_options.hpp"
 #include "opspace/error.hpp"
 #include "opspace/robot_description.hpp"
 #include "opspace/runner/closed_loop.hpp"
@@ -176,10 +179,10 @@ SnapshotFrames simulateFrames(const Scenario& s, const std::vector<double>& time
   }
   for (std::size_t i = 0; i < times.size(); ++i)
     if (!have[i] && final_frame) {  // the run ended first (diverged): its last cycle
-      std::fprintf(stderr,
-                   "opspace: snapshot: the run ended at t = %.3f s, before %s s: drawing "
-                   "its last cycle\n",
-                   final_frame->t, fileTime(times[i]).c_str());
+      spdlog::warn(
+          "opspace: snapshot: the run ended at t = {:.3f} s, before {} s: drawing its "
+          "last cycle",
+          final_frame->t, fileTime(times[i]));
       f.frames[i] = SnapshotFrame{times[i], *final_frame, trail};
     }
   return f;
@@ -203,7 +206,7 @@ int drawFramesFromInput(Pictures& pictures, const SnapshotOptions& o) {
       const SnapshotFrames f = readSnapshotFrames(file);
       print(pictures.draw(f, loadRobotDescription(f.robot_file), o.out), o.quiet);
     } catch (const std::exception& e) {
-      std::fprintf(stderr, "opspace: snapshot: %s\n", detail::oneLine(e.what()).c_str());
+      spdlog::error("opspace: snapshot: {}", detail::oneLine(e.what()));
       ++failed;
     }
   }
@@ -264,7 +267,7 @@ void registerSnapshotCommand(CLI::App& app) {
   cmd->add_option("--out", o->out, "Output folder")->capture_default_str();
   cmd->add_option("--size", o->size, "Image size WIDTHxHEIGHT (pixels)")->capture_default_str();
   cmd->add_flag("--xvfb", o->xvfb, "Render on an Xvfb of its own even when DISPLAY is set");
-  cmd->add_flag("-q,--quiet", o->quiet, "Print nothing on success");
+  quietFlag(*cmd, o->quiet, "Print nothing on success (log errors only)");
   cmd->callback([o] {
     if (o->out.empty()) throw ConfigError("option --out: expected a folder, got an empty string");
     try {

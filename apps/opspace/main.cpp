@@ -1,14 +1,17 @@
 // `opspace`: operational-space control of robot arms through singularities.
-#include <cstdio>
 #include <exception>
 
+#include <spdlog/spdlog.h>
 #include <CLI/CLI.hpp>
 
 #include "commands.hpp"
+#include "log_options.hpp"
 #include "opspace/error.hpp"
+#include "opspace/process/children.hpp"
 #include "option_checks.hpp"
 
 int main(int argc, char** argv) {
+  opspace::cli::setUpLogging();
   CLI::App app{"opspace: operational-space control of robot arms through kinematic singularities"};
   app.require_subcommand(1);
   opspace::cli::registerModelCommand(app);
@@ -20,21 +23,27 @@ int main(int argc, char** argv) {
   opspace::cli::registerSnapshotCommand(app);
   opspace::cli::registerSweepCommand(app);
   opspace::cli::checkNumericOptions(app);
+  opspace::cli::addLogLevelFlags(app);
+  // Errors are logged at level error: --quiet keeps them. One line each; the exit code says
+  // which kind (2: bad input, 1: anything else).
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help
     // One line, as for a bad config, and the same exit code.
-    std::fprintf(stderr, "opspace: error: %s\n", opspace::cli::parseErrorMessage(app, e).c_str());
+    spdlog::error("opspace: error: {}", opspace::cli::parseErrorMessage(app, e));
     return 2;
   } catch (const opspace::ConfigError& e) {
-    std::fprintf(stderr, "opspace: error: %s\n", e.what());
+    spdlog::error("opspace: error: {}", e.what());
+    return 2;
+  } catch (const opspace::ChildProcessError& e) {
+    spdlog::error("opspace: error: {}", e.what());
     return 2;
   } catch (const opspace::PluginError& e) {
-    std::fprintf(stderr, "opspace: plugin error: %s\n", e.what());
+    spdlog::error("opspace: plugin error: {}", e.what());
     return 2;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "opspace: error: %s\n", e.what());
+    spdlog::error("opspace: error: {}", e.what());
     return 1;
   }
   return 0;

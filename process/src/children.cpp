@@ -1,18 +1,17 @@
-#include "opspace/runner/children.hpp"
+#include "opspace/process/children.hpp"
 
 #include <atomic>
 #include <cerrno>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
+#include <thread>
 
 #include <fcntl.h>
 #include <sys/prctl.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
-
-#include "opspace/error.hpp"
 
 namespace opspace {
 
@@ -68,21 +67,50 @@ void removeChild(pid_t pid) {
   throw Interrupted{g_signal};
 }
 
+/// What the child does between fork and exec, prepared before the fork (no allocation there).
+struct ChildPlan {
+  char* const* argv;
+  const char* input_file;
+  int input_fd;
+  const char* output_file;
+  int output_fd;
+  const char* error_file;
+  const char* cwd;
+  const int* keep_fds;
+  std::size_t num_keep_fds;
+  bool own_process_group;
+};
+
+const char* orNull(const std::string& s) {
+  return s.empty() ? nullptr : s.c_str();
+}
+
+int openOutput(const char* path) {
+  return ::open(path, O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+}
+
 // In the child, between fork and exec: async-signal-safe calls only.
-[[noreturn]] void execChild(char* const* argv, const char* out, const char* cwd, int in,
-                            pid_t parent, const sigset_t& mask) {
+[[noreturn]] void execChild(const ChildPlan& p, pid_t parent, const sigset_t& mask) {
   ::prctl(PR_SET_PDEATHSIG, SIGTERM);
-  if (::getppid() != parent) ::_exit(127);  // the bench died before the prctl
+  if (::getppid() != parent) ::_exit(127);  // the parent died before the prctl
   for (std::size_t i = 0; i < kNumSignals; ++i)
     if (g_installed[i]) ::signal(kSignals[i], SIG_DFL);
   ::sigprocmask(SIG_SETMASK, &mask, nullptr);
-  if (cwd && ::chdir(cwd) != 0) ::_exit(127);
-  if (in >= 0 && ::dup2(in, 0) < 0) ::_exit(127);
-  if (out) {
-    const int fd = ::open(out, O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-    if (fd < 0 || ::dup2(fd, 1) < 0 || ::dup2(fd, 2) < 0) ::_exit(127);
+  if (p.cwd && ::chdir(p.cwd) != 0) ::_exit(127);
+  int in = p.input_fd;
+  if (p.input_file) in = ::open(p.input_file, O_RDONLY | O_CLOEXEC);
+  if ((p.input_file || in >= 0) && (in < 0 || ::dup2(in, 0) < 0)) ::_exit(127);
+  int out = p.output_fd;
+  if (p.output_file) out = openOutput(p.output_file);
+  if ((p.output_file || out >= 0) && (out < 0 || ::dup2(out, 1) < 0 || ::dup2(out, 2) < 0))
+    ::_exit(127);
+  if (p.error_file) {
+    const int err = openOutput(p.error_file);
+    if (err < 0 || ::dup2(err, 2) < 0) ::_exit(127);
   }
-  ::execv(argv[0], argv);
+  for (std::size_t i = 0; i < p.num_keep_fds; ++i) ::fcntl(p.keep_fds[i], F_SETFD, 0);
+  if (p.own_process_group) ::setpgid(0, 0);
+  ::execv(p.argv[0], p.argv);
   ::_exit(127);
 }
 
@@ -123,12 +151,15 @@ void reraise(int signal) {
   ::_exit(128 + signal);
 }
 
-pid_t spawnChild(const std::vector<std::string>& args, const std::string& output_file,
-                 const std::string& cwd, int input_fd) {
-  std::fflush(nullptr);  // what the bench printed comes before what the child prints
+pid_t spawnChild(const std::vector<std::string>& args, const ChildIo& io) {
+  std::fflush(nullptr);  // what the parent printed comes before what the child prints
   std::vector<char*> argv;
   for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
+  const ChildPlan plan{
+      argv.data(),        orNull(io.input_file), io.input_fd,    orNull(io.output_file),
+      io.output_fd,       orNull(io.error_file), orNull(io.cwd), io.keep_fds.data(),
+      io.keep_fds.size(), io.own_process_group};
   // Signals blocked from the check to the registration: a child is either never started or
   // registered before the handler can run, so it is always sent the signal.
   const sigset_t set = forwardedSet();
@@ -140,19 +171,18 @@ pid_t spawnChild(const std::vector<std::string>& args, const std::string& output
   }
   const pid_t parent = ::getpid();
   const pid_t pid = ::fork();
-  if (pid == 0)
-    execChild(argv.data(), output_file.empty() ? nullptr : output_file.c_str(),
-              cwd.empty() ? nullptr : cwd.c_str(), input_fd, parent, old);
+  if (pid == 0) execChild(plan, parent, old);
   const int err = errno;
   const bool registered = pid > 0 && addChild(pid);
   ::sigprocmask(SIG_SETMASK, &old, nullptr);
-  if (pid < 0) throw ConfigError(args[0] + ": cannot start a child process: " + std::strerror(err));
+  if (pid < 0)
+    throw ChildProcessError(args[0] + ": cannot start a child process: " + std::strerror(err));
   if (!registered) {
     ::kill(pid, SIGKILL);
     int status = 0;
     while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
     }
-    throw ConfigError(args[0] + ": too many child processes at once");
+    throw ChildProcessError(args[0] + ": too many child processes at once");
   }
   return pid;
 }
@@ -169,9 +199,31 @@ pid_t waitChild(pid_t pid, int& status, struct rusage* usage) {
   }
 }
 
-int runChild(const std::vector<std::string>& args, const std::string& output_file,
-             const std::string& cwd) {
-  const pid_t pid = spawnChild(args, output_file, cwd);
+int waitChildFor(pid_t pid, std::chrono::milliseconds timeout, int kill_signal) noexcept {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  int status = 0;
+  for (;;) {
+    const pid_t r = ::waitpid(pid, &status, WNOHANG);
+    if (r == pid) break;
+    if (r < 0 && errno != EINTR) {
+      status = -1;
+      break;
+    }
+    if (std::chrono::steady_clock::now() > deadline) {
+      ::kill(pid, kill_signal);
+      while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+      }
+      status = -1;
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  removeChild(pid);
+  return status;
+}
+
+int runChild(const std::vector<std::string>& args, const ChildIo& io) {
+  const pid_t pid = spawnChild(args, io);
   int status = 0;
   if (waitChild(pid, status) != pid) return -1;
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;

@@ -25,8 +25,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <spdlog/spdlog.h>
 #include <Eigen/Geometry>
 
+#include "opspace/process/children.hpp"
 #include "png_file.hpp"
 #include "puma_system.hpp"
 #include "window_capture.hpp"
@@ -348,24 +350,14 @@ struct Viewer::Impl {
   /// Waits up to timeout_s for the visualizer process to end (then ends it), and reaps it.
   void reapGui(double timeout_s) {
     if (gui_pid <= 0) return;
-    const auto until = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                          std::chrono::duration<double>(timeout_s));
-    int status = 0;
-    while (::waitpid(gui_pid, &status, WNOHANG) == 0) {
-      if (Clock::now() > until) {
-        ::kill(gui_pid, SIGTERM);
-        ::waitpid(gui_pid, &status, 0);
-        break;
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
+    waitChildFor(gui_pid, std::chrono::milliseconds(static_cast<long>(1e3 * timeout_s)), SIGTERM);
     gui_pid = -1;
   }
 
   void lost(const char* what) {
     if (!alive) return;
     alive = false;
-    std::fprintf(stderr, "opspace: visualizer: stopped drawing (%s); the run goes on\n", what);
+    spdlog::warn("opspace: visualizer: stopped drawing ({}); the run goes on", what);
   }
 
   /// A three-quarter view from the front right that frames the arm at this state (the base,

@@ -1,5 +1,3 @@
-#include "x11_tools.hpp"
-
 #include <cerrno>
 #include <chrono>
 #include <csignal>
@@ -7,20 +5,18 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <sstream>
 #include <stdexcept>
 #include <thread>
 
 #include <fcntl.h>
 #include <netdb.h>
 #include <poll.h>
-#include <sys/prctl.h>
 #include <sys/socket.h>
-#include <sys/stat.h>
 #include <sys/un.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
+#include "opspace/process/children.hpp"
+#include "opspace/process/find_program.hpp"
 #include "opspace/sim/viewer.hpp"
 
 namespace opspace::sim {
@@ -28,11 +24,6 @@ namespace opspace::sim {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-bool isExecutable(const std::string& path) {
-  struct stat st {};
-  return ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode) && ::access(path.c_str(), X_OK) == 0;
-}
 
 /// Appends what fd gives to out until EOF, the deadline, or (when stop_at_newline) a newline.
 void readUntil(int fd, Clock::time_point deadline, std::string& out, bool stop_at_newline) {
@@ -48,22 +39,6 @@ void readUntil(int fd, Clock::time_point deadline, std::string& out, bool stop_a
     const ssize_t n = ::read(fd, buf, stop_at_newline ? 16 : sizeof buf);
     if (n <= 0) break;
     out.append(buf, static_cast<std::size_t>(n));
-  }
-}
-
-/// Waits for pid until the deadline; kills it (SIGKILL) past it. Returns the wait status, or -1.
-int waitUntil(pid_t pid, Clock::time_point deadline) {
-  int status = 0;
-  for (;;) {
-    const pid_t r = ::waitpid(pid, &status, WNOHANG);
-    if (r == pid) return status;
-    if (r < 0 && errno != EINTR) return -1;
-    if (Clock::now() > deadline) {
-      ::kill(pid, SIGKILL);
-      ::waitpid(pid, &status, 0);
-      return -1;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
 }
 
@@ -113,18 +88,6 @@ bool xServerReachable(const std::string& display) {
 
 }  // namespace
 
-std::string findProgram(const std::string& name) {
-  if (name.find('/') != std::string::npos) return isExecutable(name) ? name : "";
-  const char* path = std::getenv("PATH");
-  std::istringstream dirs(path != nullptr && *path != '\0' ? path : "/usr/local/bin:/usr/bin:/bin");
-  std::string dir;
-  while (std::getline(dirs, dir, ':')) {
-    const std::string p = (dir.empty() ? std::string(".") : dir) + "/" + name;
-    if (isExecutable(p)) return p;
-  }
-  return "";
-}
-
 std::string displayProblem() {
   const char* d = std::getenv("DISPLAY");
   if (d == nullptr || *d == '\0') return "no display (DISPLAY is not set)";
@@ -146,28 +109,22 @@ VirtualDisplay::VirtualDisplay(int width, int height) {
   int fds[2];
   if (::pipe2(fds, O_CLOEXEC) != 0) throw std::runtime_error("Xvfb: cannot create a pipe");
   const std::string screen = std::to_string(width) + "x" + std::to_string(height) + "x24";
-  const std::string fd_text = std::to_string(fds[1]);
-  std::vector<std::string> argv = {xvfb,   "-displayfd", fd_text, "-screen", "0",
-                                   screen, "-nolisten",  "tcp",   "-noreset"};
-  std::vector<char*> args;
-  for (auto& a : argv) args.push_back(a.data());
-  args.push_back(nullptr);
-  const pid_t parent = ::getpid();
-  const pid_t pid = ::fork();
-  if (pid < 0) throw std::runtime_error("Xvfb: cannot fork");
-  if (pid == 0) {                        // child
-    ::prctl(PR_SET_PDEATHSIG, SIGTERM);  // never outlive opspace
-    if (::getppid() != parent) ::_exit(1);
-    ::fcntl(fds[1], F_SETFD, 0);  // Xvfb writes the display number here
-    const int devnull = ::open("/dev/null", O_RDONLY);
-    if (devnull >= 0) ::dup2(devnull, 0);
-    if (log >= 0) {
-      ::dup2(log, 1);
-      ::dup2(log, 2);
-    }
-    ::setpgid(0, 0);  // not in the caller's process group (terminal signals)
-    ::execv(xvfb.c_str(), args.data());
-    ::_exit(127);
+  ChildIo io;
+  io.input_file = "/dev/null";
+  io.output_fd = log;
+  io.keep_fds = {fds[1]};       // Xvfb writes the display number here
+  io.own_process_group = true;  // not in the caller's process group (terminal signals)
+  pid_t pid = -1;
+  try {
+    pid = spawnChild({xvfb, "-displayfd", std::to_string(fds[1]), "-screen", "0", screen,
+                      "-nolisten", "tcp", "-noreset"},
+                     io);
+  } catch (const ChildProcessError&) {
+    ::close(fds[0]);
+    ::close(fds[1]);
+    if (log >= 0) ::close(log);
+    ::unlink(log_path);
+    throw std::runtime_error("Xvfb: cannot fork");
   }
   pid_ = pid;
   ::close(fds[1]);
@@ -178,7 +135,7 @@ VirtualDisplay::VirtualDisplay(int width, int height) {
   while (!number.empty() && (number.back() == '\n' || number.back() == ' ')) number.pop_back();
   if (number.empty() || number.find_first_not_of("0123456789") != std::string::npos) {
     ::kill(pid_, SIGTERM);
-    waitUntil(pid_, Clock::now() + std::chrono::seconds(2));
+    waitChildFor(pid_, std::chrono::seconds(2));
     pid_ = -1;
     std::string why;
     if (log >= 0) {
@@ -211,7 +168,7 @@ VirtualDisplay::~VirtualDisplay() {
     ::unsetenv("DISPLAY");
   if (pid_ > 0) {
     ::kill(pid_, SIGTERM);
-    waitUntil(pid_, Clock::now() + std::chrono::seconds(3));
+    waitChildFor(pid_, std::chrono::seconds(3));
   }
 }
 

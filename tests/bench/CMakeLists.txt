@@ -26,7 +26,8 @@ else()
 endif()
 
 # Each test is one unittest class of test_bench.py, run through the opspace program.
-foreach(pair IN ITEMS jobs_determinism:JobsDeterminism crash:CrashingPlugin bad_entry:BadEntry)
+foreach(pair IN ITEMS jobs_determinism:JobsDeterminism crash:CrashingPlugin bad_entry:BadEntry
+                     logging:Logging)
   string(REPLACE ":" ";" pair ${pair})
   list(GET pair 0 name)
   list(GET pair 1 class)

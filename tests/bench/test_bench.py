@@ -167,5 +167,58 @@ class BadEntry(BenchTest):
         self.assertEqual(os.listdir(self.tmp), [])  # no staging folder either
 
 
+class Logging(BenchTest):
+    """Diagnostics on stderr through spdlog at the level --verbose / --quiet set, results on
+    stdout; a bench run's log (debug level, its summary line) in its folder's log.txt."""
+
+    def opspace(self, *args):
+        return subprocess.run([EXE, *args], capture_output=True, text=True, timeout=110)
+
+    def test_run_levels(self):
+        config = os.path.join(HERE, "..", "..", "configs", "scenarios", "nonsingular.yaml")
+        out = os.path.join(self.tmp, "run")
+        p = self.opspace("run", config, "--out", out, "--no-trace")
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertIn("nonsingular: status", p.stdout)
+        self.assertNotIn("opspace: run nonsingular:", p.stderr)  # debug: off by default
+        for verbose in (["--verbose", "run"], ["run", "-v"]):  # before or after the subcommand
+            args = verbose + [config, "--out", out, "--no-trace"]
+            p = self.opspace(*args)
+            self.assertEqual(p.returncode, 0, p.stderr)
+            self.assertIn("nonsingular: status", p.stdout)
+            self.assertIn("opspace: run nonsingular: strategy", p.stderr)
+            self.assertRegex(p.stderr, r"opspace: run nonsingular: \w+ after \d+ cycles")
+            self.assertNotIn("opspace: run", p.stdout)  # stdout stays for results
+        p = self.opspace("run", config, "--out", out, "--no-trace", "--quiet")
+        self.assertEqual((p.returncode, p.stdout, p.stderr), (0, "", ""))
+
+    def test_errors_keep_their_line_when_quiet(self):
+        missing = os.path.join(self.tmp, "missing.yaml")
+        for args in (["validate", missing], ["--quiet", "validate", missing],
+                     ["validate", missing, "--verbose"]):
+            p = self.opspace(*args)
+            self.assertEqual(p.returncode, 2, args)
+            self.assertEqual(p.stdout, "", args)
+            lines = p.stderr.splitlines()
+            self.assertEqual(len(lines), 1, p.stderr)
+            self.assertTrue(lines[0].startswith("opspace: error: "), lines[0])
+            self.assertIn("missing.yaml", lines[0])
+
+    def test_run_log_in_run_folder(self):
+        out = os.path.join(self.tmp, "out")
+        p = subprocess.run([EXE, "bench", os.path.join(HERE, "short.yaml"), "--out", out,
+                            "--jobs", "2", "--no-report", "--quiet"],
+                           capture_output=True, text=True, timeout=110)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertIn("wrote ", p.stdout)  # results still on stdout
+        self.assertNotIn("runs done", p.stderr)  # --quiet: no progress line
+        with open(os.path.join(out, "runs", "wrist_feasible", "row_collapse", "1",
+                               "log.txt")) as f:
+            log = f.read()
+        self.assertIn("opspace: run wrist_feasible: strategy row_collapse", log)
+        self.assertRegex(log, r"opspace: run wrist_feasible: \w+ after 300 cycles")
+        self.assertIn("wrist_feasible: status", log)  # the run's summary line
+
+
 if __name__ == "__main__":
     unittest.main()

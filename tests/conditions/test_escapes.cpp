@@ -80,9 +80,9 @@ SingularityMeasures measuresAt(const Vec6& q_deg) {
 void expectConverged(const RunMetrics& m, const std::string& what) {
   std::printf("  %-44s final %.3f mm %.3f deg, restarts %ld, status %s\n", what.c_str(),
               m.final_pos_err_mm, m.final_ori_err_deg, static_cast<long>(m.restarts),
-              m.status.c_str());
-  EXPECT_NE(m.status, "diverged") << what;
-  EXPECT_NE(m.status, "failed") << what;
+              statusText(m.status));
+  EXPECT_NE(m.status, RunStatus::kDiverged) << what;
+  EXPECT_NE(m.status, RunStatus::kFailed) << what;
   EXPECT_LT(m.final_pos_err_mm, kPosFloorMm) << what;
   EXPECT_LT(m.final_ori_err_deg, kOriFloorDeg) << what;
 }
@@ -161,7 +161,7 @@ TEST(Escapes, RestInsideTheWristRegionStaysStill) {
   std::printf(
       "  hold at q5 = 5 deg, 1.5-3.5 s: max %.3f mm %.3f deg from the goal, q4 moved %.3f deg\n",
       max_pos, max_ori, q4_drift);
-  EXPECT_NE(r.metrics.status, "diverged");
+  EXPECT_NE(r.metrics.status, RunStatus::kDiverged);
   EXPECT_LT(max_pos, kPosFloorMm);
   EXPECT_LT(max_ori, kOriFloorDeg);
   EXPECT_LT(q4_drift, kOriFloorDeg);

@@ -54,7 +54,7 @@ target_compile_definitions(test_host PRIVATE OPSPACE_TEST_PLUGIN_DIR="${TEST_PLU
 add_dependencies(test_host ${TEST_PLUGIN_TARGETS})
 
 # The same through the real program (run, bench, validate, plugins, new-plugin, model).
-opspace_add_test(test_host_cli SOURCES test_host_cli.cpp LIBS opspace_core)
+opspace_add_test(test_host_cli SOURCES test_host_cli.cpp LIBS opspace_core opspace_process)
 target_compile_definitions(test_host_cli PRIVATE OPSPACE_EXE="$<TARGET_FILE:opspace>"
                            OPSPACE_TEST_PLUGIN_DIR="${TEST_PLUGIN_DIR}"
                            OPSPACE_LIBASAN="${HOSTTEST_LIBASAN}")

@@ -26,7 +26,7 @@ RunMetrics run(const std::string& scenario, const std::string& strategy, const s
 // (0.23 of them; the former path needed joint 1 at the crossing, which is what blew it up).
 TEST(PaperPaths, FeasibleWristCrossingRowCollapseWithinLimits) {
   const RunMetrics rc = run("wrist_feasible", "{name: row_collapse, params: {blend: true}}", "");
-  EXPECT_EQ(rc.status, "ok");
+  EXPECT_EQ(rc.status, RunStatus::kOk);
   EXPECT_LT(rc.peak_cmd_torque_ratio, 1.0);
   EXPECT_LT(rc.max_pos_err_mm, 2.0);
   EXPECT_LT(rc.max_ori_err_deg, 5.0);

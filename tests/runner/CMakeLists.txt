@@ -12,3 +12,5 @@ opspace_add_test(test_run_status SOURCES test_run_status.cpp
                  LIBS opspace_runner Boost::filesystem)
 add_dependencies(test_run_status opspace_osc_plain opspace_row_collapse)
 opspace_add_test(test_trace SOURCES test_trace.cpp LIBS opspace_runner)
+opspace_add_test(test_actuator SOURCES test_actuator.cpp LIBS opspace_runner)
+target_include_directories(test_actuator PRIVATE ${PROJECT_SOURCE_DIR}/apps/runner/src)

@@ -43,7 +43,7 @@ TEST(ClosedLoop, NonSingularOscPlainConvergesToGoal) {
   RunOptions o;
   o.write_trace = false;
   const RunResult r = runScenario(s, o);
-  EXPECT_EQ(r.metrics.status, "ok");
+  EXPECT_EQ(r.metrics.status, RunStatus::kOk);
   EXPECT_LT(r.metrics.final_pos_err_mm, 1.0);
   EXPECT_LT(r.metrics.final_ori_err_deg, 0.1);
   EXPECT_EQ(r.metrics.cycles, 4000);
@@ -86,7 +86,7 @@ TEST(ClosedLoop, MissingPluginFailsBeforeWritingAnything) {
 TEST(ClosedLoop, NanStrategyGivesDivergedWithName) {
   const RunResult r = runScenario(
       nonsingular("{name: " OPSPACE_TEST_PLUGIN_DIR "/opspace_test_nan.so}", 0.5), RunOptions{});
-  EXPECT_EQ(r.metrics.status, "diverged");
+  EXPECT_EQ(r.metrics.status, RunStatus::kDiverged);
   EXPECT_EQ(r.metrics.failed_plugin, "test_nan");
   EXPECT_LT(r.metrics.peak_joint_speed_rad_s, 5.0);
 }
@@ -94,7 +94,7 @@ TEST(ClosedLoop, NanStrategyGivesDivergedWithName) {
 TEST(ClosedLoop, ThrowingStrategyGivesFailedWithName) {
   const RunResult r = runScenario(
       nonsingular("{name: " OPSPACE_TEST_PLUGIN_DIR "/opspace_test_throw.so}", 0.5), RunOptions{});
-  EXPECT_EQ(r.metrics.status, "failed");
+  EXPECT_EQ(r.metrics.status, RunStatus::kFailed);
   EXPECT_EQ(r.metrics.failed_plugin, "test_throw");
   EXPECT_NE(r.metrics.failure.find("compute threw"), std::string::npos);
 }

@@ -18,20 +18,21 @@ namespace {
 constexpr double kDeg = M_PI / 180.0;
 
 TEST(RunFlags, SummaryWordFollowsThePrecedenceAndFlagsKeepEveryOne) {
-  EXPECT_STREQ(statusWord(0), "ok");
+  EXPECT_STREQ(statusText(RunStatus::kGoalNotReached), "goal_not_reached");
+  EXPECT_EQ(runStatus(0), RunStatus::kOk);
   EXPECT_EQ(flagsText(0), "");
-  EXPECT_STREQ(statusWord(kRunSingular), "singular");
-  EXPECT_STREQ(statusWord(kRunSingular | kRunSaturated), "saturated");
+  EXPECT_EQ(runStatus(kRunSingular), RunStatus::kSingular);
+  EXPECT_EQ(runStatus(kRunSingular | kRunSaturated), RunStatus::kSaturated);
   EXPECT_EQ(flagsText(kRunSingular | kRunSaturated), "singular+saturated");
-  EXPECT_STREQ(statusWord(kRunSaturated | kRunGoalNotReached), "goal_not_reached");
-  EXPECT_STREQ(statusWord(kRunGoalNotReached | kRunDiverged), "diverged");
+  EXPECT_EQ(runStatus(kRunSaturated | kRunGoalNotReached), RunStatus::kGoalNotReached);
+  EXPECT_EQ(runStatus(kRunGoalNotReached | kRunDiverged), RunStatus::kDiverged);
   const unsigned all =
       kRunSingular | kRunSaturated | kRunGoalNotReached | kRunDiverged | kRunFailed;
-  EXPECT_STREQ(statusWord(all), "failed");
+  EXPECT_EQ(runStatus(all), RunStatus::kFailed);
   EXPECT_EQ(flagsText(all), "singular+saturated+goal_not_reached+diverged+failed");
   // unreachable is a flag only: the summary word does not change
-  EXPECT_STREQ(statusWord(kRunUnreachable), "ok");
-  EXPECT_STREQ(statusWord(kRunUnreachable | kRunSaturated), "saturated");
+  EXPECT_EQ(runStatus(kRunUnreachable), RunStatus::kOk);
+  EXPECT_EQ(runStatus(kRunUnreachable | kRunSaturated), RunStatus::kSaturated);
   EXPECT_EQ(flagsText(all | kRunUnreachable),
             "singular+saturated+goal_not_reached+diverged+failed+unreachable");
 }

@@ -102,11 +102,11 @@ TEST(RunStatus, ArmThatNeverReachesTheGoalReportsGoalNotReached) {
   RunOptions o;
   o.write_trace = false;
   const RunMetrics m = runScenario(s, o).metrics;
-  std::printf("  status %s flags %s final %.3f mm %.3f deg\n", m.status.c_str(),
+  std::printf("  status %s flags %s final %.3f mm %.3f deg\n", statusText(m.status),
               flagsText(m.flags).c_str(), m.final_pos_err_mm, m.final_ori_err_deg);
   EXPECT_GT(m.final_ori_err_deg, 0.5);  // the truth the status must tell
   EXPECT_NE(m.flags & kRunGoalNotReached, 0u);
-  EXPECT_EQ(m.status, "goal_not_reached");
+  EXPECT_EQ(m.status, RunStatus::kGoalNotReached);
   EXPECT_FALSE(m.goal_reached);
   EXPECT_FALSE(m.has_time_to_goal);
 }
@@ -162,7 +162,7 @@ TEST(RunStatus, TraceAndSummaryAgreeOnTheExitPeakWindowAndTwoErrors) {
   o.out_dir = dir;
   const RunMetrics m = runScenario(s, o).metrics;
   std::printf("  status %s flags %s restarts %ld peak %.3f exit peak %.3f win %.3f..%.3f\n",
-              m.status.c_str(), flagsText(m.flags).c_str(), m.restarts, m.peak_cmd_torque_ratio,
+              statusText(m.status), flagsText(m.flags).c_str(), m.restarts, m.peak_cmd_torque_ratio,
               m.peak_exit_torque_ratio, m.win_start_s, m.win_end_s);
   const Trace t = readTrace(dir + "/trace.csv");
   ASSERT_EQ(t.rows.size(), 3500u);
@@ -196,7 +196,8 @@ TEST(RunStatus, TraceAndSummaryAgreeOnTheExitPeakWindowAndTwoErrors) {
   EXPECT_NEAR(m.win_max_pos_err_mm, win_max_pos, 1e-6 * (1.0 + win_max_pos));
   EXPECT_LT(max_diff, 1e-5);
   const std::string js = slurp(dir + "/summary.json");
-  EXPECT_NE(js.find("\"status\": \"" + m.status + "\""), std::string::npos) << js;
+  EXPECT_NE(js.find("\"status\": \"" + std::string(statusText(m.status)) + "\""), std::string::npos)
+      << js;
   EXPECT_NE(js.find("\"flags\": ["), std::string::npos) << js;
   EXPECT_NE(js.find("\"settle_s\": 0.2916960851"), std::string::npos) << js;
   EXPECT_NE(js.find("\"exit_s\": 0.05"), std::string::npos) << js;
@@ -214,7 +215,7 @@ TEST(RunStatus, SingularAndSaturatedBothShow) {
   RunOptions o;
   o.write_trace = false;
   const RunMetrics m = runScenario(s, o).metrics;
-  std::printf("  status %s flags %s peak %.3f\n", m.status.c_str(), flagsText(m.flags).c_str(),
+  std::printf("  status %s flags %s peak %.3f\n", statusText(m.status), flagsText(m.flags).c_str(),
               m.peak_cmd_torque_ratio);
   EXPECT_GT(m.peak_cmd_torque_ratio, 1.0);
   EXPECT_NE(m.flags & kRunSaturated, 0u);

@@ -48,8 +48,8 @@ std::vector<Sample> runIdeal(const Scenario& s) {
   o.write_trace = false;
   o.on_cycle = [&](const CycleView& v) { out.push_back({v.t, v.q, v.host_active}); };
   const RunResult r = runScenario(s, o);
-  EXPECT_NE(r.metrics.status, "diverged") << s.name << ": " << r.metrics.failure;
-  EXPECT_NE(r.metrics.status, "failed") << s.name << ": " << r.metrics.failure;
+  EXPECT_NE(r.metrics.status, RunStatus::kDiverged) << s.name << ": " << r.metrics.failure;
+  EXPECT_NE(r.metrics.status, RunStatus::kFailed) << s.name << ": " << r.metrics.failure;
   return out;
 }
 

@@ -32,7 +32,7 @@ TEST(ComputeBudget, SlowStrategyFailsTheRunNamingIt) {
   const RunResult r = run(nonsingular(
       "duration_s: 0.05\nstrategy: {name: test_slow, params: {sleep_us: 20000}}\n"
       "safety: {compute_budget_us: 5000}\n"));
-  EXPECT_EQ(r.metrics.status, "failed");
+  EXPECT_EQ(r.metrics.status, RunStatus::kFailed);
   EXPECT_EQ(r.metrics.failed_plugin, "test_slow");
   EXPECT_NE(r.metrics.failure.find("over the budget of 5000 us (safety.compute_budget_us)"),
             std::string::npos)
@@ -46,14 +46,14 @@ TEST(ComputeBudget, SlowPotentialIsNamedNotTheStrategy) {
       "duration_s: 0.05\nstrategy: {name: osc_plain}\n"
       "potentials: [{name: test_slow_potential, params: {sleep_us: 20000}}]\n"
       "safety: {compute_budget_us: 5000}\n"));
-  EXPECT_EQ(r.metrics.status, "failed");
+  EXPECT_EQ(r.metrics.status, RunStatus::kFailed);
   EXPECT_EQ(r.metrics.failed_plugin, "test_slow_potential") << r.metrics.failure;
 }
 
 TEST(ComputeBudget, NoBudgetOrAGenerousOneLetsTheRunFinish) {
   const RunResult none = run(nonsingular(
       "duration_s: 0.02\nstrategy: {name: test_slow, params: {sleep_us: 2000}}\n"));
-  EXPECT_NE(none.metrics.status, "failed") << none.metrics.failure;
+  EXPECT_NE(none.metrics.status, RunStatus::kFailed) << none.metrics.failure;
   const RunResult generous = run(nonsingular(
       "duration_s: 0.5\nstrategy: {name: osc_plain}\nsafety: {compute_budget_us: 1000000}\n"));
   // 0.5 s of a 3.5 s path: goal_not_reached is the truth; the budget must not fail the run.
@@ -65,7 +65,7 @@ TEST(NanPotential, RunDivergesNamingThePotentialAndTheArmIsHeld) {
   const RunResult r = run(nonsingular(
       "duration_s: 0.5\nstrategy: {name: osc_plain}\n"
       "potentials: [{name: test_nan_potential, params: {after_s: 0.1}}]\n"));
-  EXPECT_EQ(r.metrics.status, "diverged");
+  EXPECT_EQ(r.metrics.status, RunStatus::kDiverged);
   EXPECT_EQ(r.metrics.failed_plugin, "test_nan_potential");
   EXPECT_EQ(r.metrics.failure, "compute returned a non-finite Gamma0");
   EXPECT_EQ(r.metrics.cycles, 500);

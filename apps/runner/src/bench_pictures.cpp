@@ -10,10 +10,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <spdlog/spdlog.h>
 #include <boost/filesystem.hpp>
 
 #include "opspace/error.hpp"
-#include "opspace/runner/children.hpp"
+#include "opspace/process/children.hpp"
 #include "opspace/scenario.hpp"
 
 namespace opspace {
@@ -53,7 +54,9 @@ BenchPictures::BenchPictures(const std::vector<std::string>& command, std::strin
   if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, fds) != 0)
     throw ConfigError(std::string("snapshots: cannot create a socket: ") + std::strerror(errno));
   try {
-    pid_ = spawnChild(command, "", "", fds[1]);
+    ChildIo io;
+    io.input_fd = fds[1];
+    pid_ = spawnChild(command, io);
   } catch (...) {
     ::close(fds[0]);
     ::close(fds[1]);
@@ -81,8 +84,8 @@ BenchPictures::~BenchPictures() {
 void BenchPictures::runDone(const std::string& scenario, const std::string& run_dir, bool ok) {
   if (!ok) {  // named in the output folder, not the staging folder it is swapped in from
     const std::string staging = figures_.substr(0, figures_.rfind('/'));
-    std::fprintf(stderr, "\nsnapshots: %s: its run %s%s did not finish; no pictures of it\n",
-                 scenario.c_str(), shown_.c_str(), run_dir.substr(staging.size()).c_str());
+    spdlog::warn("\nsnapshots: {}: its run {}{} did not finish; no pictures of it", scenario,
+                 shown_, run_dir.substr(staging.size()));
     ++failed_runs_;
     return;
   }

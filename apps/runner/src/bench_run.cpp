@@ -10,15 +10,17 @@
 
 #include <sys/wait.h>
 
+#include <spdlog/spdlog.h>
 #include <boost/filesystem.hpp>
 
 #include "opspace/error.hpp"
 #include "opspace/json_writer.hpp"
+#include "opspace/process/children.hpp"
 #include "opspace/robot_description.hpp"
 #include "opspace/runner/bench.hpp"
 #include "opspace/runner/bench_out.hpp"
 #include "opspace/runner/bench_pictures.hpp"
-#include "opspace/runner/children.hpp"
+#include "opspace/runner/progress.hpp"
 #include "opspace/scenario.hpp"
 #include "run_files.hpp"
 
@@ -42,9 +44,13 @@ const char* const kTiming[] = {"cycle_us_median", "cycle_us_p99", "heap_allocs_p
                                "wall_s"};
 
 pid_t spawnRun(const std::string& exe, const RunSlot& r) {
-  std::vector<std::string> args = {exe, "run", r.dir + "/config.yaml", "--out", r.dir, "--quiet"};
+  // --verbose: the run's log (debug messages, its summary line) is its folder's log.txt.
+  std::vector<std::string> args = {exe, "run", r.dir + "/config.yaml", "--out", r.dir, "--verbose"};
   if (r.pictures) args.push_back("--snapshot-frames");
-  return spawnChild(args, r.dir + "/log.txt");
+  ChildIo io;
+  io.output_file = r.dir + "/log.txt";
+  spdlog::debug("opspace: bench: starting {}", r.dir);
+  return spawnChild(args, io);
 }
 
 /// The order runs start in: those the pictures need first, so that the pictures are drawn while
@@ -185,6 +191,7 @@ void runPool(std::vector<RunSlot>& runs, int jobs, const BenchConfig& b, const B
         r.outcome = exitText(status);
         if (r.outcome == "ok" && !fs::exists(r.dir + "/summary.json"))
           r.outcome = "crashed (no summary)";
+        spdlog::debug("opspace: bench: {}: {}", r.dir, r.outcome);
         if (pictures && r.pictures) pictures->runDone(r.scenario->name, r.dir, r.outcome == "ok");
         ++done;
         --running;
@@ -193,11 +200,13 @@ void runPool(std::vector<RunSlot>& runs, int jobs, const BenchConfig& b, const B
       const double el =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       const double eta = el / static_cast<double>(done) * static_cast<double>(runs.size() - done);
-      std::fprintf(stderr, "\rbench %s: %zu/%zu runs done, %.0f s elapsed, ETA %.0f s   ",
-                   b.name.c_str(), done, runs.size(), el, eta);
+      char line[256];
+      std::snprintf(line, sizeof line, "bench %s: %zu/%zu runs done, %.0f s elapsed, ETA %.0f s   ",
+                    b.name.c_str(), done, runs.size(), el, eta);
+      progressLine(line);
     }
   }
-  if (o.progress) std::fprintf(stderr, "\n");
+  if (o.progress) endProgressLine();
 }
 
 /// summary.csv and timing.csv in `dir`; returns the number of crashed runs.

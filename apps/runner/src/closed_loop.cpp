@@ -1,14 +1,16 @@
-// The closed loop: each cycle is read -> compute -> saturate -> write -> log.
+// The closed loop: ClosedLoop::run() is the cycle's steps in order (closed_loop.hpp).
 #include "opspace/runner/closed_loop.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
+#include <memory>
 
+#include <spdlog/spdlog.h>
+
+#include "actuator.hpp"
 #include "checked_potential.hpp"
 #include "opspace/alloc_counter.hpp"
-#include "opspace/error.hpp"
 #include "opspace/friction_compensation.hpp"
 #include "opspace/osc.hpp"
 #include "opspace/plugin/host.hpp"
@@ -16,6 +18,7 @@
 #include "opspace/runner/control_cycle.hpp"
 #include "opspace/runner/validate.hpp"
 #include "opspace/sim/engine.hpp"
+#include "run_failures.hpp"
 #include "run_files.hpp"
 #include "run_log.hpp"
 #include "sensors.hpp"
@@ -26,218 +29,294 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+double microsecondsSince(Clock::time_point t0) {
+  return std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
+}
+
 double percentile(std::vector<double> v, double p) {
   if (v.empty()) return 0.0;
-  const auto k = static_cast<std::size_t>(std::min<double>(static_cast<double>(v.size() - 1),
-                                                           std::floor(p * static_cast<double>(v.size()))));
+  const auto k = static_cast<std::size_t>(std::min<double>(
+      static_cast<double>(v.size() - 1), std::floor(p * static_cast<double>(v.size()))));
   std::nth_element(v.begin(), v.begin() + static_cast<long>(k), v.end());
   return v[k];
 }
 
-bool stopped(const RunMetrics& m) {
-  return (m.flags & (kRunDiverged | kRunFailed)) != 0;
+std::vector<CheckedPotential> checkedPotentials(ScenarioPlugins& plugins) {
+  std::vector<CheckedPotential> checked;
+  checked.reserve(plugins.potentials.size());
+  for (auto& p : plugins.potentials) checked.emplace_back(p.object.get(), p.record.name);
+  return checked;
 }
 
-void fail(RunMetrics& m, RunFlag flag, const std::string& who, const std::string& what) {
-  if (stopped(m)) return;  // first cause wins
-  m.flags |= flag;
-  m.failed_plugin = who;
-  m.failure = what;
+std::vector<NullSpacePotential*> pointersTo(std::vector<CheckedPotential>& checked) {
+  std::vector<NullSpacePotential*> ptrs;
+  for (auto& c : checked) ptrs.push_back(&c);
+  return ptrs;
 }
 
-std::string microseconds(double us) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.0f us", us);
-  return buf;
+std::unique_ptr<sim::PlantEngine> makeRunPlant(const Scenario& s) {
+  sim::PlantOptions po;
+  po.friction = s.imperfections.plant_friction;
+  po.stiction = s.imperfections.plant_stiction;
+  po.rotor_mount =
+      s.plant.rotor_mount == "parent" ? sim::RotorMount::kParent : sim::RotorMount::kGround;
+  po.control_period_s = s.dt();
+  po.integrator_accuracy = s.plant.integrator_accuracy;
+  auto plant = sim::makePlant(sim::engineFromName(s.plant.engine), s.robot, po);
+  plant->setState(s.q0, s.qd0);
+  return plant;
 }
 
-/// A cycle over the compute budget: names the plugin that took the most of it (the strategy's
-/// own share is the cycle's time less its potentials', which it calls).
-void overBudget(RunMetrics& m, const std::string& strategy, const std::vector<CheckedPotential>& pots,
-                double us, double budget_us) {
-  std::string who = strategy;
-  double own = us, worst = 0.0;
-  for (const auto& p : pots) own -= p.cycleUs();
-  for (const auto& p : pots)
-    if (p.cycleUs() > own && p.cycleUs() > worst) {
-      who = p.name();
-      worst = p.cycleUs();
+ControlSettings controlSettings(const Scenario& s, const std::vector<NullSpacePotential*>& pots) {
+  ControlSettings c;
+  c.gains = s.gains;
+  c.compensation = s.compensation;
+  c.potentials = pots.data();
+  c.num_potentials = pots.size();
+  c.dt = s.dt();
+  c.restart_min_duration_s = s.restart_min_duration_s;
+  return c;
+}
+
+/// One run: the set-up (may allocate) in the constructor, then run()'s cycles, then finish().
+class ClosedLoop {
+ public:
+  ClosedLoop(const Scenario& s, const RunOptions& o, RunResult& result);
+  ClosedLoop(const ClosedLoop&) = delete;
+  ClosedLoop& operator=(const ClosedLoop&) = delete;
+
+  /// Every cycle, to the end of the scenario or the plant's failure.
+  void run() {
+    const long n = s_.cycles();
+    for (long k = 0; k < n; ++k) {
+      t_ = static_cast<double>(k) * s_.dt();
+      readSensors();
+      reAnchor();
+      computeGuarded();
+      holdIfFailed();
+      actuate();
+      record();
+      if (!step()) break;
     }
-  const double share = who == strategy ? own : worst;
-  fail(m, kRunFailed, who,
-       "compute took " + microseconds(us) + " (" + who + ": " + microseconds(share) +
-           "), over the budget of " + microseconds(budget_us) + " (safety.compute_budget_us)");
+  }
+
+  /// The metrics, the timing, and the files (when out_dir is set).
+  void finish();
+
+ private:
+  void readSensors();
+  void reAnchor();
+  void computeGuarded();
+  void holdIfFailed();
+  void actuate();
+  void record();
+  bool step();
+  void observe(unsigned host_active) const;
+
+  const Scenario& s_;
+  const RunOptions& o_;
+  RunResult& result_;
+  RunMetrics& m_;
+  const Clock::time_point wall0_ = Clock::now();
+  // The plugins first (validateScenario's checks): a bad config throws before anything else.
+  const PluginHost host_;
+  const Model model_;  ///< The controller's own model.
+  Data data_;          ///< Its kinematics and dynamics at the measured state.
+  ScenarioPlugins plugins_;
+  std::vector<CheckedPotential> checked_;
+  std::vector<NullSpacePotential*> potential_ptrs_;  ///< Into checked_.
+  const std::unique_ptr<sim::PlantEngine> plant_;
+  const Trajectory original_;
+  Trajectory current_;  ///< The reference in use: re-anchored by reAnchor().
+  const ControlSettings control_;
+  Sensors sensors_;
+  const bool compensate_;
+  const FrictionCompensator friction_;
+  Actuator actuator_;
+  RunLog log_;
+  const bool counting_ = allocationCountingEnabled();
+  std::vector<double> cycle_us_;
+  std::uint64_t allocs_ = 0;
+  double plant_s_ = 0.0;
+  bool safe_mode_ = false;
+  // This cycle.
+  double t_ = 0.0;
+  Vec6 q_true_, qd_true_, q_meas_, qd_meas_, tau_applied_;
+  ControlCycle cycle_;
+  double model_us_ = 0.0;  ///< The model update's share of the timed compute.
+};
+
+ClosedLoop::ClosedLoop(const Scenario& s, const RunOptions& o, RunResult& result)
+    : s_(s),
+      o_(o),
+      result_(result),
+      m_(result.metrics),
+      host_(scenarioPluginDirs(s, o.extra_plugin_dirs)),
+      model_(perturbedModel(s, s.seed)),
+      data_(model_),
+      plugins_(createScenarioPlugins(s, host_, model_)),
+      checked_(checkedPotentials(plugins_)),
+      potential_ptrs_(pointersTo(checked_)),
+      plant_(makeRunPlant(s)),
+      original_(buildTrajectory(s)),
+      current_(original_),
+      control_(controlSettings(s, potential_ptrs_)),
+      sensors_(s.imperfections, s.seed, s.dt()),
+      compensate_(s.friction_compensation == FrictionCompensation::kModel),
+      friction_(model_.description().joints,
+                FrictionCompensator::bandFor(sensors_.speedNoiseStd())),
+      actuator_(s.robot.torqueLimits(), s.imperfections.control_delay_cycles),
+      log_(s, original_, o.write_trace) {
+  const auto& strategy = plugins_.strategy.record;
+  result_.plugins.push_back({"strategy", strategy.name, strategy.version, strategy.file});
+  for (auto& p : plugins_.potentials)
+    result_.plugins.push_back({"potential", p.record.name, p.record.version, p.record.file});
+  result_.config_hash = hashText(canonicalText(s));
+  plugins_.strategy->reset();
+  for (auto& p : plugins_.potentials) p->reset();
+  cycle_us_.reserve(static_cast<std::size_t>(s.cycles()));
+  spdlog::debug(
+      "opspace: run {}: strategy {} {} ({}), {} potential(s), plant {}, {} cycles of {} s", s.name,
+      strategy.name, strategy.version, strategy.file, plugins_.potentials.size(), s.plant.engine,
+      s.cycles(), s.dt());
+}
+
+/// The true state from the plant, the measured one through the sensors, and the controller's
+/// model at the measured state (timed and allocation-counted with the compute).
+void ClosedLoop::readSensors() {
+  q_true_ = plant_->q();
+  qd_true_ = plant_->qd();
+  sensors_.read(q_true_, qd_true_, q_meas_, qd_meas_);
+  cycle_ = ControlCycle{};
+  const std::uint64_t a0 = counting_ ? allocationCount() : 0;
+  for (auto& c : checked_) c.startCycle();
+  const auto c0 = Clock::now();
+  computeAll(model_, data_, q_meas_, qd_meas_);
+  model_us_ = microsecondsSince(c0);
+  if (counting_) allocs_ += allocationCount() - a0;
+}
+
+/// The strategy decides; the host re-anchors the reference if asked (paper Section 8) and
+/// evaluates the desired motion on the reference in use. In the safe hold: only the latter.
+void ClosedLoop::reAnchor() {
+  if (safe_mode_) {
+    cycle_.desired = current_.evaluate(t_);
+    return;
+  }
+  decideAndReanchor(*plugins_.strategy, model_, data_, control_, t_, counting_, current_, cycle_);
+  if (cycle_.reanchored) ++m_.restarts;
+}
+
+/// The strategy's torque (and the controller-side friction compensation), then the checks of the
+/// cycle: a throw, a potential's failure, a non-finite torque, the compute budget.
+void ClosedLoop::computeGuarded() {
+  const std::string& strategy = plugins_.strategy.record.name;
+  if (!safe_mode_) {
+    if (!cycle_.threw)
+      computeTorque(*plugins_.strategy, model_, data_, control_, t_, counting_, cycle_);
+    if (cycle_.threw) {
+      fail(m_, kRunFailed, strategy, std::string(cycle_.threw) + " threw: " + cycle_.what);
+    } else if (compensate_) {
+      const auto f0 = Clock::now();
+      cycle_.out.tau += friction_.torque(cycle_.out.tau, data_, qd_meas_);
+      cycle_.us += microsecondsSince(f0);
+    }
+  }
+  if (counting_) allocs_ += cycle_.allocs;
+  const double us = model_us_ + cycle_.us;
+  cycle_us_.push_back(us);
+  for (const auto& c : checked_)
+    if (c.failed()) fail(m_, c.status(), c.name(), c.what());
+  if (!safe_mode_ && !stopped(m_) && !cycle_.out.tau.allFinite())
+    fail(m_, kRunDiverged, strategy, "compute returned a non-finite torque");
+  if (!safe_mode_ && s_.safety.compute_budget_us > 0 && us > s_.safety.compute_budget_us)
+    overBudget(m_, strategy, checked_, us, s_.safety.compute_budget_us);
+}
+
+/// Once a plugin failed or diverged, the safe hold b + g - A kd q' for the rest of the run.
+void ClosedLoop::holdIfFailed() {
+  safe_mode_ = safe_mode_ || stopped(m_);
+  if (!safe_mode_) return;
+  cycle_.out = StrategyOutput{};
+  cycle_.out.mode = "safe_hold";
+  cycle_.out.tau = computeSafeHoldTorque(data_, s_.safety.fallback_kd_per_s);
+}
+
+void ClosedLoop::actuate() {
+  tau_applied_ = actuator_.apply(cycle_.out.tau);
+}
+
+/// The true state at t against the original path, the reference in use and the goal; then the
+/// per-cycle observer, if any.
+void ClosedLoop::record() {
+  const unsigned host_active = log_.add({t_, q_true_, qd_true_, cycle_.desired, cycle_.out,
+                                         tau_applied_, actuator_.saturated(), cycle_.reanchored});
+  if (o_.on_cycle) observe(host_active);
+}
+
+void ClosedLoop::observe(unsigned host_active) const {
+  const StrategyOutput& out = cycle_.out;
+  CycleView v;
+  v.t = t_;
+  v.q = q_true_;
+  v.actual = log_.truthData().T_0c;
+  v.desired = cycle_.desired.pose;
+  v.mode = out.mode;
+  v.strategy_active = out.singular.active;
+  v.host_active = host_active;
+  computeDegenerateDirections(log_.truth(), log_.truthData(), v.directions);
+  if (out.singular.active & kHeadLock) v.directions.head_dir = out.singular.head_dir;
+  if (out.singular.active & kElbowLock) v.directions.elbow_dir = out.singular.elbow_dir;
+  if (out.singular.active & kWristLock) v.directions.wrist_dir = out.singular.wrist_dir;
+  v.directions.active = v.strategy_active | v.host_active;
+  o_.on_cycle(v);
+}
+
+/// The plant integrates one control period under the applied torque. False (the run ends,
+/// diverged) if it failed or left the plausible state.
+bool ClosedLoop::step() {
+  try {
+    const auto p0 = Clock::now();
+    plant_->step(tau_applied_);
+    plant_s_ += std::chrono::duration<double>(Clock::now() - p0).count();
+  } catch (const std::exception& e) {
+    fail(m_, kRunDiverged, "plant", std::string("simulation failed: ") + e.what());
+    return false;
+  }
+  if (!plant_->q().allFinite() || plant_->qd().cwiseAbs().maxCoeff() > 1e3) {
+    fail(m_, kRunDiverged, "plant", "joint speed above 1000 rad/s or non-finite state");
+    return false;
+  }
+  return true;
+}
+
+void ClosedLoop::finish() {
+  log_.finish(m_, current_.endTime());
+  m_.status = runStatus(m_.flags);
+  RunTiming& timing = result_.timing;
+  timing.cycle_us_median = percentile(cycle_us_, 0.5);
+  timing.cycle_us_p99 = percentile(cycle_us_, 0.99);
+  timing.heap_allocs_per_cycle =
+      counting_ ? static_cast<double>(allocs_) / static_cast<double>(std::max<long>(m_.cycles, 1))
+                : -1.0;
+  timing.wall_s = std::chrono::duration<double>(Clock::now() - wall0_).count();
+  timing.plant_s = plant_s_;
+  timing.plant_steps = plant_->integratorSteps();
+  timing.plant_rejected_steps = plant_->rejectedSteps();
+  spdlog::debug("opspace: run {}: {} after {} cycles, {:.3f} s wall, {} plant steps ({} rejected)",
+                s_.name, statusText(m_.status), m_.cycles, timing.wall_s, timing.plant_steps,
+                timing.plant_rejected_steps);
+  if (!o_.out_dir.empty())
+    writeRunFiles(s_, result_, o_.write_trace ? &log_.traceText() : nullptr, o_.out_dir);
 }
 
 }  // namespace
 
 RunResult runScenario(const Scenario& s, const RunOptions& o) {
-  const auto wall0 = Clock::now();
   RunResult result;
-  RunMetrics& m = result.metrics;
-
-  // Set-up (may allocate): plugins, models, plant, trajectories.
-  // The plugins first (validateScenario's checks): a bad config throws before anything else.
-  const PluginHost host(scenarioPluginDirs(s, o.extra_plugin_dirs));
-  const Model model(perturbedModel(s, s.seed));  // the controller's own model
-  Data data(model);
-  ScenarioPlugins plugins = createScenarioPlugins(s, host, model);
-  PluginHandle<Strategy>& strategy = plugins.strategy;
-  std::vector<PluginHandle<NullSpacePotential>>& potentials = plugins.potentials;
-  std::vector<CheckedPotential> checked;
-  checked.reserve(potentials.size());
-  for (auto& p : potentials) checked.emplace_back(p.object.get(), p.record.name);
-  std::vector<NullSpacePotential*> potential_ptrs;
-  for (auto& c : checked) potential_ptrs.push_back(&c);
-  result.plugins.push_back({"strategy", strategy.record.name, strategy.record.version, strategy.record.file});
-  for (auto& p : potentials)
-    result.plugins.push_back({"potential", p.record.name, p.record.version, p.record.file});
-  result.config_hash = hashText(canonicalText(s));
-
-  sim::PlantOptions po;
-  po.friction = s.imperfections.plant_friction;
-  po.stiction = s.imperfections.plant_stiction;
-  po.rotor_mount = s.plant.rotor_mount == "parent" ? sim::RotorMount::kParent : sim::RotorMount::kGround;
-  po.control_period_s = s.dt();
-  po.integrator_accuracy = s.plant.integrator_accuracy;
-  const auto plant_ptr = sim::makePlant(sim::engineFromName(s.plant.engine), s.robot, po);
-  sim::PlantEngine& plant = *plant_ptr;
-  plant.setState(s.q0, s.qd0);
-
-  const Trajectory original = buildTrajectory(s);
-  Trajectory current = original;  // the reference in use: re-anchored by runControlCycle
-  ControlSettings control;
-  control.gains = s.gains;
-  control.compensation = s.compensation;
-  control.potentials = potential_ptrs.data();
-  control.num_potentials = potential_ptrs.size();
-  control.dt = s.dt();
-  control.restart_min_duration_s = s.restart_min_duration_s;
-  strategy->reset();
-  for (auto& p : potentials) p->reset();
-  Sensors sensors(s.imperfections, s.seed, s.dt());
-  const bool compensate = s.friction_compensation == FrictionCompensation::kModel;
-  const FrictionCompensator friction(model.description().joints,
-                                     FrictionCompensator::bandFor(sensors.speedNoiseStd()));
-
-  const long n = s.cycles();
-  const double dt = s.dt();
-  const Vec6 limits = s.robot.torqueLimits();
-  std::vector<double> cycle_us;
-  cycle_us.reserve(static_cast<std::size_t>(n));
-  std::vector<Vec6> delay_line(static_cast<std::size_t>(s.imperfections.control_delay_cycles) + 1,
-                               Vec6::Zero());
-  RunLog log(s, original, o.write_trace);
-  const bool counting = allocationCountingEnabled();
-  std::uint64_t allocs = 0;
-  bool safe_mode = false;
-  Vec6 q_meas, qd_meas;
-  SingularitySet host_dirs;
-  double plant_s = 0.0;
-
-  for (long k = 0; k < n; ++k) {
-    const double t = static_cast<double>(k) * dt;
-    // read
-    const Vec6 q_true = plant.q(), qd_true = plant.qd();
-    sensors.read(q_true, qd_true, q_meas, qd_meas);
-
-    // compute (timed, allocation-counted: the model update, the strategy's decide and compute;
-    // not the host's re-anchor between them, which allocates a new segment list)
-    const std::uint64_t a0 = counting ? allocationCount() : 0;
-    for (auto& c : checked) c.startCycle();
-    const auto c0 = Clock::now();
-    computeAll(model, data, q_meas, qd_meas);
-    const auto c1 = Clock::now();
-    if (counting) allocs += allocationCount() - a0;
-    ControlCycle cc;
-    if (!safe_mode) {
-      runControlCycle(*strategy, model, data, control, t, counting, current, cc);
-      if (cc.threw) {
-        fail(m, kRunFailed, strategy.record.name, std::string(cc.threw) + " threw: " + cc.what);
-      } else if (compensate) {  // controller-side friction compensation, timed with the compute
-        const auto f0 = Clock::now();
-        cc.out.tau += friction.torque(cc.out.tau, data, qd_meas);
-        cc.us += std::chrono::duration<double, std::micro>(Clock::now() - f0).count();
-      }
-    } else {
-      cc.desired = current.evaluate(t);
-    }
-    if (counting) allocs += cc.allocs;
-    const double us = std::chrono::duration<double, std::micro>(c1 - c0).count() + cc.us;
-    const TaskTarget& desired = cc.desired;
-    StrategyOutput& out = cc.out;
-    const bool reanchored = cc.reanchored;
-    if (reanchored) ++m.restarts;
-    cycle_us.push_back(us);
-    for (const auto& c : checked)
-      if (c.failed()) fail(m, c.status(), c.name(), c.what());
-    if (!safe_mode && !stopped(m) && !out.tau.allFinite())
-      fail(m, kRunDiverged, strategy.record.name, "compute returned a non-finite torque");
-    if (!safe_mode && s.safety.compute_budget_us > 0 && us > s.safety.compute_budget_us)
-      overBudget(m, strategy.record.name, checked, us, s.safety.compute_budget_us);
-    safe_mode = safe_mode || stopped(m);
-    if (safe_mode) {
-      out = StrategyOutput{};
-      out.mode = "safe_hold";
-      out.tau = computeSafeHoldTorque(data, s.safety.fallback_kd_per_s);
-    }
-
-    // saturate
-    const Vec6 tau_sat = out.tau.cwiseMax(-limits).cwiseMin(limits);
-    const bool saturated = (out.tau.cwiseAbs().array() > limits.array()).any();
-    std::rotate(delay_line.begin(), delay_line.begin() + 1, delay_line.end());
-    delay_line.back() = tau_sat;
-    if (k == 0) std::fill(delay_line.begin(), delay_line.end(), tau_sat);
-    const Vec6 tau_apply = delay_line.front();
-
-    // log (true state at t, against the original path, the reference in use and the goal)
-    const unsigned host_active =
-        log.add({t, q_true, qd_true, desired, out, tau_apply, saturated, reanchored});
-
-    if (o.on_cycle) {
-      CycleView v;
-      v.t = t;
-      v.q = q_true;
-      v.actual = log.truthData().T_0c;
-      v.desired = desired.pose;
-      v.mode = out.mode;
-      v.strategy_active = out.singular.active;
-      v.host_active = host_active;
-      computeDegenerateDirections(log.truth(), log.truthData(), v.directions);
-      if (out.singular.active & kHeadLock) v.directions.head_dir = out.singular.head_dir;
-      if (out.singular.active & kElbowLock) v.directions.elbow_dir = out.singular.elbow_dir;
-      if (out.singular.active & kWristLock) v.directions.wrist_dir = out.singular.wrist_dir;
-      v.directions.active = v.strategy_active | v.host_active;
-      o.on_cycle(v);
-    }
-
-    // write
-    try {
-      const auto p0 = Clock::now();
-      plant.step(tau_apply);
-      plant_s += std::chrono::duration<double>(Clock::now() - p0).count();
-    } catch (const std::exception& e2) {
-      fail(m, kRunDiverged, "plant", std::string("simulation failed: ") + e2.what());
-      break;
-    }
-    if (!plant.q().allFinite() || plant.qd().cwiseAbs().maxCoeff() > 1e3) {
-      fail(m, kRunDiverged, "plant", "joint speed above 1000 rad/s or non-finite state");
-      break;
-    }
-  }
-
-  log.finish(m, current.endTime());
-  m.status = statusWord(m.flags);
-  result.timing.cycle_us_median = percentile(cycle_us, 0.5);
-  result.timing.cycle_us_p99 = percentile(cycle_us, 0.99);
-  result.timing.heap_allocs_per_cycle =
-      counting ? static_cast<double>(allocs) / static_cast<double>(std::max<long>(m.cycles, 1)) : -1.0;
-  result.timing.wall_s = std::chrono::duration<double>(Clock::now() - wall0).count();
-  result.timing.plant_s = plant_s;
-  result.timing.plant_steps = plant.integratorSteps();
-  result.timing.plant_rejected_steps = plant.rejectedSteps();
-  if (!o.out_dir.empty())
-    writeRunFiles(s, result, o.write_trace ? &log.traceText() : nullptr, o.out_dir);
+  ClosedLoop loop(s, o, result);
+  loop.run();
+  loop.finish();
   return result;
 }
 

@@ -55,9 +55,9 @@ bool reanchorIfNeeded(const StrategyDecision& decision, double t, const Data& da
   return true;
 }
 
-void runControlCycle(Strategy& strategy, const Model& model, const Data& data,
-                     const ControlSettings& c, double t, bool count_allocs, Trajectory& current,
-                     ControlCycle& cycle) {
+bool decideAndReanchor(Strategy& strategy, const Model& model, const Data& data,
+                       const ControlSettings& c, double t, bool count_allocs, Trajectory& current,
+                       ControlCycle& cycle) {
   Meter meter(count_allocs);
   StrategyDecision decision;
   meter.start();
@@ -68,12 +68,24 @@ void runControlCycle(Strategy& strategy, const Model& model, const Data& data,
   if (decided)
     cycle.reanchored = reanchorIfNeeded(decision, t, data, c.restart_min_duration_s, current);
   cycle.desired = current.evaluate(t);
-  if (!decided) return;
+  return decided;
+}
+
+void computeTorque(Strategy& strategy, const Model& model, const Data& data,
+                   const ControlSettings& c, double t, bool count_allocs, ControlCycle& cycle) {
+  Meter meter(count_allocs);
   const StrategyInput in{
       model, data, cycle.desired, c.gains, c.compensation, c.potentials, c.num_potentials, t, c.dt};
   meter.start();
   guarded("compute", cycle, [&] { strategy.compute(in, cycle.out); });
   meter.stop(cycle);
+}
+
+void runControlCycle(Strategy& strategy, const Model& model, const Data& data,
+                     const ControlSettings& c, double t, bool count_allocs, Trajectory& current,
+                     ControlCycle& cycle) {
+  if (decideAndReanchor(strategy, model, data, c, t, count_allocs, current, cycle))
+    computeTorque(strategy, model, data, c, t, count_allocs, cycle);
 }
 
 }  // namespace opspace

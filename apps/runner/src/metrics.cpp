@@ -30,12 +30,6 @@ const char* runFlagName(RunFlag f) {
   return "?";
 }
 
-const char* statusWord(unsigned flags) {
-  for (RunFlag f : {kRunFailed, kRunDiverged, kRunGoalNotReached, kRunSaturated, kRunSingular})
-    if (flags & f) return runFlagName(f);
-  return "ok";
-}
-
 std::string flagsText(unsigned flags) {
   std::string out;
   for (int i = 0; i < kRunFlagCount; ++i)

@@ -17,12 +17,15 @@ SummaryValue integer(long v) {
   s.integer = v;
   return s;
 }
-SummaryValue text(const std::string& v) {  // "" is null
+SummaryValue text(const char* v) {  // "" is null; v must outlive the value
   SummaryValue s;
-  if (v.empty()) return s;
+  if (*v == '\0') return s;
   s.kind = SummaryValue::Kind::kText;
-  s.text = v.c_str();
+  s.text = v;
   return s;
+}
+SummaryValue text(const std::string& v) {
+  return text(v.c_str());
 }
 SummaryValue flags(unsigned v) {
   SummaryValue s;
@@ -49,7 +52,7 @@ const std::vector<SummaryField>& summaryFields() {
   static const std::vector<SummaryField> fields = {
       {"status", "",
        "summary word: failed > diverged > goal_not_reached > saturated > singular > ok",
-       [](const RunMetrics& m) { return text(m.status); }},
+       [](const RunMetrics& m) { return text(statusText(m.status)); }},
       {"flags", "", "every flag of the run (JSON: a list; CSV: joined by '+'; none: empty)",
        [](const RunMetrics& m) { return flags(m.flags); }},
       {"failed_plugin", "", "plugin (or plant) at fault when diverged or failed",

@@ -11,7 +11,7 @@
 #include <boost/filesystem.hpp>
 
 #include "opspace/error.hpp"
-#include "opspace/runner/children.hpp"
+#include "opspace/process/children.hpp"
 #include "opspace/runner/closed_loop.hpp"
 #include "opspace/runner/metrics.hpp"
 #include "opspace/sweep/run_config.hpp"

@@ -137,7 +137,7 @@ std::string runOne(const SweepMeta& m, const Json& run, long line, bool traces) 
       fs::create_directories(o.out_dir);
     }
     const RunResult r = runScenario(s, o);
-    return record(run, &r.metrics, r.metrics.status, r.metrics.failure, wall(), trace);
+    return record(run, &r.metrics, statusText(r.metrics.status), r.metrics.failure, wall(), trace);
   } catch (const std::exception& e) {  // a run that fails is a result
     return record(run, nullptr, "failed", e.what(), wall(), "");
   }

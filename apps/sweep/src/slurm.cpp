@@ -9,7 +9,8 @@
 #include <boost/filesystem.hpp>
 
 #include "opspace/error.hpp"
-#include "opspace/runner/children.hpp"
+#include "opspace/process/children.hpp"
+#include "opspace/process/find_program.hpp"
 #include "opspace/sweep/shard_run.hpp"
 
 namespace opspace::sweep {
@@ -38,22 +39,17 @@ std::string header(const SweepMeta& m, const SlurmOptions& o, const std::string&
 
 /// `name` on PATH (spawnChild runs a path), or `name` itself.
 std::string onPath(const std::string& name) {
-  const char* path = std::getenv("PATH");
-  std::string dirs = path ? path : "/usr/bin:/bin";
-  for (std::size_t b = 0, e; b <= dirs.size(); b = e + 1) {
-    e = dirs.find(':', b);
-    if (e == std::string::npos) e = dirs.size();
-    const std::string f = dirs.substr(b, e - b) + "/" + name;
-    if (e > b && ::access(f.c_str(), X_OK) == 0) return f;
-  }
-  return name;
+  const std::string path = findProgram(name);
+  return path.empty() ? name : path;
 }
 
 /// sbatch ARGS; returns the job id it prints (--parsable: "ID" or "ID;cluster").
 std::string sbatch(const SweepMeta& m, std::vector<std::string> args) {
   const std::string out = m.dir + "/slurm/sbatch.out";
   args.insert(args.begin(), {onPath("sbatch"), "--parsable"});
-  const int rc = runChild(args, out);
+  ChildIo io;
+  io.output_file = out;
+  const int rc = runChild(args, io);
   std::ifstream in(out);
   std::string line, all;
   while (std::getline(in, line)) all += (all.empty() ? "" : " ") + line;

@@ -6,8 +6,11 @@
 
 #include <sys/wait.h>
 
+#include <spdlog/spdlog.h>
+
 #include "opspace/error.hpp"
-#include "opspace/runner/children.hpp"
+#include "opspace/process/children.hpp"
+#include "opspace/runner/progress.hpp"
 #include "opspace/sweep/shard_run.hpp"
 
 namespace opspace::sweep {
@@ -45,8 +48,10 @@ void progress(const SweepMeta& m, const std::vector<Worker>& w, long of, long to
   for (const Worker& k : w) n += records(shardFile(m.dir, k.shard, of, ".jsonl"));
   const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double eta = n > 0 ? el / static_cast<double>(n) * static_cast<double>(todo - n) : 0.0;
-  std::fprintf(stderr, "\rsweep %s: %ld/%ld runs, %.0f s elapsed, ETA %.0f s   ", m.name.c_str(), n,
-               todo, el, eta);
+  char line[256];
+  std::snprintf(line, sizeof line, "sweep %s: %ld/%ld runs, %.0f s elapsed, ETA %.0f s   ",
+                m.name.c_str(), n, todo, el, eta);
+  progressLine(line);
 }
 
 }  // namespace
@@ -89,14 +94,13 @@ int runShard(const SweepMeta& m, const SweepRunOptions& o) {
         throw std::runtime_error("sweep run: workers keep crashing (" + std::to_string(restarts) +
                                  " restarts)");
       } else {
-        std::fprintf(stderr, "\nsweep run: worker of shard %ld of %ld crashed; resuming it\n",
-                     k.shard, of);
+        spdlog::warn("\nsweep run: worker of shard {} of {} crashed; resuming it", k.shard, of);
       }
     }
   }
   if (o.progress) {
     progress(m, workers, of, todo, already, t0);
-    std::fprintf(stderr, "\n");
+    endProgressLine();
   }
   return restarts;
 }

@@ -1,6 +1,15 @@
 // The closed loop of `opspace run`: plant <-> controller at the control rate. The controller sees
-// the plant only through its sensors (q, q', with the scenario's noise and delay) and its own,
-// possibly perturbed, model.
+// the plant only through its sensors (q, q', with the scenario's noise) and its own, possibly
+// perturbed, model. Each cycle, in this order (ClosedLoop::run in closed_loop.cpp):
+//   readSensors     true state from the plant; measured q, q'; the controller's model updated
+//   reAnchor        the strategy decides; the host restarts the reference if asked (Section 8)
+//                   and evaluates the desired motion on the reference in use
+//   computeGuarded  the strategy's torque; a throw, a potential's failure, a non-finite torque
+//                   or a cycle over the compute budget fails the run (first cause wins)
+//   holdIfFailed    once failed or diverged: the safe hold b + g - A kd q' to the end
+//   actuate         saturation and the control delay (actuator.hpp): the torque applied
+//   record          the true state into the metrics and the trace; the per-cycle observer
+//   step            the plant integrates one period under the applied torque
 #pragma once
 
 #include <functional>
@@ -14,20 +23,20 @@ namespace opspace {
 
 /// One control cycle as a per-cycle observer sees it (RunOptions::on_cycle), after the compute.
 struct CycleView {
-  double t = 0.0;                 ///< Time of the cycle (s).
-  Vec6 q = Vec6::Zero();          ///< True joint positions (rad).
-  Iso3 actual = Iso3::Identity(); ///< True control-point pose in {0}.
-  Iso3 desired = Iso3::Identity();///< The pose the controller is asked for (after any restart).
-  const char* mode = "";          ///< The strategy's mode this cycle.
-  unsigned strategy_active = 0;   ///< SingularityFlag bits the strategy reports.
-  unsigned host_active = 0;       ///< SingularityFlag bits of the host detector (true state).
+  double t = 0.0;                   ///< Time of the cycle (s).
+  Vec6 q = Vec6::Zero();            ///< True joint positions (rad).
+  Iso3 actual = Iso3::Identity();   ///< True control-point pose in {0}.
+  Iso3 desired = Iso3::Identity();  ///< The pose the controller is asked for (after any restart).
+  const char* mode = "";            ///< The strategy's mode this cycle.
+  unsigned strategy_active = 0;     ///< SingularityFlag bits the strategy reports.
+  unsigned host_active = 0;         ///< SingularityFlag bits of the host detector (true state).
   /// Degenerate directions in {0}: the strategy's for the singularities it reports, the true
   /// state's (computeDegenerateDirections) for the others.
   SingularitySet directions;
 };
 
 struct RunOptions {
-  std::string out_dir;        ///< Where trace.csv, summary.json, timing.json go ("" = none).
+  std::string out_dir;  ///< Where trace.csv, summary.json, timing.json go ("" = none).
   bool write_trace = true;
   std::vector<std::string> extra_plugin_dirs;
   /// Called once per cycle when set (e.g. the visualizer); runs without it are unchanged. It runs

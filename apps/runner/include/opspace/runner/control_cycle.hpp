@@ -43,10 +43,20 @@ struct ControlCycle {
 bool reanchorIfNeeded(const StrategyDecision& decision, double t, const Data& data,
                       double min_duration_s, Trajectory& current);
 
-/// decide, reanchorIfNeeded, evaluate, compute (data: computeAll done at the measured state).
-/// Exceptions from the strategy are caught and reported in cycle.threw / cycle.what (after a
-/// throwing decide, compute is not called). `count_allocs`: count heap allocations (the
-/// process must link opspace_alloc_counter).
+/// The first half of a cycle: decide, reanchorIfNeeded, then cycle.desired = current.evaluate(t)
+/// (data: computeAll done at the measured state). False if decide threw (cycle.threw, .what).
+bool decideAndReanchor(Strategy& strategy, const Model& model, const Data& data,
+                       const ControlSettings& settings, double t, bool count_allocs,
+                       Trajectory& current, ControlCycle& cycle);
+
+/// The second half: compute against cycle.desired into cycle.out (what it throws goes to
+/// cycle.threw / cycle.what).
+void computeTorque(Strategy& strategy, const Model& model, const Data& data,
+                   const ControlSettings& settings, double t, bool count_allocs,
+                   ControlCycle& cycle);
+
+/// decideAndReanchor, then (if decide did not throw) computeTorque. `count_allocs`: count heap
+/// allocations (the process must link opspace_alloc_counter).
 void runControlCycle(Strategy& strategy, const Model& model, const Data& data,
                      const ControlSettings& settings, double t, bool count_allocs,
                      Trajectory& current, ControlCycle& cycle);

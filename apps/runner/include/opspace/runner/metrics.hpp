@@ -12,6 +12,7 @@
 #include "opspace/goal.hpp"
 #include "opspace/plugin/task.hpp"
 #include "opspace/robot_model.hpp"
+#include "opspace/runner/run_status.hpp"
 #include "opspace/types.hpp"
 
 namespace opspace {
@@ -31,7 +32,7 @@ struct HostDetector {
 };
 
 /// What a run was; a run can be several at once. The bit order is the order of the names in
-/// flagsText; the summary word is the highest in the precedence of statusWord.
+/// flagsText; the summary word is the highest in the precedence of runStatus (run_status.hpp).
 enum RunFlag : unsigned {
   kRunSingular = 1u << 0,        ///< The strategy reported a singular solve (SolveStatus).
   kRunSaturated = 1u << 1,       ///< A commanded torque went over its limit (the host clips).
@@ -47,9 +48,6 @@ inline constexpr int kRunFlagCount = 6;
 /// Name of one flag ("singular", "saturated", "goal_not_reached", "diverged", "failed",
 /// "unreachable").
 const char* runFlagName(RunFlag f);
-/// The summary word: failed > diverged > goal_not_reached > saturated > singular > ok
-/// (unreachable is a flag only).
-const char* statusWord(unsigned flags);
 /// The flags' names joined by '+' in bit order ("singular+saturated"), "" for none.
 std::string flagsText(unsigned flags);
 
@@ -60,7 +58,7 @@ struct TimeWindow {
 
 struct RunMetrics {
   unsigned flags = 0;         ///< RunFlag bits.
-  std::string status = "ok";  ///< statusWord(flags), set when the run ends.
+  RunStatus status = RunStatus::kOk;  ///< runStatus(flags), set when the run ends.
   std::string failed_plugin;  ///< Plugin (or "plant") at fault when diverged or failed.
   std::string failure;        ///< What happened, one line.
   // Against the original path: whole run.

@@ -1,0 +1,1 @@
+opspace_add_test(test_children SOURCES test_children.cpp LIBS opspace_process)
