@@ -9,12 +9,14 @@
 namespace opspace::cli {
 
 void setUpLogging() {
-  auto sink = std::make_shared<spdlog::sinks::stderr_sink_mt>();
-  auto logger = std::make_shared<spdlog::logger>("opspace", sink);
+  // A sink each: a logger's formatter is its sinks' (stderr's sinks share one lock).
+  auto logger = std::make_shared<spdlog::logger>("opspace",
+                                                 std::make_shared<spdlog::sinks::stderr_sink_mt>());
   logger->set_pattern("%v");
   logger->flush_on(spdlog::level::trace);  // each message at once, in order with the children's
   spdlog::set_default_logger(logger);
-  auto progress = std::make_shared<spdlog::logger>("progress", sink);
+  auto progress = std::make_shared<spdlog::logger>(
+      "progress", std::make_shared<spdlog::sinks::stderr_sink_mt>());
   progress->set_formatter(std::make_unique<spdlog::pattern_formatter>(
       "\r%v", spdlog::pattern_time_type::local, std::string()));
   progress->flush_on(spdlog::level::trace);

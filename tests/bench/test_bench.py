@@ -8,6 +8,7 @@ BENCHTEST_COUNTS_ALLOCS (0 when opspace does not count heap allocations: the san
 import csv
 import io
 import os
+import re
 import shutil
 import subprocess
 import tempfile
@@ -186,8 +187,12 @@ class Logging(BenchTest):
             p = self.opspace(*args)
             self.assertEqual(p.returncode, 0, p.stderr)
             self.assertIn("nonsingular: status", p.stdout)
-            self.assertIn("opspace: run nonsingular: strategy", p.stderr)
-            self.assertRegex(p.stderr, r"opspace: run nonsingular: \w+ after \d+ cycles")
+            lines = p.stderr.splitlines()  # each message one line of its own
+            self.assertTrue(any(ln.startswith("opspace: run nonsingular: strategy ")
+                                for ln in lines), p.stderr)
+            self.assertTrue(any(re.fullmatch(r"opspace: run nonsingular: \w+ after \d+ cycles, "
+                                             r".* plant steps \(\d+ rejected\)", ln)
+                                for ln in lines), p.stderr)
             self.assertNotIn("opspace: run", p.stdout)  # stdout stays for results
         p = self.opspace("run", config, "--out", out, "--no-trace", "--quiet")
         self.assertEqual((p.returncode, p.stdout, p.stderr), (0, "", ""))
@@ -215,9 +220,11 @@ class Logging(BenchTest):
         with open(os.path.join(out, "runs", "wrist_feasible", "row_collapse", "1",
                                "log.txt")) as f:
             log = f.read()
-        self.assertIn("opspace: run wrist_feasible: strategy row_collapse", log)
-        self.assertRegex(log, r"opspace: run wrist_feasible: \w+ after 300 cycles")
-        self.assertIn("wrist_feasible: status", log)  # the run's summary line
+        lines = log.splitlines()
+        self.assertTrue(lines[0].startswith("opspace: run wrist_feasible: strategy row_collapse "),
+                        log)
+        self.assertRegex(lines[1], r"^opspace: run wrist_feasible: \w+ after 300 cycles, ")
+        self.assertTrue(lines[2].startswith("wrist_feasible: status "), log)  # its summary line
 
 
 if __name__ == "__main__":

@@ -98,7 +98,7 @@ TEST_F(Children, WaitChildForEndsAChildPastItsTime) {
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 4);
   const auto t0 = std::chrono::steady_clock::now();
-  const pid_t slow = spawnChild({sh_, "-c", "sleep 30"});
+  const pid_t slow = spawnChild({sh_, "-c", "exec sleep 30"});
   EXPECT_EQ(waitChildFor(slow, std::chrono::milliseconds(100)), -1);
   EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(10));
   EXPECT_EQ(::kill(slow, 0), -1);  // reaped: no such process
