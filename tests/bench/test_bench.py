@@ -8,6 +8,7 @@ BENCHTEST_COUNTS_ALLOCS (0 when opspace does not count heap allocations: the san
 import csv
 import io
 import os
+import re
 import shutil
 import subprocess
 import tempfile
@@ -165,6 +166,65 @@ class BadEntry(BenchTest):
         self.assertNotIn("runs done", p.stderr)
         self.assertFalse(os.path.exists(out))
         self.assertEqual(os.listdir(self.tmp), [])  # no staging folder either
+
+
+class Logging(BenchTest):
+    """Diagnostics on stderr through spdlog at the level --verbose / --quiet set, results on
+    stdout; a bench run's log (debug level, its summary line) in its folder's log.txt."""
+
+    def opspace(self, *args):
+        return subprocess.run([EXE, *args], capture_output=True, text=True, timeout=110)
+
+    def test_run_levels(self):
+        config = os.path.join(HERE, "..", "..", "configs", "scenarios", "nonsingular.yaml")
+        out = os.path.join(self.tmp, "run")
+        p = self.opspace("run", config, "--out", out, "--no-trace")
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertIn("nonsingular: status", p.stdout)
+        self.assertNotIn("opspace: run nonsingular:", p.stderr)  # debug: off by default
+        for verbose in (["--verbose", "run"], ["run", "-v"]):  # before or after the subcommand
+            args = verbose + [config, "--out", out, "--no-trace"]
+            p = self.opspace(*args)
+            self.assertEqual(p.returncode, 0, p.stderr)
+            self.assertIn("nonsingular: status", p.stdout)
+            lines = p.stderr.splitlines()  # each message one line of its own
+            self.assertTrue(any(ln.startswith("opspace: run nonsingular: strategy ")
+                                for ln in lines), p.stderr)
+            self.assertTrue(any(re.fullmatch(r"opspace: run nonsingular: \w+ after \d+ cycles, "
+                                             r".* plant steps \(\d+ rejected\)", ln)
+                                for ln in lines), p.stderr)
+            self.assertNotIn("opspace: run", p.stdout)  # stdout stays for results
+        p = self.opspace("run", config, "--out", out, "--no-trace", "--quiet")
+        self.assertEqual((p.returncode, p.stdout, p.stderr), (0, "", ""))
+
+    def test_errors_keep_their_line_when_quiet(self):
+        missing = os.path.join(self.tmp, "missing.yaml")
+        for args in (["validate", missing], ["--quiet", "validate", missing],
+                     ["validate", missing, "--verbose"]):
+            p = self.opspace(*args)
+            self.assertEqual(p.returncode, 2, args)
+            self.assertEqual(p.stdout, "", args)
+            lines = p.stderr.splitlines()
+            self.assertEqual(len(lines), 1, p.stderr)
+            self.assertTrue(lines[0].startswith("opspace: error: "), lines[0])
+            self.assertIn("missing.yaml", lines[0])
+
+    def test_run_log_in_run_folder(self):
+        out = os.path.join(self.tmp, "out")
+        p = subprocess.run([EXE, "bench", os.path.join(HERE, "short.yaml"), "--out", out,
+                            "--jobs", "2", "--no-report", "--quiet"],
+                           capture_output=True, text=True, timeout=110)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertIn("wrote ", p.stdout)  # results still on stdout
+        self.assertNotIn("runs done", p.stderr)  # --quiet: no progress line
+        with open(os.path.join(out, "runs", "wrist_feasible", "row_collapse", "1",
+                               "log.txt")) as f:
+            log = f.read()
+        lines = log.splitlines()
+        self.assertTrue(lines[0].startswith("opspace: run wrist_feasible: strategy row_collapse "),
+                        log)
+        self.assertRegex(lines[1], r"^opspace: run wrist_feasible: \w+ after 300 cycles, ")
+        self.assertTrue(lines[2].startswith("wrist_feasible: status "), log)  # its summary line
 
 
 if __name__ == "__main__":
