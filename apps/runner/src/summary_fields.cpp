@@ -19,12 +19,15 @@ SummaryValue integer(long v) {
   s.integer = v;
   return s;
 }
-SummaryValue text(const std::string& v) {  // "" is null
+SummaryValue text(const char* v) {  // "" is null; v must outlive the value
   SummaryValue s;
-  if (v.empty()) return s;
+  if (*v == '\0') return s;
   s.kind = SummaryValue::Kind::kText;
-  s.text = v.c_str();
+  s.text = v;
   return s;
+}
+SummaryValue text(const std::string& v) {
+  return text(v.c_str());
 }
 SummaryValue flags(unsigned v) {
   SummaryValue s;
@@ -56,7 +59,7 @@ std::vector<SummaryField> runFields() {
   return {
       {{"status", "", kText, "status",
         "summary word: failed > diverged > goal_not_reached > saturated > singular > ok"},
-       [](const RunMetrics& m) { return text(m.status); }},
+       [](const RunMetrics& m) { return text(statusText(m.status)); }},
       {{"flags", "", kText, "flags",
         "every flag of the run (JSON: a list; CSV: joined by '+'; none: empty)"},
        [](const RunMetrics& m) { return flags(m.flags); }},
