@@ -42,7 +42,9 @@ const State& singularState() {  // wrist lock: q5 = 0
   return s;
 }
 
-Vec6 benchVelocity() { return Vec6::Constant(0.1); }
+Vec6 benchVelocity() {
+  return Vec6::Constant(0.1);
+}
 
 const Model& benchModel() {
   static const Model model(loadRobotDescription(OPSPACE_SOURCE_DIR "/robots/puma560/puma560.yaml"));
@@ -111,8 +113,15 @@ void BM_Strategy(benchmark::State& st, const StrategyCase* c, const State* s) {
   const std::uint64_t a0 = allocationCount();
   for (auto _ : st) {
     computeAll(model, data, s->q, qd);
-    const StrategyInput in{model, data, desired, gains, NullSpaceCompensation::kFull,
-                           potential_ptrs.data(), potential_ptrs.size(), t, kDt};
+    const StrategyInput in{model,
+                           data,
+                           desired,
+                           gains,
+                           NullSpaceCompensation::kFull,
+                           potential_ptrs.data(),
+                           potential_ptrs.size(),
+                           t,
+                           kDt};
     decideAndCompute(*strategy, in, out);
     benchmark::DoNotOptimize(out.tau);
     benchmark::ClobberMemory();
@@ -133,7 +142,8 @@ const StrategyCase kCases[] = {
 
 int registerAll() {
   for (const State* s : {&regularState(), &singularState()})
-    benchmark::RegisterBenchmark((std::string("BM_ComputeAll/") + s->name).c_str(), BM_ComputeAll, s);
+    benchmark::RegisterBenchmark((std::string("BM_ComputeAll/") + s->name).c_str(), BM_ComputeAll,
+                                 s);
   for (const StrategyCase& c : kCases)
     for (const State* s : {&regularState(), &singularState()})
       benchmark::RegisterBenchmark((std::string("BM_Strategy/") + c.label + "/" + s->name).c_str(),

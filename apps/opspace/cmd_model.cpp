@@ -87,7 +87,8 @@ void runModel(const ModelOptions& o) {
     w.key("sigma_min").value(sigma_min);
     w.key("sigma_min_length_m").value(o.length_m);
     w.endObject();
-    w.key("units").value("SI: m, rad, kg m^2, N m; T: pose of the wrist centre (R_06, p_04) in {0}");
+    w.key("units").value(
+        "SI: m, rad, kg m^2, N m; T: pose of the wrist centre (R_06, p_04) in {0}");
     w.endObject();
     std::fputs(w.str().c_str(), stdout);
     return;

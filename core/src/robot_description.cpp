@@ -40,8 +40,8 @@ std::string num(double v) {
 }
 
 JointDescription readJoint(const YamlNode& n) {
-  n.requireOnlyKeys({"name", "alpha_deg", "a_m", "d_m", "range_deg", "torque_limit_Nm", "motor",
-                     "friction"});
+  n.requireOnlyKeys(
+      {"name", "alpha_deg", "a_m", "d_m", "range_deg", "torque_limit_Nm", "motor", "friction"});
   JointDescription j;
   j.name = n.at("name").asString();
   j.alpha_rad = n.at("alpha_deg").asDouble() * kDeg;
@@ -90,7 +90,7 @@ LinkDescription readLink(const YamlNode& n) {
   for (std::size_t i = 0; i < v.size(); ++i)
     v[i] = in.at(i).asDoubleIn(-kMaxInertia_kgm2, kMaxInertia_kgm2);
   l.inertia_com_kgm2 << v[0], v[3], v[5],  //
-      v[3], v[1], v[4],                   //
+      v[3], v[1], v[4],                    //
       v[5], v[4], v[2];
   return l;
 }
@@ -102,8 +102,8 @@ const Vec6& RobotDescription::pose(const std::string& pose_name) const {
     if (p.name == pose_name) return p.q_rad;
   std::string known;
   for (const auto& p : poses) known += (known.empty() ? "" : ", ") + p.name;
-  throw ConfigError(where(*this, "poses_deg." + pose_name) + ": unknown pose, expected one of: " +
-                    known);
+  throw ConfigError(where(*this, "poses_deg." + pose_name) +
+                    ": unknown pose, expected one of: " + known);
 }
 
 Vec6 RobotDescription::torqueLimits() const {
@@ -143,8 +143,8 @@ void checkRobot(const RobotDescription& d, const CheckFailure& fail) {
     const double tol = 1e-12 * (1.0 + ev.cwiseAbs().maxCoeff());
     if (ev.minCoeff() < -tol)
       fail(key + ".inertia_kgm2",
-           "expected a positive semi-definite inertia, got principal moment " +
-               num(ev.minCoeff()) + " (non-physical)");
+           "expected a positive semi-definite inertia, got principal moment " + num(ev.minCoeff()) +
+               " (non-physical)");
     // Principal moments of a physical body satisfy the triangle inequality I1 + I2 >= I3.
     if (ev[0] + ev[1] < ev[2] - tol)
       fail(key + ".inertia_kgm2",

@@ -70,7 +70,8 @@ Model::Model(const RobotDescription& description) : description_(description) {
     mass_[i] = l.mass_kg;
     com_[i] = l.com_m;
     inertia_[i] = l.inertia_com_kgm2;
-    armature_[static_cast<int>(i)] = description.reflected_motor_inertia ? j.reflectedInertia() : 0.0;
+    armature_[static_cast<int>(i)] =
+        description.reflected_motor_inertia ? j.reflectedInertia() : 0.0;
     torque_limits_[static_cast<int>(i)] = j.torque_limit_Nm;
   }
   gravity_ = description.gravity_mps2;

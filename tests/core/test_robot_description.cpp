@@ -25,7 +25,8 @@ std::string shippedText() {
 // Writes `text` to a temporary file and returns the loader's error message ("" if it loaded).
 std::string loadError(const std::string& text) {
   const std::string path = ::testing::TempDir() + "/robot_" +
-                           ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".yaml";
+                           ::testing::UnitTest::GetInstance()->current_test_info()->name() +
+                           ".yaml";
   std::ofstream(path) << text;
   try {
     loadRobotDescription(path);
@@ -61,7 +62,9 @@ TEST(RobotDescription, MissingKeyNamesKeyAndFile) {
 
 TEST(RobotDescription, WrongTypeSaysExpectedAndGot) {
   const std::string e = loadError(replaced("d_m: 0.2435", "d_m: [1, 2]"));
-  EXPECT_NE(e.find("key 'joints[1].d_m': expected a number, got a sequence of 2"), std::string::npos) << e;
+  EXPECT_NE(e.find("key 'joints[1].d_m': expected a number, got a sequence of 2"),
+            std::string::npos)
+      << e;
 }
 
 TEST(RobotDescription, NegativeMassRejected) {
@@ -81,13 +84,16 @@ TEST(RobotDescription, OtherBadInputs) {
   EXPECT_NE(loadError("").find("empty document"), std::string::npos);
   EXPECT_NE(loadError("a: [1, 2").find("YAML syntax error"), std::string::npos);
   EXPECT_NE(loadError(replaced("name: puma560", "name: puma560\ncolour: red"))
-                .find("key 'colour': unknown key"), std::string::npos);
+                .find("key 'colour': unknown key"),
+            std::string::npos);
   EXPECT_NE(loadError(replaced("torque_limit_Nm: 97.6", "torque_limit_Nm: 0"))
-                .find("expected a number > 0"), std::string::npos);
+                .find("expected a number > 0"),
+            std::string::npos);
   EXPECT_NE(loadError(replaced("d_m: 0.2435", "d_m: .nan")).find("expected a finite number"),
             std::string::npos);
   EXPECT_NE(loadError(replaced("qz: [0, 0, 0, 0, 0, 0]", "qz: [0, 0, 0]"))
-                .find("poses_deg.qz': expected a sequence of 6 numbers"), std::string::npos);
+                .find("poses_deg.qz': expected a sequence of 6 numbers"),
+            std::string::npos);
   try {
     loadRobotDescription("/nonexistent/robot.yaml");
     FAIL();

@@ -94,7 +94,8 @@ TEST(Jacobian, JdotQdotMatchesFiniteDifferenceAlongTheMotion) {
   }
 }
 
-// Eq. 6 (with the erratum): det(J11) = -a2 (d4 C3 - a3 S3)(a2 C2 + a3 C23 + d4 S23), det(J22) = -S5.
+// Eq. 6 (with the erratum): det(J11) = -a2 (d4 C3 - a3 S3)(a2 C2 + a3 C23 + d4 S23), det(J22) =
+// -S5.
 TEST(Singularity, DeterminantsMatchEquation6) {
   const Model model(puma());
   Data data(model);
@@ -202,7 +203,8 @@ TEST(Dynamics, GravityIsGradientOfPotentialEnergy) {
   auto potential = [&](const Vec6& q) {
     computeForwardKinematics(model, probe, q);
     double V = 0;
-    for (int i = 0; i < 6; ++i) V -= model.mass(i) * model.gravity().dot(probe.c[static_cast<std::size_t>(i)]);
+    for (int i = 0; i < 6; ++i)
+      V -= model.mass(i) * model.gravity().dot(probe.c[static_cast<std::size_t>(i)]);
     return V;
   };
   std::mt19937 rng(9);
@@ -241,8 +243,9 @@ TEST(Dynamics, CoriolisMatchesLagrangeFromMassMatrixDerivatives) {
       const Mat6 dA = (massAt(qp) - massAt(qm)) / (2 * h);
       expected[i] -= 0.5 * qd.dot(dA * qd);
     }
-    EXPECT_LT((data.b - expected).norm(), 1e-6 * (1 + expected.norm())) << data.b.transpose()
-                                                                          << "\n" << expected.transpose();
+    EXPECT_LT((data.b - expected).norm(), 1e-6 * (1 + expected.norm()))
+        << data.b.transpose() << "\n"
+        << expected.transpose();
   }
 }
 

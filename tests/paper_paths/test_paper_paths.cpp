@@ -6,7 +6,8 @@
 namespace opspace {
 namespace {
 
-RunMetrics run(const std::string& scenario, const std::string& strategy, const std::string& potentials) {
+RunMetrics run(const std::string& scenario, const std::string& strategy,
+               const std::string& potentials) {
   const std::string yaml = "base: " OPSPACE_SOURCE_DIR "/configs/scenarios/ideal/" + scenario +
                            ".yaml\nstrategy: " + strategy + "\n" +
                            (potentials.empty() ? "" : "potentials: " + potentials + "\n");
@@ -42,7 +43,8 @@ TEST(PaperPaths, WristEscapeNeedsTheNullSpacePotential) {
   EXPECT_LT(with.final_pos_err_mm, 1.0);
   // The paper's "large initial orientation error" (A6) is measured, not asserted: with the
   // latched full-magnitude escape drive and the re-anchored reference it is 4.1 deg (ideal).
-  ::testing::Test::RecordProperty("wrist_escape/max_ori_err_deg", std::to_string(with.max_ori_err_deg));
+  ::testing::Test::RecordProperty("wrist_escape/max_ori_err_deg",
+                                  std::to_string(with.max_ori_err_deg));
   const RunMetrics without = run("wrist_escape", "{name: row_collapse}", "[]");
   EXPECT_GT(without.final_ori_err_deg, 20.0);  // measured 30 deg: never turns
 }

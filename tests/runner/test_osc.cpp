@@ -79,7 +79,8 @@ TEST(Osc, PlantTaskAccelerationEqualsCommand) {
     ws.F_star = f_star;
     ws.Jdot_qdot = data.Jdot_qdot_0;
     ASSERT_EQ(computeTaskInertia(data, ws), SolveStatus::kOk);
-    const Vec6 tau = computeOscTorque(data, ws, randomVec6(rng, 10.0), NullSpaceCompensation::kFull);
+    const Vec6 tau =
+        computeOscTorque(data, ws, randomVec6(rng, 10.0), NullSpaceCompensation::kFull);
     const Vec6 qdd = plant.forwardDynamics(tau);
     const Vec6 x_acc = data.J_0 * qdd + data.Jdot_qdot_0;
     const double rel = (x_acc - f_star).norm() / f_star.norm();

@@ -157,9 +157,9 @@ TEST(Plant, StictionPeaksAboveCoulombAndHoldsBelowBreakaway) {
   const JointDescription& j4 = r.joints[3];
   for (double v : {0.001, 0.03, 0.1, 0.5}) {
     const double x = v / o.stribeck_velocity_rad_s;
-    const double expect = -(j4.viscous_Nms_per_rad * v +
-                            j4.coulomb_pos_Nm * (1.0 + 0.3 * std::exp(-x * x)) *
-                                std::tanh(v / o.coulomb_velocity_rad_s));
+    const double expect =
+        -(j4.viscous_Nms_per_rad * v + j4.coulomb_pos_Nm * (1.0 + 0.3 * std::exp(-x * x)) *
+                                           std::tanh(v / o.coulomb_velocity_rad_s));
     EXPECT_NEAR(plant.frictionTorque(Vec6::Constant(v))[3], expect, 1e-12) << v;
   }
   double peak = 0.0;

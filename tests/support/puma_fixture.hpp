@@ -9,7 +9,9 @@
 
 namespace opspace::test {
 
-inline std::string pumaPath() { return OPSPACE_SOURCE_DIR "/robots/puma560/puma560.yaml"; }
+inline std::string pumaPath() {
+  return OPSPACE_SOURCE_DIR "/robots/puma560/puma560.yaml";
+}
 
 inline const RobotDescription& puma() {
   static const RobotDescription d = loadRobotDescription(pumaPath());

@@ -35,7 +35,7 @@ struct Case {
   Kind kind = Kind::kScenario;
   bool has_line = true;  ///< The message names "<file>.yaml:<line>: ".
   std::vector<std::pair<std::string, std::string>> files = {};  ///< More files of the case.
-  std::vector<std::string> dirs = {};                            ///< Folders to create.
+  std::vector<std::string> dirs = {};                           ///< Folders to create.
   std::pair<std::string, std::string> robot_edit = {};  ///< @DIR@/robot.yaml: puma560 with this.
   std::string config_path = "";  ///< Given to the program instead of @DIR@/config.yaml.
   void (*setup)(const std::string& dir) = nullptr;  ///< Makes the case's special files.
@@ -52,7 +52,9 @@ Case special(std::string name, std::string config_path, std::string fragment, bo
 }
 
 // The case's name in test listings (not its bytes).
-void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << c.name;
+}
 
 using Keys = std::vector<std::pair<std::string, std::string>>;
 
@@ -526,7 +528,8 @@ class Malformed : public ::testing::TestWithParam<Case> {
   std::string dir_;
 
   std::string expand(const std::string& s) const {
-    return replaceAll(replaceAll(replaceAll(s, "@ROBOT@", kRobot), "@DIR@", dir_), "@SRC@", kSource);
+    return replaceAll(replaceAll(replaceAll(s, "@ROBOT@", kRobot), "@DIR@", dir_), "@SRC@",
+                      kSource);
   }
 
   /// Writes the case's files; returns the config's path.

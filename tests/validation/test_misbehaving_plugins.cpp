@@ -16,8 +16,8 @@ const std::string kPlugins = OPSPACE_VALIDATION_PLUGIN_DIR;
 // The nonsingular scenario, ideal conditions, with these keys added.
 Scenario nonsingular(const std::string& keys) {
   return parseScenario(
-      YamlNode::loadString("base: ideal/nonsingular.yaml\nimperfections: {}\nplugin_dirs: [" + kPlugins +
-                               "]\n" + keys,
+      YamlNode::loadString("base: ideal/nonsingular.yaml\nimperfections: {}\nplugin_dirs: [" +
+                               kPlugins + "]\n" + keys,
                            "test.yaml"),
       OPSPACE_SOURCE_DIR "/configs/scenarios");
 }
@@ -29,9 +29,9 @@ RunResult run(const Scenario& s) {
 }
 
 TEST(ComputeBudget, SlowStrategyFailsTheRunNamingIt) {
-  const RunResult r = run(nonsingular(
-      "duration_s: 0.05\nstrategy: {name: test_slow, params: {sleep_us: 20000}}\n"
-      "safety: {compute_budget_us: 5000}\n"));
+  const RunResult r =
+      run(nonsingular("duration_s: 0.05\nstrategy: {name: test_slow, params: {sleep_us: 20000}}\n"
+                      "safety: {compute_budget_us: 5000}\n"));
   EXPECT_EQ(r.metrics.status, RunStatus::kFailed);
   EXPECT_EQ(r.metrics.failed_plugin, "test_slow");
   EXPECT_NE(r.metrics.failure.find("over the budget of 5000 us (safety.compute_budget_us)"),
@@ -42,17 +42,17 @@ TEST(ComputeBudget, SlowStrategyFailsTheRunNamingIt) {
 }
 
 TEST(ComputeBudget, SlowPotentialIsNamedNotTheStrategy) {
-  const RunResult r = run(nonsingular(
-      "duration_s: 0.05\nstrategy: {name: osc_plain}\n"
-      "potentials: [{name: test_slow_potential, params: {sleep_us: 20000}}]\n"
-      "safety: {compute_budget_us: 5000}\n"));
+  const RunResult r =
+      run(nonsingular("duration_s: 0.05\nstrategy: {name: osc_plain}\n"
+                      "potentials: [{name: test_slow_potential, params: {sleep_us: 20000}}]\n"
+                      "safety: {compute_budget_us: 5000}\n"));
   EXPECT_EQ(r.metrics.status, RunStatus::kFailed);
   EXPECT_EQ(r.metrics.failed_plugin, "test_slow_potential") << r.metrics.failure;
 }
 
 TEST(ComputeBudget, NoBudgetOrAGenerousOneLetsTheRunFinish) {
-  const RunResult none = run(nonsingular(
-      "duration_s: 0.02\nstrategy: {name: test_slow, params: {sleep_us: 2000}}\n"));
+  const RunResult none =
+      run(nonsingular("duration_s: 0.02\nstrategy: {name: test_slow, params: {sleep_us: 2000}}\n"));
   EXPECT_NE(none.metrics.status, RunStatus::kFailed) << none.metrics.failure;
   const RunResult generous = run(nonsingular(
       "duration_s: 0.5\nstrategy: {name: osc_plain}\nsafety: {compute_budget_us: 1000000}\n"));
@@ -62,9 +62,9 @@ TEST(ComputeBudget, NoBudgetOrAGenerousOneLetsTheRunFinish) {
 }
 
 TEST(NanPotential, RunDivergesNamingThePotentialAndTheArmIsHeld) {
-  const RunResult r = run(nonsingular(
-      "duration_s: 0.5\nstrategy: {name: osc_plain}\n"
-      "potentials: [{name: test_nan_potential, params: {after_s: 0.1}}]\n"));
+  const RunResult r =
+      run(nonsingular("duration_s: 0.5\nstrategy: {name: osc_plain}\n"
+                      "potentials: [{name: test_nan_potential, params: {after_s: 0.1}}]\n"));
   EXPECT_EQ(r.metrics.status, RunStatus::kDiverged);
   EXPECT_EQ(r.metrics.failed_plugin, "test_nan_potential");
   EXPECT_EQ(r.metrics.failure, "compute returned a non-finite Gamma0");

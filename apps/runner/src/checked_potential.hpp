@@ -14,7 +14,8 @@ namespace opspace {
 
 class CheckedPotential final : public NullSpacePotential {
  public:
-  CheckedPotential(NullSpacePotential* inner, std::string name) : inner_(inner), name_(std::move(name)) {}
+  CheckedPotential(NullSpacePotential* inner, std::string name)
+      : inner_(inner), name_(std::move(name)) {}
   void configure(const Params&, const Model&) override {}
   void compute(const PotentialInput& in, Vec6& gamma0) override {
     if (status_) {

@@ -1,4 +1,5 @@
-// The files of one run: trace.csv, summary.json (deterministic) and timing.json (machine-dependent).
+// The files of one run: trace.csv, summary.json (deterministic) and timing.json
+// (machine-dependent).
 #pragma once
 
 #include <string>

@@ -42,13 +42,11 @@ ScenarioPlugins createScenarioPlugins(const Scenario& s, const PluginHost& host,
                                       const Model& model) {
   ScenarioPlugins out;
   const PluginConfig& st = s.strategy;
-  out.strategy = located<Strategy>(st, [&] {
-    return host.createStrategy(st.name, st.params ? &*st.params : nullptr, model);
-  });
+  out.strategy = located<Strategy>(
+      st, [&] { return host.createStrategy(st.name, st.params ? &*st.params : nullptr, model); });
   for (const PluginConfig& p : s.potentials)
-    out.potentials.push_back(located<NullSpacePotential>(p, [&] {
-      return host.createPotential(p.name, p.params ? &*p.params : nullptr, model);
-    }));
+    out.potentials.push_back(located<NullSpacePotential>(
+        p, [&] { return host.createPotential(p.name, p.params ? &*p.params : nullptr, model); }));
   return out;
 }
 

@@ -12,10 +12,10 @@
 
 namespace opspace {
 
-using TaskJacobian = Eigen::Matrix<double, Eigen::Dynamic, 6, 0, 6, 6>;     // k x 6
-using TaskVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1>;       // k
+using TaskJacobian = Eigen::Matrix<double, Eigen::Dynamic, 6, 0, 6, 6>;             // k x 6
+using TaskVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1>;               // k
 using TaskMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>;  // k x k
-using JointTaskMatrix = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 6>;  // 6 x k
+using JointTaskMatrix = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 6>;          // 6 x k
 
 /// Task error e = [p - p_d; -log(R_d R^T)] (6, in {0}): e = 0 on the target, and the PD of eq. 3
 /// drives it to zero. The orientation part is the axis-angle of the rotation from R to R_d.
@@ -26,15 +26,15 @@ Vec6 computeTaskAccel(const TaskGains& gains, const Data& data, const TaskTarget
 
 /// Workspace for one OSC solve; size it by calling resize(k) (no allocation: fixed max sizes).
 struct OscWorkspace {
-  TaskJacobian J;         ///< k x 6 task Jacobian (input).
-  TaskVector F_star;      ///< k: task acceleration command (input).
-  TaskVector Jdot_qdot;   ///< k: J' q' in the task's axes (input).
-  TaskMatrix Lambda_inv;  ///< J A^-1 J^T (+ damping I).
-  TaskMatrix Lambda;      ///< (J A^-1 J^T + damping I)^-1.
-  JointTaskMatrix Ainv_Jt;///< A^-1 J^T (6 x k).
-  JointTaskMatrix Jbar;   ///< A^-1 J^T Lambda (eq. 14).
+  TaskJacobian J;           ///< k x 6 task Jacobian (input).
+  TaskVector F_star;        ///< k: task acceleration command (input).
+  TaskVector Jdot_qdot;     ///< k: J' q' in the task's axes (input).
+  TaskMatrix Lambda_inv;    ///< J A^-1 J^T (+ damping I).
+  TaskMatrix Lambda;        ///< (J A^-1 J^T + damping I)^-1.
+  JointTaskMatrix Ainv_Jt;  ///< A^-1 J^T (6 x k).
+  JointTaskMatrix Jbar;     ///< A^-1 J^T Lambda (eq. 14).
   Eigen::LLT<TaskMatrix> llt;
-  double rcond = 0.0;     ///< Reciprocal condition estimate of Lambda^-1.
+  double rcond = 0.0;  ///< Reciprocal condition estimate of Lambda^-1.
 
   void resize(int k);
   int rows() const { return static_cast<int>(J.rows()); }

@@ -39,12 +39,13 @@ struct JointDescription {
 struct LinkDescription {
   std::string name;
   double mass_kg = 0.0;
-  Vec3 com_m = Vec3::Zero();                   ///< Centre of mass in {i}.
-  Mat3 inertia_com_kgm2 = Mat3::Zero();        ///< About the centre of mass, axes of {i}.
+  Vec3 com_m = Vec3::Zero();             ///< Centre of mass in {i}.
+  Mat3 inertia_com_kgm2 = Mat3::Zero();  ///< About the centre of mass, axes of {i}.
 };
 
-/// Drawing-only sizes, the optional `visual:` block (`opspace run --visualize`, `opspace snapshot`).
-/// Nothing else reads them; the links, joints and wrist are drawn sized from the DH lengths.
+/// Drawing-only sizes, the optional `visual:` block (`opspace run --visualize`, `opspace
+/// snapshot`). Nothing else reads them; the links, joints and wrist are drawn sized from the DH
+/// lengths.
 struct VisualDescription {
   double pedestal_height_m = 0.0;  ///< Base column from the floor up to frame {0} (0: none).
 };

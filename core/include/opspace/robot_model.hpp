@@ -63,13 +63,14 @@ struct Data {
   Vec6 qd = Vec6::Zero();
   std::array<Iso3, kDof + 1> T_0;  ///< T_0[i] = ^0T_i; T_0[0] = identity.
   Iso3 T_0c;                       ///< Control point: position p_04 (wrist centre), rotation R_06.
-  Mat6 J_0 = Mat6::Zero();         ///< [v; w] of the control point = J_0 q' (rows vx vy vz wx wy wz).
-  Vec6 Jdot_qdot_0 = Vec6::Zero(); ///< J_0' q' (classical acceleration of the point, w' of link 6).
-  Vec6 twist_0 = Vec6::Zero();     ///< J_0 q'.
-  Mat6 A = Mat6::Zero();           ///< Joint-space inertia, armature on the diagonal.
-  Eigen::LLT<Mat6> A_llt;          ///< Cholesky factor of A (computeDynamics).
-  Vec6 b = Vec6::Zero();           ///< Coriolis and centrifugal torques b(q, q').
-  Vec6 g = Vec6::Zero();           ///< Gravity torques g(q): A q'' + b + g = tau.
+  Mat6 J_0 = Mat6::Zero();  ///< [v; w] of the control point = J_0 q' (rows vx vy vz wx wy wz).
+  Vec6 Jdot_qdot_0 =
+      Vec6::Zero();             ///< J_0' q' (classical acceleration of the point, w' of link 6).
+  Vec6 twist_0 = Vec6::Zero();  ///< J_0 q'.
+  Mat6 A = Mat6::Zero();        ///< Joint-space inertia, armature on the diagonal.
+  Eigen::LLT<Mat6> A_llt;       ///< Cholesky factor of A (computeDynamics).
+  Vec6 b = Vec6::Zero();        ///< Coriolis and centrifugal torques b(q, q').
+  Vec6 g = Vec6::Zero();        ///< Gravity torques g(q): A q'' + b + g = tau.
   SingularityMeasures measures;
 
   // Recursion workspaces (world frame).

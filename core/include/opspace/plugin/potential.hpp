@@ -8,11 +8,11 @@ namespace opspace {
 
 struct PotentialInput {
   const Model& model;
-  const Data& data;               ///< Model quantities at the measured state (computeAll done).
-  const TaskTarget& desired;      ///< Desired task motion this cycle.
-  const Vec6& task_accel;         ///< F*: the commanded task acceleration [v'; w'] in {0}.
-  const SingularitySet& singular; ///< Active singularities and degenerate directions.
-  double t;                       ///< Time since the start of the run (s).
+  const Data& data;                ///< Model quantities at the measured state (computeAll done).
+  const TaskTarget& desired;       ///< Desired task motion this cycle.
+  const Vec6& task_accel;          ///< F*: the commanded task acceleration [v'; w'] in {0}.
+  const SingularitySet& singular;  ///< Active singularities and degenerate directions.
+  double t;                        ///< Time since the start of the run (s).
 };
 
 /// Lifecycle: configure (the only place that may allocate), reset (before each run), compute

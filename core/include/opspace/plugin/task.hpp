@@ -33,9 +33,9 @@ enum SingularityFlag : unsigned {
 /// Active singularities and their degenerate directions, unit vectors in {0}.
 struct SingularitySet {
   unsigned active = kNoSingularity;  ///< SingularityFlag bits.
-  Vec3 head_dir = Vec3::UnitY();   ///< Translation along y of {1}.
-  Vec3 elbow_dir = Vec3::UnitX();  ///< Translation along x of {B}.
-  Vec3 wrist_dir = Vec3::UnitX();  ///< Rotation about x of {4}.
+  Vec3 head_dir = Vec3::UnitY();     ///< Translation along y of {1}.
+  Vec3 elbow_dir = Vec3::UnitX();    ///< Translation along x of {B}.
+  Vec3 wrist_dir = Vec3::UnitX();    ///< Rotation about x of {4}.
   /// Per-singularity blend weight in [0, 1] (1: fully removed), for strategies that ramp.
   double head_weight = 0.0, elbow_weight = 0.0, wrist_weight = 0.0;
 };

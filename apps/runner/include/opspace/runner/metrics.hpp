@@ -60,10 +60,10 @@ struct TimeWindow {
 };
 
 struct RunMetrics {
-  unsigned flags = 0;         ///< RunFlag bits.
+  unsigned flags = 0;                 ///< RunFlag bits.
   RunStatus status = RunStatus::kOk;  ///< runStatus(flags), set when the run ends.
-  std::string failed_plugin;  ///< Plugin (or "plant") at fault when diverged or failed.
-  std::string failure;        ///< What happened, one line.
+  std::string failed_plugin;          ///< Plugin (or "plant") at fault when diverged or failed.
+  std::string failure;                ///< What happened, one line.
   // Against the original path: whole run.
   double rms_pos_err_mm = 0, max_pos_err_mm = 0, final_pos_err_mm = 0;
   double rms_ori_err_deg = 0, max_ori_err_deg = 0, final_ori_err_deg = 0;
