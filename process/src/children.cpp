@@ -199,6 +199,16 @@ pid_t waitChild(pid_t pid, int& status, struct rusage* usage) {
   }
 }
 
+pid_t pollChild(int& status) {
+  if (g_signal) reapAllAndThrow();
+  pid_t r = -1;
+  while ((r = ::waitpid(-1, &status, WNOHANG)) < 0 && errno == EINTR) {
+    if (g_signal) reapAllAndThrow();
+  }
+  if (r > 0) removeChild(r);
+  return r;
+}
+
 int waitChildFor(pid_t pid, std::chrono::milliseconds timeout, int kill_signal) noexcept {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   int status = 0;

@@ -1,5 +1,6 @@
 // opspace_process: a child gets its arguments as given (no shell), the streams and folder asked
-// for, and the descriptors kept; waitChildFor ends one that overstays.
+// for, and the descriptors kept; waitChildFor ends one that overstays; pollChild frees the slot
+// of each child it reaps.
 #include <gtest/gtest.h>
 
 #include <fcntl.h>
@@ -102,6 +103,22 @@ TEST_F(Children, WaitChildForEndsAChildPastItsTime) {
   EXPECT_EQ(waitChildFor(slow, std::chrono::milliseconds(100)), -1);
   EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(10));
   EXPECT_EQ(::kill(slow, 0), -1);  // reaped: no such process
+}
+
+// The sweep supervisor reaps its workers with pollChild: more children in turn than the registry
+// holds at once (1024) must still start.
+TEST_F(Children, PollChildReapsAndFreesTheSlot) {
+  int status = 0;
+  EXPECT_EQ(pollChild(status), -1);  // no child
+  const std::string t = findProgram("true");
+  ASSERT_FALSE(t.empty());
+  for (int i = 0; i < 1100; ++i) {
+    const pid_t pid = spawnChild({t});
+    pid_t r = 0;
+    while ((r = pollChild(status)) == 0) ::usleep(100);
+    ASSERT_EQ(r, pid) << "child " << i;
+    ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  }
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-# A 60-run sweep for the tests: 3 points x 2 scenarios x 2 controllers x 5 repeats.
+# The Slurm test's 60-run sweep (test_slurm.py): 3 points x 2 scenarios x 2 controllers x 5 repeats.
 sweep: small
 bench: bench_ideal.yaml
 repeats: 5

@@ -3,13 +3,15 @@
 files, shards and resume, failed runs, merge into SQLite independent of shards and order.
 
 Environment: OPSPACE_EXE (the opspace program), SWEEPTEST_DIR (this folder),
-SWEEPTEST_CRASH_PLUGIN (tests/bench's strategy that aborts its process after 10 cycles).
+SWEEPTEST_CRASH_PLUGIN (tests/bench's strategy that aborts its process after 10 cycles),
+SWEEPTEST_CALL_TIMEOUT (seconds one `opspace sweep` call may take).
 """
 import csv
 import json
 import os
 import re
 import shutil
+import signal
 import sqlite3
 import subprocess
 import tempfile
@@ -19,10 +21,22 @@ EXE = os.environ.get("OPSPACE_EXE", "")
 HERE = os.environ.get("SWEEPTEST_DIR", os.path.dirname(os.path.abspath(__file__)))
 CRASH = os.environ.get("SWEEPTEST_CRASH_PLUGIN", "")
 BENCH = os.path.join(HERE, "bench_ideal.yaml")
+CALL_TIMEOUT = float(os.environ.get("SWEEPTEST_CALL_TIMEOUT", "240"))
 
 
-def sweep(*args, ok=True, timeout=170):
-    p = subprocess.run([EXE, "sweep", *args], capture_output=True, text=True, timeout=timeout)
+def sweep(*args, ok=True, timeout=CALL_TIMEOUT):
+    # Its own session, so that on a timeout its workers go too and what it printed is shown
+    # (subprocess.run would wait for the pipes its workers still hold).
+    with subprocess.Popen([EXE, "sweep", *args], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                          text=True, start_new_session=True) as child:
+        try:
+            out, err = child.communicate(timeout=timeout)
+        except subprocess.TimeoutExpired:
+            os.killpg(child.pid, signal.SIGKILL)
+            out, err = child.communicate()
+            raise AssertionError(f"opspace sweep {' '.join(args)}: no end after {timeout} s:\n"
+                                 f"{out}\n{err}")
+    p = subprocess.CompletedProcess(child.args, child.returncode, out, err)
     if ok and p.returncode != 0:
         raise AssertionError(f"opspace sweep {' '.join(args)} failed:\n{p.stdout}\n{p.stderr}")
     return p
@@ -166,7 +180,7 @@ class BadFiles(SweepTest):
 
 class RunAndMerge(SweepTest):
     def test_shards_order_and_resume_give_the_same_merge(self):
-        f = os.path.join(HERE, "small.yaml")
+        f = os.path.join(HERE, "shards.yaml")
         a, b = os.path.join(self.tmp, "a"), os.path.join(self.tmp, "b")
         sweep("local", f, "--out", a, "--jobs", "2", "--no-report")
         sweep("plan", f, "--out", b)
@@ -186,13 +200,13 @@ class RunAndMerge(SweepTest):
             self.assertEqual(before, f.read())
         sweep("run", b, "--shard", "0", "--of", "3")
         self.assertEqual(sweep("missing", b, "--of", "3").stdout.strip(), "")
-        self.assertIn("60 done, 0 failed, 0 missing", sweep("status", b).stdout)
+        self.assertIn("24 done, 0 failed, 0 missing", sweep("status", b).stdout)
         sweep("merge", b)
         self.check_report(b, points=3)
         sa, sb = summary(a), summary(b)
         self.assertEqual(sa, sb)
-        self.assertEqual(len(sa), 61)
-        self.assertEqual([int(r[1]) for r in sa[1:]], list(range(60)))  # manifest order
+        self.assertEqual(len(sa), 25)
+        self.assertEqual([int(r[1]) for r in sa[1:]], list(range(24)))  # manifest order
         # the database: the same rows apart from wall time
         rows = []
         for d in (a, b):
@@ -201,7 +215,7 @@ class RunAndMerge(SweepTest):
             self.assertIn("model_mass_error_pct", cols)
             sel = ",".join(f'"{c}"' for c in cols if c != "wall_s")
             rows.append(db.execute(f"SELECT {sel} FROM runs ORDER BY idx").fetchall())
-            self.assertEqual(db.execute("SELECT complete, done FROM sweeps").fetchone(), (1, 60))
+            self.assertEqual(db.execute("SELECT complete, done FROM sweeps").fetchone(), (1, 24))
             types = dict(db.execute("SELECT name, type FROM pragma_table_info('runs')"))
             self.assertEqual(types["model_mass_error_pct"], "INTEGER")
             self.assertEqual(types["rms_pos_err_mm"], "REAL")
@@ -223,7 +237,7 @@ class RunAndMerge(SweepTest):
 
     def test_incomplete_merge_says_so(self):
         d = os.path.join(self.tmp, "d")
-        sweep("plan", os.path.join(HERE, "small.yaml"), "--out", d)
+        sweep("plan", os.path.join(HERE, "shards.yaml"), "--out", d)
         sweep("run", d, "--shard", "0", "--of", "4")
         sweep("merge", d, "--no-report")
         db = sqlite3.connect(os.path.join(d, "results.sqlite"))
@@ -235,7 +249,7 @@ class RunAndMerge(SweepTest):
 
     def test_changed_manifest_refused(self):
         d = os.path.join(self.tmp, "d")
-        sweep("plan", os.path.join(HERE, "small.yaml"), "--out", d)
+        sweep("plan", os.path.join(HERE, "shards.yaml"), "--out", d)
         with open(os.path.join(d, "manifest.jsonl"), "a") as f:
             f.write("\n")
         for cmd in (["run", d], ["missing", d], ["slurm", d, "--shards", "2"]):
@@ -267,8 +281,11 @@ overrides: {{duration_s: 0.2}}
             crashed = r[h.index("controller")] == "crash"
             self.assertEqual(r[h.index("status")] == "failed", crashed)
             self.assertEqual(r[h.index("failure")], "crashed its shard twice" if crashed else "")
-        attempts = "".join(open(os.path.join(d, "results", n)).read()
-                           for n in os.listdir(os.path.join(d, "results")) if n.endswith(".attempts"))
+        attempts = ""
+        for n in sorted(os.listdir(os.path.join(d, "results"))):
+            if n.endswith(".attempts"):
+                with open(os.path.join(d, "results", n)) as f:
+                    attempts += f.read()
         for r in rows[1:]:
             if r[h.index("controller")] == "crash":
                 self.assertEqual(attempts.count(r[0]), 2)

@@ -76,7 +76,7 @@ int runShard(const SweepMeta& m, const SweepRunOptions& o) {
     for (Worker& k : workers)
       if (!k.done && k.pid < 0) k.pid = spawnChild(workerArgs(m, o, k.shard, of));
     int status = 0;
-    const pid_t pid = ::waitpid(-1, &status, WNOHANG);
+    const pid_t pid = pollChild(status);
     if (pid <= 0) {
       if (o.progress) progress(m, workers, of, todo, already, t0);
       std::this_thread::sleep_for(std::chrono::milliseconds(pid == 0 ? 200 : 0));

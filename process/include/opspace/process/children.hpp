@@ -66,6 +66,10 @@ pid_t spawnChild(const std::vector<std::string>& args, const ChildIo& io = {});
 /// Throws Interrupted (after reaping every child) once a signal came.
 pid_t waitChild(pid_t pid, int& status, struct rusage* usage = nullptr);
 
+/// Reaps one child that has ended, without waiting: its pid, 0 if none has ended yet, -1 if
+/// there is no child. Throws Interrupted (after reaping every child) once a signal came.
+pid_t pollChild(int& status);
+
 /// Waits up to `timeout` for `pid` to end; past it sends `kill_signal` and reaps it. Returns the
 /// wait status if it ended by itself, -1 otherwise. Never throws (for destructors).
 int waitChildFor(pid_t pid, std::chrono::milliseconds timeout, int kill_signal = SIGKILL) noexcept;
