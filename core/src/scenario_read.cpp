@@ -2,9 +2,8 @@
 
 #include <climits>
 #include <cmath>
+#include <filesystem>
 #include <sstream>
-
-#include <boost/filesystem.hpp>
 
 #include "opspace/error.hpp"
 #include "opspace/names.hpp"
@@ -32,7 +31,7 @@ constexpr double kMinQuantum_rad = 1e-9;
 
 std::string resolvePath(const std::string& dir, const std::string& p) {
   if (p.empty() || p[0] == '/') return p;
-  return (boost::filesystem::path(dir) / p).lexically_normal().string();
+  return (std::filesystem::path(dir) / p).lexically_normal().string();
 }
 
 double positive(const YamlNode& n, double max) {
@@ -204,10 +203,10 @@ void readPluginDirs(const YamlNode& dirs, const std::string& dir, Scenario& s) {
   for (std::size_t i = 0; i < dirs.size(); ++i) {
     s.plugin_dirs.push_back(resolvePath(dir, dirs.at(i).asString()));
     // Refused, not skipped: a misspelt folder would otherwise surface as "plugin not found".
-    boost::system::error_code ec;
-    if (!boost::filesystem::is_directory(s.plugin_dirs.back(), ec))
+    std::error_code ec;
+    if (!std::filesystem::is_directory(s.plugin_dirs.back(), ec))
       dirs.at(i).fail("an existing folder", "'" + s.plugin_dirs.back() +
-                                                (boost::filesystem::exists(s.plugin_dirs.back(), ec)
+                                                (std::filesystem::exists(s.plugin_dirs.back(), ec)
                                                      ? "', which is not a folder"
                                                      : "', which does not exist"));
   }
@@ -218,7 +217,7 @@ void readWindowFrom(const YamlNode& w, const std::string& dir, Scenario& s) {
   s.metrics.window_from = resolvePath(dir, given);
   s.metrics.window_from_given = given;
   s.metrics.window_from_at = w.location();
-  if (given.empty() || !boost::filesystem::is_regular_file(s.metrics.window_from))
+  if (given.empty() || !std::filesystem::is_regular_file(s.metrics.window_from))
     w.fail("a scenario file (relative to this file)",
            "'" + given + "'" + (given.empty() ? "" : ", not a file: " + s.metrics.window_from));
 }

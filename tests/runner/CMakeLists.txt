@@ -1,6 +1,6 @@
 opspace_add_test(test_osc SOURCES test_osc.cpp LIBS opspace_sim opspace_alloc_counter)
 opspace_add_test(test_closed_loop SOURCES test_closed_loop.cpp
-                 LIBS opspace_runner opspace_alloc_counter Boost::filesystem)
+                 LIBS opspace_runner opspace_alloc_counter)
 add_dependencies(test_closed_loop opspace_osc_plain)
 if(TARGET hosttest_good_test_nan)
   add_dependencies(test_closed_loop hosttest_good_test_nan hosttest_good_test_throw)
@@ -9,7 +9,7 @@ if(TARGET hosttest_good_test_nan)
 endif()
 opspace_add_test(test_metrics SOURCES test_metrics.cpp LIBS opspace_runner opspace_alloc_counter)
 opspace_add_test(test_run_status SOURCES test_run_status.cpp
-                 LIBS opspace_runner Boost::filesystem)
+                 LIBS opspace_runner)
 add_dependencies(test_run_status opspace_osc_plain opspace_row_collapse)
 opspace_add_test(test_trace SOURCES test_trace.cpp LIBS opspace_runner)
 opspace_add_test(test_actuator SOURCES test_actuator.cpp LIBS opspace_runner)

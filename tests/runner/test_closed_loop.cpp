@@ -1,10 +1,9 @@
 // The closed loop end to end: convergence, determinism, allocation, plugin failures.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
-
-#include <boost/filesystem.hpp>
 
 #include "alloc_check.hpp"
 #include "opspace/error.hpp"
@@ -34,7 +33,7 @@ std::string slurp(const std::string& path) {
 
 std::string tempDir(const std::string& name) {
   const std::string d = ::testing::TempDir() + "/opspace_" + name;
-  boost::filesystem::remove_all(d);
+  std::filesystem::remove_all(d);
   return d;
 }
 
@@ -72,7 +71,7 @@ TEST(ClosedLoop, OscPlainCycleDoesNotAllocate) {
 
 TEST(ClosedLoop, MissingPluginFailsBeforeWritingAnything) {
   const std::string dir = tempDir("missing_plugin");
-  boost::filesystem::create_directories(dir);
+  std::filesystem::create_directories(dir);
   std::ofstream(dir + "/summary.json") << "good";
   RunOptions o;
   o.out_dir = dir;

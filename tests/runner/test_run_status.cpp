@@ -3,11 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <vector>
-
-#include <boost/filesystem.hpp>
 
 #include "opspace/error.hpp"
 #include "opspace/runner/closed_loop.hpp"
@@ -64,7 +63,7 @@ TEST(SingularWindow, NoneOffTheSingularitiesATwinTakesItsSiblingsClipped) {
   EXPECT_FALSE(runSingularWindow(twin).has_value());
   // Its sibling written to a file, named by window_from relative to the twin's folder.
   const std::string dir = ::testing::TempDir() + "/opspace_window_twin";
-  boost::filesystem::create_directories(dir);
+  std::filesystem::create_directories(dir);
   std::ofstream(dir + "/sibling.yaml")
       << "scenario: sibling\nrobot: " << kRobot << "\ninitial: {q_deg: " << kWristQ0
       << "}\ntrajectory: {waypoints: [" << kWristTurn
@@ -157,7 +156,7 @@ Trace readTrace(const std::string& path) {
 TEST(RunStatus, TraceAndSummaryAgreeOnTheExitPeakWindowAndTwoErrors) {
   const Scenario s = scenario(kWristQ0, kWristTurn, 3.5, "{name: row_collapse}");
   const std::string dir = ::testing::TempDir() + "/opspace_run_status";
-  boost::filesystem::remove_all(dir);
+  std::filesystem::remove_all(dir);
   RunOptions o;
   o.out_dir = dir;
   const RunMetrics m = runScenario(s, o).metrics;
@@ -239,7 +238,7 @@ TEST(RunStatus, UnreachableSenseAtHeadLockIsWrittenToTheSummary) {
         "{duration_s: 0.5, frame: \"1\", delta_position_m: [0, " + std::to_string(dy) + ", 0]}";
     const Scenario s = scenario(q0, wp, 0.6, "{name: row_collapse}");
     const std::string dir = ::testing::TempDir() + "/opspace_unreachable";
-    boost::filesystem::remove_all(dir);
+    std::filesystem::remove_all(dir);
     RunOptions o;
     o.out_dir = dir;
     o.write_trace = false;

@@ -4,7 +4,7 @@ opspace_add_test(test_cross_engine SOURCES test_cross_engine.cpp LIBS opspace_si
 opspace_add_test(test_cross_engine_run SOURCES test_cross_engine_run.cpp LIBS opspace_runner)
 add_dependencies(test_cross_engine_run opspace_row_collapse opspace_wrist_escape
                  opspace_head_escape opspace_elbow_escape)
-opspace_add_test(test_engine_bench SOURCES test_engine_bench.cpp LIBS opspace_runner Boost::filesystem)
+opspace_add_test(test_engine_bench SOURCES test_engine_bench.cpp LIBS opspace_runner)
 add_dependencies(test_engine_bench opspace_osc_plain)
 # Internal (sim/src) pieces against Simbody itself: includes Simbody, so never with NDEBUG.
 opspace_add_test(test_chain_dynamics SOURCES test_chain_dynamics.cpp

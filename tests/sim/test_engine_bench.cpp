@@ -2,9 +2,10 @@
 // says it, and a scenario MuJoCo cannot simulate (rotor_mount parent) is refused before any run.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 
-#include <boost/filesystem.hpp>
+#include <stdlib.h>
 
 #include "opspace/error.hpp"
 #include "opspace/runner/bench.hpp"
@@ -13,7 +14,7 @@
 namespace opspace {
 namespace {
 
-namespace fs = boost::filesystem;
+namespace fs = std::filesystem;
 
 const std::string kScenarios = OPSPACE_SOURCE_DIR "/configs/scenarios";
 
@@ -30,8 +31,9 @@ std::string writeBench(const fs::path& dir, const std::string& scenario, bool pl
 class EngineBench : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / fs::unique_path("opspace-engine-bench-%%%%%%");
-    fs::create_directories(dir_);
+    std::string templ = (fs::temp_directory_path() / "opspace-engine-bench-XXXXXX").string();
+    ASSERT_NE(::mkdtemp(templ.data()), nullptr);
+    dir_ = templ;
   }
   void TearDown() override { fs::remove_all(dir_); }
   fs::path dir_;

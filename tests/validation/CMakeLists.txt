@@ -27,7 +27,7 @@ endforeach()
 
 opspace_add_test(test_validation SOURCES test_malformed.cpp test_shipped_configs.cpp
                  test_command_line.cpp
-                 LIBS Boost::filesystem opspace_process)
+                 LIBS opspace_process)
 target_compile_definitions(test_validation PRIVATE OPSPACE_EXE="$<TARGET_FILE:opspace>"
                            OPSPACE_VALIDATION_PLUGIN_DIR="${VALIDATION_PLUGIN_DIR}")
 add_dependencies(test_validation opspace ${SHIPPED_PLUGINS} ${VALIDATION_PLUGINS})

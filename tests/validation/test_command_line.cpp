@@ -3,18 +3,17 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
-
-#include <boost/filesystem.hpp>
 
 #include "process.hpp"
 
 namespace opspace::test {
 namespace {
 
-namespace fs = boost::filesystem;
+namespace fs = std::filesystem;
 
 const std::string kExe = OPSPACE_EXE;
 const std::string kSource = OPSPACE_SOURCE_DIR;

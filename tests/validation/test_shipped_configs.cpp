@@ -4,17 +4,16 @@
 
 #include <algorithm>
 #include <cctype>
+#include <filesystem>
 #include <string>
 #include <vector>
-
-#include <boost/filesystem.hpp>
 
 #include "process.hpp"
 
 namespace opspace::test {
 namespace {
 
-namespace fs = boost::filesystem;
+namespace fs = std::filesystem;
 
 std::vector<std::string> shippedConfigs() {
   std::vector<std::string> out;

@@ -1,10 +1,9 @@
 #include "opspace/runner/bench.hpp"
 
 #include <climits>
+#include <filesystem>
 #include <sstream>
 #include <stdexcept>
-
-#include <boost/filesystem.hpp>
 
 #include "opspace/error.hpp"
 #include "opspace/json_writer.hpp"
@@ -16,14 +15,12 @@
 
 namespace opspace {
 
-namespace fs = boost::filesystem;
+namespace fs = std::filesystem;
 
 namespace {
 
 std::string absolute(const std::string& dir, const std::string& p) {
-  return fs::absolute(fs::path(p), dir.empty() ? fs::current_path() : fs::path(dir))
-      .lexically_normal()
-      .string();
+  return fs::absolute(fs::path(dir) / p).lexically_normal().string();  // `p` if absolute
 }
 
 // One line of flow YAML. The emitter keeps a parsed node's own style, so a block map (e.g. an

@@ -4,6 +4,7 @@
 #include <csignal>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <utility>
 
 #include <sys/socket.h>
@@ -11,7 +12,6 @@
 #include <unistd.h>
 
 #include <spdlog/spdlog.h>
-#include <boost/filesystem.hpp>
 
 #include "opspace/error.hpp"
 #include "opspace/process/children.hpp"
@@ -28,9 +28,9 @@ double seconds(const timeval& t) {
 }
 
 int countPictures(const std::string& dir) {
-  namespace fs = boost::filesystem;
+  namespace fs = std::filesystem;
   int n = 0;
-  boost::system::error_code ec;
+  std::error_code ec;
   for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec))
     if (it->path().extension() == ".png") ++n;
   return n;

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <memory>
 #include <sstream>
@@ -11,7 +12,6 @@
 #include <sys/wait.h>
 
 #include <spdlog/spdlog.h>
-#include <boost/filesystem.hpp>
 
 #include "opspace/error.hpp"
 #include "opspace/json_writer.hpp"
@@ -27,7 +27,7 @@
 
 namespace opspace {
 
-namespace fs = boost::filesystem;
+namespace fs = std::filesystem;
 
 namespace {
 

@@ -1,13 +1,12 @@
 #include "run_files.hpp"
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <utility>
 #include <vector>
 
 #include <unistd.h>
-
-#include <boost/filesystem.hpp>
 
 #include "opspace/error.hpp"
 #include "opspace/json_writer.hpp"
@@ -97,8 +96,8 @@ std::string timingJson(const RunResult& r) {
 
 void writeRunFiles(const Scenario& s, const RunResult& r, const std::string* trace,
                    const std::string& dir) {
-  boost::system::error_code ec;
-  boost::filesystem::create_directories(dir, ec);
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
   if (ec) throw ConfigError(dir + ": cannot create output folder: " + ec.message());
   std::vector<std::pair<std::string, std::string>> files = {
       {dir + "/summary.json", summaryJson(s, r)}, {dir + "/timing.json", timingJson(r)}};

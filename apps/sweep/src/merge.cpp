@@ -1,6 +1,7 @@
 #include "opspace/sweep/merge.hpp"
 
 #include <ctime>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <unordered_map>
@@ -8,7 +9,6 @@
 #include <unistd.h>
 
 #include <sqlite3.h>
-#include <boost/filesystem.hpp>
 
 #include "opspace/error.hpp"
 #include "opspace/process/children.hpp"
@@ -18,7 +18,7 @@
 
 namespace opspace::sweep {
 
-namespace fs = boost::filesystem;
+namespace fs = std::filesystem;
 
 namespace {
 

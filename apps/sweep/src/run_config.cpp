@@ -1,8 +1,7 @@
 #include "opspace/sweep/run_config.hpp"
 
 #include <algorithm>
-
-#include <boost/filesystem.hpp>
+#include <filesystem>
 
 #include "opspace/error.hpp"
 #include "opspace/plugin/host.hpp"
@@ -12,7 +11,7 @@
 
 namespace opspace::sweep {
 
-namespace fs = boost::filesystem;
+namespace fs = std::filesystem;
 
 const std::vector<std::string>& fixedColumns() {
   static const std::vector<std::string> c = {"run_id",     "idx",        "point",
@@ -51,7 +50,7 @@ YAML::Node inheritedBlock(const std::string& file, const std::string& key, int d
   const YAML::Node root = YAML::LoadFile(file);
   if (root[key]) return YAML::Clone(root[key]);
   if (!root["base"] || depth > 16) return YAML::Node();
-  const fs::path base = fs::absolute(root["base"].as<std::string>(), fs::path(file).parent_path());
+  const fs::path base = fs::absolute(fs::path(file).parent_path() / root["base"].as<std::string>());
   return inheritedBlock(base.string(), key, depth + 1);
 }
 

@@ -2,9 +2,8 @@
 
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
-
-#include <boost/filesystem.hpp>
 
 #include "opspace/error.hpp"
 #include "opspace/json_writer.hpp"
@@ -13,7 +12,7 @@
 
 namespace opspace::sweep {
 
-namespace fs = boost::filesystem;
+namespace fs = std::filesystem;
 
 std::string shardFile(const std::string& dir, long shard, long of, const char* ext) {
   return dir + "/results/shard-" + std::to_string(shard) + "-of-" + std::to_string(of) + ext;

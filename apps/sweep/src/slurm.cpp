@@ -2,11 +2,10 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 
 #include <unistd.h>
-
-#include <boost/filesystem.hpp>
 
 #include "opspace/error.hpp"
 #include "opspace/process/children.hpp"
@@ -15,7 +14,7 @@
 
 namespace opspace::sweep {
 
-namespace fs = boost::filesystem;
+namespace fs = std::filesystem;
 
 namespace {
 

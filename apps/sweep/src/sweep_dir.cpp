@@ -1,11 +1,10 @@
 #include "opspace/sweep/sweep_dir.hpp"
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 
 #include <unistd.h>
-
-#include <boost/filesystem.hpp>
 
 #include "opspace/error.hpp"
 #include "opspace/json_writer.hpp"
@@ -14,7 +13,7 @@
 
 namespace opspace::sweep {
 
-namespace fs = boost::filesystem;
+namespace fs = std::filesystem;
 
 std::string sweepDir(const std::string& dir, bool must_exist) {
   if (dir.empty()) throw ConfigError("--out: expected a folder, got an empty path");

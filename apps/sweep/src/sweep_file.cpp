@@ -2,10 +2,9 @@
 
 #include <climits>
 #include <cmath>
+#include <filesystem>
 #include <random>
 #include <set>
-
-#include <boost/filesystem.hpp>
 
 #include "opspace/error.hpp"
 #include "opspace/names.hpp"
@@ -13,7 +12,7 @@
 
 namespace opspace::sweep {
 
-namespace fs = boost::filesystem;
+namespace fs = std::filesystem;
 
 const char* axisTypeName(AxisType t) {
   switch (t) {
@@ -143,7 +142,7 @@ std::vector<T> choose(const YamlNode& root, const char* key, const std::vector<T
 void readBench(const YamlNode& root, SweepConfig& s) {
   const YamlNode b = root.at("bench");
   s.bench_file =
-      fs::absolute(b.asString(), fs::path(s.file).parent_path()).lexically_normal().string();
+      fs::absolute(fs::path(s.file).parent_path() / b.asString()).lexically_normal().string();
   try {
     s.bench = loadBench(s.bench_file);
   } catch (const ConfigError& e) {
