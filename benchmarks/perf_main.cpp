@@ -121,7 +121,8 @@ void BM_Strategy(benchmark::State& st, const StrategyCase* c, const State* s) {
                            potential_ptrs.data(),
                            potential_ptrs.size(),
                            t,
-                           kDt};
+                           kDt,
+                           20.0};
     decideAndCompute(*strategy, in, out);
     benchmark::DoNotOptimize(out.tau);
     benchmark::ClobberMemory();

@@ -20,7 +20,6 @@ class @CLASS@ final : public opspace::Strategy {
   /// The parameters as configure() keeps them.
   struct Config {
     double rcond_min = 1e-12;
-    double fallback_kd = 20.0;
   };
   // What a scenario may set under `strategy: {name: @NAME@, params: {...}}`, declared once: each
   // entry is the schema line the host checks (key, type, range; `opspace plugins --describe`
@@ -60,11 +59,8 @@ const opspace::ParamTable<@CLASS@::Config>& @CLASS@::params() {
       opspace::ParamTable<Config>()
           .real("rcond_min", 1e-12, "", 0.0, 1e-2,
                 "Reciprocal condition of J A^-1 J^T below which the torque falls back to "
-                "b + g - A kd q'",
-                &Config::rcond_min)
-          .real("fallback_kd", 20.0, "1/s", 0.0, 1e3,
-                "Joint damping of the fallback torque when the solve is singular",
-                &Config::fallback_kd);
+                "b + g - A kd q' (kd: the host's safety.fallback_kd_per_s)",
+                &Config::rcond_min);
   return t;
 }
 
@@ -82,7 +78,7 @@ void @CLASS@::compute(const opspace::StrategyInput& in, opspace::StrategyOutput&
   out.status = opspace::computeTaskInertia(in.data, ws_, 0.0, c_.rcond_min);
   if (out.status != opspace::SolveStatus::kOk) {  // Lambda^-1 cannot be factored: hold
     out.mode = "singular_hold";
-    out.tau = opspace::computeSafeHoldTorque(in.data, c_.fallback_kd);
+    out.tau = opspace::computeSafeHoldTorque(in.data, in.safe_hold_kd);
     return;
   }
   const opspace::Vec6 gamma0 = opspace::computePotentialsTorque(in, f_star, out.singular);
@@ -106,12 +102,10 @@ const char* const kStrategyTest =
 
 TEST(@CLASS@, SchemaAndDefaultsAreTheTable) {
   const opspace::ParamSchema s = @CLASS@::schema();
-  ASSERT_EQ(s.specs().size(), 2u);
+  ASSERT_EQ(s.specs().size(), 1u);
   EXPECT_EQ(s.specs()[0].name, "rcond_min");
-  EXPECT_EQ(s.specs()[1].name, "fallback_kd");
   const @CLASS@::Config c = @CLASS@::params().read(opspace::defaultParams(s));
   EXPECT_EQ(c.rcond_min, 1e-12);
-  EXPECT_EQ(c.fallback_kd, 20.0);
 }
 )tpl";
 

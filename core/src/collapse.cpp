@@ -147,7 +147,7 @@ void computeCollapsedControl(const StrategyInput& in, const CollapseSpec& spec,
     return;
   }
   const SolveStatus status = computeCollapsedTaskInertia(in.data, ws, fallback.rcond_min);
-  finishOscCycle(in, ws.osc, status, f_star, fallback, out);
+  finishOscCycle(in, ws.osc, status, f_star, out);
 }
 
 double collapsedSigmaMin(const CollapseWorkspace& ws, unsigned linear_rows, double length_m) {

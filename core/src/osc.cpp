@@ -96,15 +96,11 @@ Vec6 computePotentialsTorque(const StrategyInput& in, const Vec6& task_accel,
 }
 
 const ParamTable<OscFallback>& oscFallbackParams() {
-  static const ParamTable<OscFallback> t =
-      ParamTable<OscFallback>()
-          .real("rcond_min", 1e-12, "", 0.0, 1e-2,
-                "Reciprocal condition of J A^-1 J^T below which the solve reports 'singular' "
-                "and the torque falls back to b + g - A kd q'",
-                &OscFallback::rcond_min)
-          .real("fallback_kd", 20.0, "1/s", 0.0, 1e3,
-                "Joint damping of the fallback torque when the solve is singular",
-                &OscFallback::fallback_kd);
+  static const ParamTable<OscFallback> t = ParamTable<OscFallback>().real(
+      "rcond_min", 1e-12, "", 0.0, 1e-2,
+      "Reciprocal condition of J A^-1 J^T below which the solve reports 'singular' "
+      "and the torque falls back to b + g - A kd q' (kd: safety.fallback_kd_per_s)",
+      &OscFallback::rcond_min);
   return t;
 }
 
@@ -117,11 +113,11 @@ OscFallback oscFallbackFromParams(const Params& p) {
 }
 
 void finishOscCycle(const StrategyInput& in, const OscWorkspace& ws, SolveStatus status,
-                    const Vec6& task_accel, const OscFallback& fallback, StrategyOutput& out) {
+                    const Vec6& task_accel, StrategyOutput& out) {
   out.status = status;
   if (status != SolveStatus::kOk) {
     out.mode = "singular_hold";
-    out.tau = computeSafeHoldTorque(in.data, fallback.fallback_kd);
+    out.tau = computeSafeHoldTorque(in.data, in.safe_hold_kd);
     return;
   }
   const Vec6 gamma0 = computePotentialsTorque(in, task_accel, out.singular);

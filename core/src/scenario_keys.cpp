@@ -236,7 +236,8 @@ std::vector<ScenarioKey> plantKeys() {
             OPSPACE_REAL(plant.integrator_accuracy)),
       map("safety", "what the host does when a plugin fails"),
       typed("safety.fallback_kd_per_s", kReal, 0.0, 1e3,
-            "damping of the safe hold after a plugin failure: b + g - A kd q' (1/s)",
+            "damping of the safe hold, the host's after a plugin failure and a strategy's when "
+            "its task cannot be solved: b + g - A kd q' (1/s)",
             OPSPACE_REAL(safety.fallback_kd_per_s)),
       typed("safety.compute_budget_us", kReal, 0.0, 1e6,
             "> 0: a compute slower than this fails the run, naming the plugin (us)",

@@ -30,7 +30,7 @@ using Mat63 = Eigen::Matrix<double, 6, 3>;
 class TaskPriority final : public opspace::Strategy {
  public:
   struct Config {
-    double ratio_on = 0.02, damping_max = 0.05, fallback_kd = 20.0;
+    double ratio_on = 0.02, damping_max = 0.05;
   };
   // Each parameter once: its schema line and the Config field its value goes to.
   static const opspace::ParamTable<Config>& params() {
@@ -41,10 +41,7 @@ class TaskPriority final : public opspace::Strategy {
                   &Config::ratio_on)
             .real("damping_max", 0.05, "", 0.0, 10.0,
                   "Damping at a singular level, over the mean eigenvalue of its J A^-1 J^T",
-                  &Config::damping_max)
-            .real("fallback_kd", 20.0, "1/s", 0.0, 1e3,
-                  "Joint damping of the safe hold b + g - A kd q' if a level cannot be factored",
-                  &Config::fallback_kd);
+                  &Config::damping_max);
     return t;
   }
   static opspace::ParamSchema schema() { return params().schema(); }
@@ -85,7 +82,7 @@ class TaskPriority final : public opspace::Strategy {
     if (llt_p.info() != Eigen::Success || llt_o.info() != Eigen::Success) {
       out.status = opspace::SolveStatus::kSingular;
       out.mode = "singular_hold";
-      out.tau = opspace::computeSafeHoldTorque(d, c_.fallback_kd);
+      out.tau = opspace::computeSafeHoldTorque(d, in.safe_hold_kd);
       return;
     }
     opspace::Mat3 Lo = opspace::Mat3::Identity();

@@ -56,7 +56,7 @@ void Dls::compute(const StrategyInput& in, StrategyOutput& out) {
   out.rows_removed = 0;
   out.singularity_type = 0;
   const SolveStatus status = computeTaskInertia(in.data, ws_, damping_sq, c_.fallback.rcond_min);
-  finishOscCycle(in, ws_, status, f_star, c_.fallback, out);
+  finishOscCycle(in, ws_, status, f_star, out);
 }
 
 }  // namespace opspace::strategies

@@ -102,7 +102,7 @@ void JointFallback::operationalSpace(const StrategyInput& in, StrategyOutput& ou
   ws_.Jdot_qdot = in.data.Jdot_qdot_0;
   out.mode = "osc";
   const SolveStatus status = computeTaskInertia(in.data, ws_, 0.0, c_.fallback.rcond_min);
-  finishOscCycle(in, ws_, status, f_star, c_.fallback, out);
+  finishOscCycle(in, ws_, status, f_star, out);
 }
 
 }  // namespace opspace::strategies

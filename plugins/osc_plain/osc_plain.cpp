@@ -16,7 +16,7 @@ void OscPlain::compute(const StrategyInput& in, StrategyOutput& out) {
   out.rows_removed = 0;
   out.singularity_type = 0;
   const SolveStatus status = computeTaskInertia(in.data, ws_, 0.0, fallback_.rcond_min);
-  finishOscCycle(in, ws_, status, f_star, fallback_, out);
+  finishOscCycle(in, ws_, status, f_star, out);
 }
 
 }  // namespace opspace::strategies

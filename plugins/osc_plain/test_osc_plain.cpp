@@ -37,11 +37,13 @@ TEST(OscPlain, TorqueIsTheOperationalSpaceFormula) {
 }
 
 TEST(OscPlain, SafeHoldAtTheWristLock) {
-  auto s = makeStrategy<strategies::OscPlain>({{"rcond_min", 1e-6}, {"fallback_kd", 15.0}});
+  auto s = makeStrategy<strategies::OscPlain>({{"rcond_min", 1e-6}});
   std::mt19937 rng(5);
   Cycle c(singularPoses()[2].q, randomVec6(rng, 0.5));  // q5 = 0: J_0 loses rank
+  StrategyInput in = c.input();
+  in.safe_hold_kd = 15.0;  // the host's safety.fallback_kd_per_s
   StrategyOutput out;
-  decideAndCompute(*s, c.input(), out);
+  decideAndCompute(*s, in, out);
   EXPECT_EQ(out.status, SolveStatus::kSingular);
   EXPECT_STREQ(out.mode, "singular_hold");
   const Vec6 expected = c.data.b + c.data.g - 15.0 * (c.data.A * c.data.qd);
@@ -50,11 +52,9 @@ TEST(OscPlain, SafeHoldAtTheWristLock) {
 
 TEST(OscPlain, SchemaIsTheFallbackParameters) {
   const ParamSchema s = strategies::OscPlain::schema();
-  ASSERT_EQ(s.specs().size(), 2u);
+  ASSERT_EQ(s.specs().size(), 1u);  // its safe-hold gain is the host's (StrategyInput)
   EXPECT_EQ(s.specs()[0].name, "rcond_min");
   EXPECT_EQ(std::get<double>(s.specs()[0].default_value), 1e-12);
-  EXPECT_EQ(s.specs()[1].name, "fallback_kd");
-  EXPECT_EQ(std::get<double>(s.specs()[1].default_value), 20.0);
 }
 
 }  // namespace

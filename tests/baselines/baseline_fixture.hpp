@@ -34,7 +34,7 @@ struct Scene {
 
   void setState(const Vec6& q, const Vec6& qd) { computeAll(model, data, q, qd); }
   StrategyInput input() const {
-    return StrategyInput{model, data, desired, gains, compensation, nullptr, 0, t, dt};
+    return StrategyInput{model, data, desired, gains, compensation, nullptr, 0, t, dt, 20.0};
   }
   StrategyOutput run(Strategy& s) const {
     StrategyOutput out;

@@ -53,7 +53,7 @@ class Host : public ::testing::Test {
     const TaskTarget target;
     const TaskGains gains;
     const StrategyInput in{model,   data, target, gains, NullSpaceCompensation::kFull,
-                           nullptr, 0,    0.0,    1e-3};
+                           nullptr, 0,    0.0,    1e-3,  20.0};
     StrategyOutput out;
     decideAndCompute(s, in, out);
     return out;

@@ -105,7 +105,7 @@ struct Cycle {
     target.pose = data.T_0c;
   }
   StrategyInput input(NullSpaceCompensation comp = NullSpaceCompensation::kFull) const {
-    return StrategyInput{pumaModel(), data, target, gains, comp, potentials, 1, 0.0, 1e-3};
+    return StrategyInput{pumaModel(), data, target, gains, comp, potentials, 1, 0.0, 1e-3, 20.0};
   }
   Data data;
   TaskTarget target;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <regex>
 #include <string>
@@ -13,14 +14,12 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include <boost/filesystem.hpp>
-
 #include "process.hpp"
 
 namespace opspace::test {
 namespace {
 
-namespace fs = boost::filesystem;
+namespace fs = std::filesystem;
 
 const std::string kExe = OPSPACE_EXE;
 const std::string kSource = OPSPACE_SOURCE_DIR;
@@ -343,17 +342,17 @@ std::vector<Case> cases() {
        "key 'strategy.name': /nonexistent/opspace_x.so: no such plugin library"},
       {"PluginUnknownParam", scenario({{"strategy", "{name: osc_plain, params: {nope: 1}}"}}),
        "key 'strategy.params.nope': unknown parameter of plugin 'osc_plain', expected one of: "
-       "rcond_min, fallback_kd"},
+       "rcond_min"},
       {"PluginParamOutOfRange",
        scenario({{"strategy", "{name: osc_plain, params: {rcond_min: 5}}"}}),
        "key 'strategy.params.rcond_min': expected a number in [0, 0.01], got '5'"},
       {"PluginParamWrongType",
-       scenario({{"strategy", "{name: osc_plain, params: {fallback_kd: fast}}"}}),
-       "key 'strategy.params.fallback_kd': expected a number for parameter 'fallback_kd' of plugin "
+       scenario({{"strategy", "{name: osc_plain, params: {rcond_min: fast}}"}}),
+       "key 'strategy.params.rcond_min': expected a number for parameter 'rcond_min' of plugin "
        "'osc_plain', got 'fast'"},
       {"PluginParamNotFinite",
-       scenario({{"strategy", "{name: osc_plain, params: {fallback_kd: .nan}}"}}),
-       "key 'strategy.params.fallback_kd': expected a finite number for parameter 'fallback_kd'"},
+       scenario({{"strategy", "{name: osc_plain, params: {rcond_min: .nan}}"}}),
+       "key 'strategy.params.rcond_min': expected a finite number for parameter 'rcond_min'"},
       {"PluginParamsNotAMap", scenario({{"strategy", "{name: osc_plain, params: [1, 2]}"}}),
        "key 'strategy.params': expected a map of parameters, got a sequence of 2"},
       {"PotentialParamOutOfRange",

@@ -75,6 +75,7 @@ ControlSettings controlSettings(const Scenario& s, const std::vector<NullSpacePo
   c.num_potentials = pots.size();
   c.dt = s.dt();
   c.restart_min_duration_s = s.restart_min_duration_s;
+  c.safe_hold_kd = s.safety.fallback_kd_per_s;
   return c;
 }
 

@@ -74,8 +74,9 @@ bool decideAndReanchor(Strategy& strategy, const Model& model, const Data& data,
 void computeTorque(Strategy& strategy, const Model& model, const Data& data,
                    const ControlSettings& c, double t, bool count_allocs, ControlCycle& cycle) {
   Meter meter(count_allocs);
-  const StrategyInput in{
-      model, data, cycle.desired, c.gains, c.compensation, c.potentials, c.num_potentials, t, c.dt};
+  const StrategyInput in{model,          data,          cycle.desired,    c.gains,
+                         c.compensation, c.potentials,  c.num_potentials, t,
+                         c.dt,           c.safe_hold_kd};
   meter.start();
   guarded("compute", cycle, [&] { strategy.compute(in, cycle.out); });
   meter.stop(cycle);

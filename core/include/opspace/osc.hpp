@@ -62,11 +62,10 @@ Vec6 computeNullSpaceTorque(const OscWorkspace& ws, const Vec6& gamma0);
 Vec6 computePotentialsTorque(const StrategyInput& in, const Vec6& task_accel,
                              const SingularitySet& singular);
 
-/// What every task-solving strategy does when Lambda^-1 cannot be factored (parameters
-/// rcond_min and fallback_kd, declared once by addOscFallbackParams).
+/// When every task-solving strategy gives up on Lambda^-1 (parameter rcond_min, declared once by
+/// addOscFallbackParams); it then holds with StrategyInput::safe_hold_kd.
 struct OscFallback {
-  double rcond_min = 1e-12;   ///< Reciprocal condition of Lambda^-1 below which it is 'singular'.
-  double fallback_kd = 20.0;  ///< 1/s: damping of the safe hold b + g - A kd q'.
+  double rcond_min = 1e-12;  ///< Reciprocal condition of Lambda^-1 below which it is 'singular'.
 };
 const ParamTable<OscFallback>& oscFallbackParams();
 void addOscFallbackParams(ParamSchema& schema);
@@ -74,9 +73,10 @@ OscFallback oscFallbackFromParams(const Params& params);
 
 /// The end of a strategy's cycle on a solved workspace (J, F*, J'q' set, `status` from
 /// computeTaskInertia): kOk gives the potentials through N^T and the OSC torque; otherwise the
-/// safe hold with mode "singular_hold". Sets out.tau, out.status (and out.mode on fallback).
+/// safe hold (kd = in.safe_hold_kd), mode "singular_hold". Sets out.tau, out.status (out.mode on
+/// the hold).
 void finishOscCycle(const StrategyInput& in, const OscWorkspace& ws, SolveStatus status,
-                    const Vec6& task_accel, const OscFallback& fallback, StrategyOutput& out);
+                    const Vec6& task_accel, StrategyOutput& out);
 
 /// Fallback torque when the task cannot be solved: b + g plus mass-scaled joint damping
 /// -A k_d q' (k_d in 1/s).

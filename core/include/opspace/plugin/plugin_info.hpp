@@ -11,7 +11,7 @@
 /// 2: Strategy::decide (the re-anchor decided before compute); StrategyOutput::restart_trajectory
 /// removed. 3: PluginInfo::fingerprint.
 #ifndef OPSPACE_INTERFACE_VERSION
-#define OPSPACE_INTERFACE_VERSION 3
+#define OPSPACE_INTERFACE_VERSION 4
 #endif
 
 #define OPSPACE_STR_(x) #x

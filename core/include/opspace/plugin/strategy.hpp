@@ -29,6 +29,10 @@ struct StrategyInput {
   std::size_t num_potentials;
   double t;   ///< Time since the start of the run (s).
   double dt;  ///< Control period (s).
+  /// k_d (1/s) of the safe hold b + g - A k_d q' (computeSafeHoldTorque) for a strategy that
+  /// cannot solve its task: the scenario's safety.fallback_kd_per_s, the gain of the host's own
+  /// hold after a plugin failure, so there is one safe-hold gain.
+  double safe_hold_kd;
 };
 
 struct StrategyOutput {

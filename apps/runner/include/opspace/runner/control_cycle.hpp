@@ -22,6 +22,7 @@ struct ControlSettings {
   std::size_t num_potentials = 0;
   double dt = 1e-3;                     ///< Control period (s).
   double restart_min_duration_s = 0.0;  ///< Shortest restart segment (scenario key).
+  double safe_hold_kd = 20.0;           ///< safety.fallback_kd_per_s (1/s), for StrategyInput.
 };
 
 /// What one cycle produced.
