@@ -2,10 +2,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <random>
 #include <sstream>
-
-#include <boost/filesystem.hpp>
 
 #include "opspace/error.hpp"
 #include "opspace/robot_model.hpp"
@@ -30,8 +29,8 @@ long Scenario::cycles() const {
 namespace {
 
 std::string canonicalFile(const std::string& path) {
-  boost::system::error_code ec;
-  const boost::filesystem::path p = boost::filesystem::weakly_canonical(path, ec);
+  std::error_code ec;
+  const std::filesystem::path p = std::filesystem::weakly_canonical(path, ec);
   return ec ? path : p.string();
 }
 
@@ -54,7 +53,7 @@ Scenario parseWithBase(const YamlNode& root, const std::string& dir,
     chain.push_back(canonical);
     try {
       const YamlNode base_root = YamlNode::loadFile(path);
-      s = parseWithBase(base_root, boost::filesystem::path(path).parent_path().string(), chain);
+      s = parseWithBase(base_root, std::filesystem::path(path).parent_path().string(), chain);
     } catch (const ConfigError& e) {
       base.failMessage(std::string("in base scenario: ") + e.what());
     }
@@ -94,7 +93,7 @@ Scenario parseScenario(const YamlNode& root, const std::string& dir) {
 
 Scenario loadScenario(const std::string& path) {
   const YamlNode root = YamlNode::loadFile(path);
-  return parseScenario(root, boost::filesystem::path(path).parent_path().string());
+  return parseScenario(root, std::filesystem::path(path).parent_path().string());
 }
 
 namespace {
@@ -174,6 +173,27 @@ Trajectory buildTrajectory(const Scenario& s) {
   return Trajectory(start, wps, 0.0);
 }
 
+namespace {
+
+/// What metrics.window_from contributes: the window scenario's content (its canonical text, one
+/// level: the window is that scenario's own path), not its absolute path, so that a twin's hash
+/// does not depend on where the files live and changes when its sibling does. "" without one.
+std::string windowIdentity(const Scenario& s) {
+  if (s.metrics.window_from.empty()) return "";
+  Scenario w;
+  try {
+    w = loadScenario(s.metrics.window_from);
+  } catch (const ConfigError& e) {
+    const std::string at =
+        s.metrics.window_from_at.empty() ? s.metrics.window_from : s.metrics.window_from_at;
+    throw ConfigError(at + ": in the window_from scenario: " + e.what());
+  }
+  w.metrics.window_from.clear();
+  return "scenario:" + hashText(canonicalText(w));
+}
+
+}  // namespace
+
 std::string canonicalText(const Scenario& s) {
   std::ostringstream os;
   os.precision(17);
@@ -225,7 +245,7 @@ std::string canonicalText(const Scenario& s) {
     os << *s.goal.settle_s;
   else
     os << "derived";
-  os << " window_from=" << s.metrics.window_from << "\n";
+  os << " window_from=" << windowIdentity(s) << "\n";
   return os.str();
 }
 

@@ -5,10 +5,13 @@
 #include <gtest/gtest.h>
 
 #include <climits>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
 #include <string>
+
+#include <unistd.h>
 
 #include "opspace/error.hpp"
 #include "opspace/json_writer.hpp"
@@ -221,6 +224,27 @@ TEST(ScenarioKeys, ConfigHashOfShippedScenariosIsUnchanged) {
             "a68bce1ef6b77210");
   EXPECT_EQ(hashText(canonicalText(loadScenario(kScenarios + "/ideal/wrist_escape.yaml"))),
             "94051607b18b5a7e");
+}
+
+// A twin's hash names its window_from sibling by content: the same files in two folders give the
+// same hash (no absolute path in the text), and an edit of the sibling changes it.
+TEST(ScenarioKeys, WindowFromEntersTheHashByContentNotPath) {
+  const std::filesystem::path root = std::filesystem::temp_directory_path() /
+                                     ("opspace_window_hash_" + std::to_string(::getpid()));
+  auto write = [](const std::filesystem::path& dir, const std::string& sibling_extra) {
+    std::filesystem::create_directories(dir);
+    std::ofstream(dir / "s.yaml") << "base: " << kScenarios << "/ideal/wrist_escape.yaml\n"
+                                  << sibling_extra;
+    std::ofstream(dir / "t.yaml") << "base: " << kScenarios << "/ideal/wrist_escape_twin.yaml\n"
+                                  << "metrics: {window_from: s.yaml}\n";
+    return hashText(canonicalText(loadScenario((dir / "t.yaml").string())));
+  };
+  const std::string a = write(root / "a", "");
+  const std::string b = write(root / "b" / "deeper", "");
+  const std::string c = write(root / "c", "duration_s: 3.5\n");
+  std::filesystem::remove_all(root);
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, c);
 }
 
 }  // namespace

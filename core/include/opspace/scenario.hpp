@@ -127,7 +127,8 @@ RobotDescription perturbedModel(const Scenario& scenario, unsigned long seed);
 /// The trajectory of the scenario, from the pose at q0.
 Trajectory buildTrajectory(const Scenario& scenario);
 
-/// A canonical text of the resolved scenario (every value, defaults included), for hashing.
+/// A canonical text of the resolved scenario (every value, defaults included), for hashing; a
+/// metrics.window_from scenario enters by its content, not its path (no location in the text).
 std::string canonicalText(const Scenario& scenario);
 /// FNV-1a 64-bit hash, as 16 hex digits.
 std::string hashText(const std::string& text);
