@@ -21,9 +21,9 @@ string(REPLACE "-DNDEBUG" "" CMAKE_CXX_FLAGS_RELWITHDEBINFO "${CMAKE_CXX_FLAGS_R
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
-# OPSPACE_FUZZ: a Clang build of opspace_core and the libFuzzer targets of tests/fuzz only (no
+# OPSPACE_FUZZ: a Clang build of the core layers and the libFuzzer targets of tests/fuzz only (no
 # Simbody, apps or plugins), configured by tests/fuzz/run_fuzz.sh for the fuzz_loaders test.
-option(OPSPACE_FUZZ "Build only opspace_core and the libFuzzer targets (Clang)" OFF)
+option(OPSPACE_FUZZ "Build only the core layers (opspace_math ... opspace_config) and the libFuzzer targets (Clang)" OFF)
 if(OPSPACE_FUZZ)
   include(tests/fuzz/FuzzBuild.cmake)
   return()

@@ -5,11 +5,11 @@
 find_package(benchmark REQUIRED)
 
 add_executable(opspace_perf perf_main.cpp plant_perf.cpp perf_engines.cpp)
-target_link_libraries(opspace_perf PRIVATE opspace_core opspace_runner opspace_sim
+target_link_libraries(opspace_perf PRIVATE opspace_config opspace_runner opspace_plant
                       opspace_alloc_counter opspace_warnings ${Simbody_LIBRARIES})
-# plant_perf.cpp builds the bare chain from the plant's own system builder (sim/src) and includes
+# plant_perf.cpp builds the bare chain from the plant's own system builder (sim/plant/src) and includes
 # Simbody: never with NDEBUG (docs/toolchain.md).
-target_include_directories(opspace_perf PRIVATE ${CMAKE_SOURCE_DIR}/sim/src)
+target_include_directories(opspace_perf PRIVATE ${CMAKE_SOURCE_DIR}/sim/plant/src)
 target_include_directories(opspace_perf SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})
 set_source_files_properties(plant_perf.cpp PROPERTIES COMPILE_OPTIONS -UNDEBUG)
 if(TARGET benchmark::benchmark_main)

@@ -5,8 +5,9 @@
 
 #include <string>
 
+#include "opspace/config/robot_file.hpp"
+#include "opspace/plant/engine.hpp"
 #include "opspace/runner/closed_loop.hpp"
-#include "opspace/sim/engine.hpp"
 
 namespace opspace {
 namespace {

@@ -9,12 +9,12 @@
 #include <string>
 #include <vector>
 
-#include "opspace/alloc_counter.hpp"
+#include "opspace/config/plugin_params.hpp"
+#include "opspace/config/robot_file.hpp"
+#include "opspace/math/alloc_counter.hpp"
+#include "opspace/math/robot_model.hpp"
 #include "opspace/plugin/host.hpp"
 #include "opspace/plugin/strategy.hpp"
-#include "opspace/robot_description.hpp"
-#include "opspace/robot_model.hpp"
-#include "opspace/yaml_node.hpp"
 
 namespace {
 
@@ -90,7 +90,8 @@ void BM_Strategy(benchmark::State& st, const StrategyCase* c, const State* s) {
   if (c->params)
     params = std::make_unique<YamlNode>(
         YamlNode::loadString(std::string("params: ") + c->params, "perf").at("params"));
-  PluginHandle<Strategy> strategy = host.createStrategy(c->plugin, params.get(), model);
+  const YamlParams yaml_params(params.get());
+  PluginHandle<Strategy> strategy = host.createStrategy(c->plugin, &yaml_params, model);
   std::vector<PluginHandle<NullSpacePotential>> potentials;
   if (c->potentials)
     for (const char* p : {"wrist_escape", "head_escape", "elbow_escape"})

@@ -9,10 +9,10 @@
 #include <memory>
 #include <string>
 
-#include "opspace/robot_description.hpp"
+#include "opspace/config/robot_file.hpp"
+#include "opspace/config/scenario.hpp"
+#include "opspace/plant/plant.hpp"
 #include "opspace/runner/closed_loop.hpp"
-#include "opspace/scenario.hpp"
-#include "opspace/sim/plant.hpp"
 #include "puma_system.hpp"
 
 namespace {

@@ -1,6 +1,8 @@
 # Install rules and the CMake package, so that `cmake --install build --prefix P` gives
 #   P/bin/opspace                         the command (RUNPATH $ORIGIN/../lib)
-#   P/lib/libopspace_core.so              the core library (exported as opspace::core)
+#   P/lib/libopspace_{math,puma,plugin}.so  the plugin SDK (exported as opspace::plugin, which
+#                                         brings opspace::puma and opspace::math)
+#   P/lib/libopspace_config.so            the YAML layer of the program (not exported)
 #   P/lib/opspace/plugins/opspace_*.so    the bundled plugins (install rule in opspace_add_plugin)
 #   P/include/opspace/...                 the public headers
 #   P/share/opspace/{robots,configs,scripts/report.py}, python/opspace_report (the report)
@@ -17,10 +19,15 @@ set(OPSPACE_CMAKE_INSTALL_DIR lib/cmake/opspace)
 set(OPSPACE_SDK_DIR ${CMAKE_BINARY_DIR}/sdk)
 
 # --- programs, library, headers, data -------------------------------------------------------
-set_target_properties(opspace_core PROPERTIES EXPORT_NAME core)
-install(TARGETS opspace_core EXPORT opspaceTargets
-        LIBRARY DESTINATION lib
-        INCLUDES DESTINATION include)
+# The SDK: math, puma and plugin; nothing of config or the runner.
+foreach(_opspace_layer IN ITEMS math puma plugin)
+  set_target_properties(opspace_${_opspace_layer} PROPERTIES EXPORT_NAME ${_opspace_layer})
+  install(TARGETS opspace_${_opspace_layer} EXPORT opspaceTargets
+          LIBRARY DESTINATION lib
+          INCLUDES DESTINATION include)
+endforeach()
+# The program's own library (not part of the SDK: no headers, no export).
+install(TARGETS opspace_config LIBRARY DESTINATION lib)
 # The SDK headers: exactly those hashed into the fingerprint (OPSPACE_SDK_INCLUDE_DIRS, set in
 # plugins/CMakeLists.txt), each root's opspace/ folder into include/.
 foreach(_opspace_sdk_root IN LISTS OPSPACE_SDK_INCLUDE_DIRS)
@@ -73,7 +80,7 @@ set(OPSPACE_HOST_SANITIZE ${OPSPACE_SANITIZE})
 
 # --- the host's interface version and ABI tag: from the built library ------------------------
 add_executable(opspace_abi_info ${PROJECT_SOURCE_DIR}/cmake/opspace_abi_info.cpp)
-target_link_libraries(opspace_abi_info PRIVATE opspace_core opspace_warnings)
+target_link_libraries(opspace_abi_info PRIVATE opspace_plugin opspace_warnings)
 set_target_properties(opspace_abi_info PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${OPSPACE_SDK_DIR})
 add_custom_command(OUTPUT ${OPSPACE_SDK_DIR}/opspaceAbi.cmake
                    COMMAND opspace_abi_info ${OPSPACE_SDK_DIR}/opspaceAbi.cmake

@@ -8,7 +8,7 @@
 #
 #   TESTS       GoogleTest sources of the plugin's own test: one program test_<name> (GTest::gtest
 #               and gtest_main) built from them and the plugin's SOURCES but register.cpp (so a test
-#               may use the class directly), linked to opspace::core and TEST_LIBS, registered
+#               may use the class directly), linked to opspace::plugin and TEST_LIBS, registered
 #               with CTest per test case (gtest_discover_tests; call enable_testing() first). It
 #               depends on the plugin library, which a test can also load through the host from
 #               OPSPACE_TEST_PLUGIN_FILE (the library's path). Not built when OPSPACE_BUILD_TESTS
@@ -25,7 +25,7 @@
 #
 # Every plugin: C++17, hidden visibility (only the Boost.DLL entry points of register.hpp, and
 # the few Boost types marked visible, are exported), -fno-gnu-unique (below), linked to
-# opspace::core (an ALIAS of opspace_core in the build tree, the imported target of the package).
+# opspace::plugin (an ALIAS of opspace_plugin in the build tree, the imported target of the package).
 #
 # Built against the installed package, a plugin also gets what the host was built with, as
 # recorded in the package (opspaceBuildInfo.cmake): the same NDEBUG state (the host's Release
@@ -34,13 +34,14 @@
 # tag), EIGEN_NO_DEBUG in Release, the sanitizers if the host has them, and the warning flags of
 # the opspace tree (-Werror when OPSPACE_PLUGIN_WERROR is ON). At configure time the first call
 # compiles a probe with this project's flags and compares the interface version and ABI tag it
-# gets with the host's (opspaceAbi.cmake, written by the built libopspace_core); a difference
+# gets with the host's (opspaceAbi.cmake, written by the built libopspace_plugin); a difference
 # stops with both values named, instead of a plugin the host refuses at load.
 
 # opspace_sdk_headers_hash(<out> <root>...): the first 16 hex digits of the SHA-256 of every
 # <root>/opspace/**/*.hpp, by path relative to its root and content (sorted by path): the headers
-# part of the fingerprint (plugin_info.hpp). The same text in the opspace tree (core/include) and
-# in an installed prefix (include/) gives the same hash. Editing one of them re-runs CMake.
+# part of the fingerprint (plugin_info.hpp). The same text in the opspace tree
+# (core/{math,puma,plugin}/include) and in an installed prefix (include/) gives the same hash.
+# Editing one of them re-runs CMake.
 function(opspace_sdk_headers_hash out)
   set(entries "")
   foreach(root IN LISTS ARGN)
@@ -130,7 +131,7 @@ const char opspace_probe_iface[] = "OPSPACE_PROBE_IFACE[" OPSPACE_STR(OPSPACE_IN
     set(CMAKE_TRY_COMPILE_CONFIGURATION "${config}")
     try_compile(ok "${dir}/build" SOURCES "${dir}/probe.cpp"
                 COMPILE_DEFINITIONS ${defs}
-                LINK_LIBRARIES opspace::core
+                LINK_LIBRARIES opspace::plugin
                 CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF
                 OUTPUT_VARIABLE log
                 COPY_FILE "${dir}/probe.a")
@@ -178,7 +179,7 @@ function(_opspace_add_plugin_test name plugin_target)
   add_executable(${test} ${sources})
   set_target_properties(${test} PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON
                                            CXX_EXTENSIONS OFF)
-  target_link_libraries(${test} PRIVATE opspace::core ${OPSPACE_PLUGIN_TEST_LIBS} ${P_TEST_LIBS}
+  target_link_libraries(${test} PRIVATE opspace::plugin ${OPSPACE_PLUGIN_TEST_LIBS} ${P_TEST_LIBS}
                                         GTest::gtest GTest::gtest_main)
   target_include_directories(${test} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                                              ${OPSPACE_PLUGIN_TEST_INCLUDES})
@@ -226,8 +227,8 @@ function(opspace_add_plugin name)
   if(NOT P_TARGET)
     set(P_TARGET "opspace_${name}")
   endif()
-  if(NOT TARGET opspace::core)
-    _opspace_plugin_fail("opspace_add_plugin(${name}): no target opspace::core "
+  if(NOT TARGET opspace::plugin)
+    _opspace_plugin_fail("opspace_add_plugin(${name}): no target opspace::plugin "
                          "(call find_package(opspace REQUIRED) first)")
   endif()
 
@@ -246,7 +247,7 @@ function(opspace_add_plugin name)
   # them STB_GNU_UNIQUE, which makes glibc never unload the library. Without: dlclose unloads,
   # and a plugin object outliving its handle fails loudly in tests instead of by luck.
   target_compile_options(${P_TARGET} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-fno-gnu-unique>)
-  target_link_libraries(${P_TARGET} PRIVATE opspace::core)
+  target_link_libraries(${P_TARGET} PRIVATE opspace::plugin)
   # The headers' hash of the fingerprint: the opspace tree's (plugins/CMakeLists.txt), else that
   # of the installed headers this plugin compiles against (opspaceConfig.cmake).
   if(NOT OPSPACE_SDK_HEADERS_HASH)

@@ -1,5 +1,5 @@
 // Build helper of the CMake package (cmake/OpspacePackage.cmake): writes the interface version
-// and ABI tag compiled into libopspace_core as opspaceAbi.cmake, which the installed package
+// and ABI tag compiled into libopspace_plugin as opspaceAbi.cmake, which the installed package
 // compares with what opspace_add_plugin would build (cmake/OpspacePlugin.cmake).
 #include <cstdio>
 
@@ -16,7 +16,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   std::fprintf(f,
-               "# Written at build time by opspace_abi_info from the built libopspace_core.\n"
+               "# Written at build time by opspace_abi_info from the built libopspace_plugin.\n"
                "set(OPSPACE_HOST_INTERFACE_VERSION %d)\n"
                "set(OPSPACE_HOST_ABI_TAG \"%s\")\n",
                opspace::hostInterfaceVersion(), opspace::hostAbiTag());

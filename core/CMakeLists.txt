@@ -1,21 +1,24 @@
-# opspace_core: the controller's side (model, OSC maths, plugin interfaces and host, scenarios).
-# Eigen, yaml-cpp, Boost.DLL; never SimTK. Sources: every src/*.cpp.
-file(GLOB OPSPACE_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-add_library(opspace_core SHARED ${OPSPACE_CORE_SOURCES})
-add_library(opspace::core ALIAS opspace_core)
-target_include_directories(opspace_core PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:include>)
-target_link_libraries(opspace_core PUBLIC Eigen3::Eigen yaml-cpp Boost::filesystem ${CMAKE_DL_LIBS}
-                                   PRIVATE opspace_warnings)
-target_compile_definitions(opspace_core PRIVATE
-  OPSPACE_BUILD_PLUGIN_DIR="${OPSPACE_PLUGIN_DIR}"
-  OPSPACE_BUILD_CORE_DIR="$<TARGET_FILE_DIR:opspace_core>")
+# The controller's side in four layers, each a shared library over the ones before it (README
+# "Layout"); never SimTK. Sources: every src/*.cpp of the layer.
+#   math    opspace_math    robot model (Model, Data), OSC maths, collapse, SO(3): Eigen only
+#   puma    opspace_puma    the PUMA's eq. 6 measures, degenerate directions, closed-form IK,
+#                           the singularity detector
+#   plugin  opspace_plugin  plugin interfaces, parameter schema, host, registration (no YAML)
+#   config  opspace_config  YAML: robot description files, scenarios, plugin params blocks
+# The installed SDK (cmake/OpspacePackage.cmake) is math, puma and plugin.
+function(opspace_add_layer name)
+  cmake_parse_arguments(L "" "" "PUBLIC_LIBS;PRIVATE_LIBS" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+  add_library(opspace_${name} SHARED ${sources})
+  add_library(opspace::${name} ALIAS opspace_${name})
+  target_include_directories(opspace_${name} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:include>)
+  target_link_libraries(opspace_${name} PUBLIC ${L_PUBLIC_LIBS}
+                                        PRIVATE ${L_PRIVATE_LIBS} opspace_warnings)
+endfunction()
 
-# Counting operator new for programs that report heap allocations per cycle (not under ASan,
-# which must keep its own allocator). PUBLIC: the tests' allocation checks know it is off.
-add_library(opspace_alloc_counter OBJECT alloc/replace_new.cpp)
-target_link_libraries(opspace_alloc_counter PUBLIC opspace_core PRIVATE opspace_warnings)
-if(OPSPACE_SANITIZE)
-  target_compile_definitions(opspace_alloc_counter PUBLIC OPSPACE_NO_REPLACE_NEW)
-endif()
+add_subdirectory(math)
+add_subdirectory(puma)
+add_subdirectory(plugin)
+add_subdirectory(config)

@@ -6,15 +6,16 @@ include(${PROJECT_SOURCE_DIR}/cmake/OpspacePlugin.cmake)
 # whose opspace/ folders the package installs (cmake/OpspacePackage.cmake installs exactly these).
 # Compiled into the host and into every plugin of this tree (opspace_add_plugin reads the cache
 # variable).
-set(OPSPACE_SDK_INCLUDE_DIRS ${PROJECT_SOURCE_DIR}/core/include CACHE INTERNAL "")
+set(OPSPACE_SDK_INCLUDE_DIRS ${PROJECT_SOURCE_DIR}/core/math/include ${PROJECT_SOURCE_DIR}/core/puma/include
+    ${PROJECT_SOURCE_DIR}/core/plugin/include CACHE INTERNAL "")
 opspace_sdk_headers_hash(_opspace_sdk_hash ${OPSPACE_SDK_INCLUDE_DIRS})
 set(OPSPACE_SDK_HEADERS_HASH "${_opspace_sdk_hash}" CACHE INTERNAL "")
-target_compile_definitions(opspace_core PRIVATE
+target_compile_definitions(opspace_plugin PRIVATE
                            OPSPACE_SDK_HEADERS_HASH="${OPSPACE_SDK_HEADERS_HASH}")
 
 # The plugins' tests share the fixtures of tests/ (the PUMA model, the allocation check, the
 # strategy and potential scenes) and count allocations (opspace_alloc_counter).
-set(OPSPACE_PLUGIN_TEST_LIBS opspace_alloc_counter)
+set(OPSPACE_PLUGIN_TEST_LIBS opspace_config opspace_alloc_counter)
 set(OPSPACE_PLUGIN_TEST_INCLUDES
     ${PROJECT_SOURCE_DIR}/tests/support ${PROJECT_SOURCE_DIR}/tests/potentials
     ${PROJECT_SOURCE_DIR}/tests/baselines ${PROJECT_SOURCE_DIR}/tests/strategies

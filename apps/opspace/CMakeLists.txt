@@ -15,7 +15,7 @@ add_executable(opspace
   snapshot_frames.cpp
   log_options.cpp
 )
-target_link_libraries(opspace PRIVATE opspace_core opspace_runner opspace_sweep opspace_alloc_counter CLI11::CLI11
+target_link_libraries(opspace PRIVATE opspace_config opspace_runner opspace_viewer opspace_sweep opspace_alloc_counter CLI11::CLI11
                                       spdlog::spdlog
                                       opspace_warnings)
 target_compile_definitions(opspace PRIVATE OPSPACE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

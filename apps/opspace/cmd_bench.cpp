@@ -4,7 +4,7 @@
 
 #include "commands.hpp"
 #include "data_dir.hpp"
-#include "opspace/error.hpp"
+#include "opspace/math/error.hpp"
 #include "opspace/process/children.hpp"
 #include "opspace/runner/bench.hpp"
 #include "opspace/runner/bench_out.hpp"

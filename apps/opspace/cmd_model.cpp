@@ -5,9 +5,10 @@
 
 #include "commands.hpp"
 #include "data_dir.hpp"
-#include "opspace/error.hpp"
-#include "opspace/json_writer.hpp"
-#include "opspace/robot_model.hpp"
+#include "opspace/config/json_writer.hpp"
+#include "opspace/config/robot_file.hpp"
+#include "opspace/math/error.hpp"
+#include "opspace/math/robot_model.hpp"
 
 namespace opspace::cli {
 

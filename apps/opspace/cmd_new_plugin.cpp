@@ -17,7 +17,7 @@
 
 #include "commands.hpp"
 #include "new_plugin_sources.hpp"
-#include "opspace/error.hpp"
+#include "opspace/math/error.hpp"
 #include "opspace/plugin/host.hpp"
 
 namespace opspace::cli {

@@ -5,7 +5,7 @@
 #include <limits>
 
 #include "commands.hpp"
-#include "opspace/error.hpp"
+#include "opspace/math/error.hpp"
 #include "opspace/plugin/host.hpp"
 
 namespace opspace::cli {

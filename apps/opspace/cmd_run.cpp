@@ -11,9 +11,9 @@
 
 #include "commands.hpp"
 #include "log_options.hpp"
-#include "opspace/error.hpp"
+#include "opspace/math/error.hpp"
 #include "opspace/runner/closed_loop.hpp"
-#include "opspace/sim/viewer.hpp"
+#include "opspace/viewer/viewer.hpp"
 #include "option_checks.hpp"
 #include "snapshot_frames.hpp"
 #include "view_frames.hpp"

@@ -21,10 +21,10 @@
 
 #include "commands.hpp"
 #include "log_options.hpp"
-#include "opspace/error.hpp"
-#include "opspace/robot_description.hpp"
+#include "opspace/config/robot_file.hpp"
+#include "opspace/math/error.hpp"
 #include "opspace/runner/closed_loop.hpp"
-#include "opspace/sim/viewer.hpp"
+#include "opspace/viewer/viewer.hpp"
 #include "snapshot_frames.hpp"
 #include "view_frames.hpp"
 

@@ -7,7 +7,7 @@
 
 #include "commands.hpp"
 #include "data_dir.hpp"
-#include "opspace/error.hpp"
+#include "opspace/math/error.hpp"
 #include "opspace/runner/closed_loop.hpp"
 #include "opspace/sweep/merge.hpp"
 #include "opspace/sweep/shard_run.hpp"

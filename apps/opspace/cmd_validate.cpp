@@ -7,9 +7,9 @@
 #include <string>
 
 #include "commands.hpp"
+#include "opspace/config/yaml_node.hpp"
 #include "opspace/runner/validate.hpp"
 #include "opspace/sweep/sweep_file.hpp"
-#include "opspace/yaml_node.hpp"
 
 namespace opspace::cli {
 

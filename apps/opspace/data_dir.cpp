@@ -5,7 +5,7 @@
 
 #include <unistd.h>
 
-#include "opspace/error.hpp"
+#include "opspace/math/error.hpp"
 
 namespace opspace::cli {
 

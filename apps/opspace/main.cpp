@@ -6,7 +6,7 @@
 
 #include "commands.hpp"
 #include "log_options.hpp"
-#include "opspace/error.hpp"
+#include "opspace/math/error.hpp"
 #include "opspace/process/children.hpp"
 #include "option_checks.hpp"
 

@@ -12,8 +12,9 @@ const char* const kStrategyHeader =
 // frames: docs/notation.md, lifecycle rules: docs/writing-plugins.md.
 #pragma once
 
-#include "opspace/osc.hpp"
+#include "opspace/math/osc.hpp"
 #include "opspace/plugin/param_table.hpp"
+#include "opspace/plugin/strategy_util.hpp"
 
 class @CLASS@ final : public opspace::Strategy {
  public:

@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "opspace/error.hpp"
+#include "opspace/math/error.hpp"
 
 namespace opspace::cli {
 

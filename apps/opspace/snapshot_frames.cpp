@@ -4,10 +4,10 @@
 #include <cmath>
 #include <filesystem>
 
-#include "opspace/error.hpp"
-#include "opspace/json_writer.hpp"
-#include "opspace/names.hpp"
-#include "opspace/yaml_node.hpp"
+#include "opspace/config/json_writer.hpp"
+#include "opspace/config/names.hpp"
+#include "opspace/config/yaml_node.hpp"
+#include "opspace/math/error.hpp"
 #include "view_frames.hpp"
 
 namespace opspace::cli {

@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
+#include "opspace/config/scenario.hpp"
 #include "opspace/runner/closed_loop.hpp"
-#include "opspace/scenario.hpp"
-#include "opspace/sim/viewer.hpp"
+#include "opspace/viewer/viewer.hpp"
 
 namespace opspace::cli {
 

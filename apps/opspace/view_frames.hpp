@@ -1,15 +1,15 @@
-// What `opspace run --visualize` and `opspace snapshot` hand the viewer (opspace/sim/viewer.hpp):
-// a runner cycle as a frame, and the scenario's desired path.
+// What `opspace run --visualize` and `opspace snapshot` hand the viewer
+// (opspace/viewer/viewer.hpp): a runner cycle as a frame, and the scenario's desired path.
 #pragma once
 
 #include <algorithm>
 #include <string>
 #include <vector>
 
+#include "opspace/config/scenario.hpp"
 #include "opspace/runner/bench.hpp"
 #include "opspace/runner/closed_loop.hpp"
-#include "opspace/scenario.hpp"
-#include "opspace/sim/viewer.hpp"
+#include "opspace/viewer/viewer.hpp"
 
 namespace opspace::cli {
 

@@ -2,7 +2,7 @@
 file(GLOB OPSPACE_RUNNER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(opspace_runner STATIC ${OPSPACE_RUNNER_SOURCES})
 target_include_directories(opspace_runner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(opspace_runner PUBLIC opspace_core opspace_sim opspace_process
+target_link_libraries(opspace_runner PUBLIC opspace_config opspace_plant opspace_process
                       spdlog::spdlog PRIVATE opspace_warnings)
 # The source revision in provenance (opspaceRevision()), read at every build, not at configure
 # time: the target rewrites revision.cpp only when `git describe` changed, so then only that file

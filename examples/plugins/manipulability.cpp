@@ -16,9 +16,9 @@
 // Frames and symbols: docs/notation.md.
 #include <optional>
 
+#include "opspace/math/robot_model.hpp"
 #include "opspace/plugin/param_table.hpp"
 #include "opspace/plugin/register.hpp"
-#include "opspace/robot_model.hpp"
 
 namespace {
 

@@ -18,9 +18,10 @@
 // null_space_compensation is always `full` here (b + g added in joint space).
 #include <Eigen/Eigenvalues>
 
-#include "opspace/osc.hpp"
+#include "opspace/math/osc.hpp"
 #include "opspace/plugin/param_table.hpp"
 #include "opspace/plugin/register.hpp"
+#include "opspace/plugin/strategy_util.hpp"
 
 namespace {
 

@@ -11,7 +11,8 @@
 // epsilon, else 0; with lambda^2 = 0 the solve is osc_plain's on the same matrices (same torque).
 #pragma once
 
-#include "opspace/osc.hpp"
+#include "opspace/math/osc.hpp"
+#include "opspace/plugin/strategy_util.hpp"
 
 namespace opspace::strategies {
 

@@ -10,8 +10,8 @@
 
 #include "alloc_check.hpp"
 #include "baseline_fixture.hpp"
-#include "opspace/osc.hpp"
-#include "opspace/trajectory.hpp"
+#include "opspace/math/osc.hpp"
+#include "opspace/math/trajectory.hpp"
 
 namespace opspace {
 namespace {

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "opspace/singularity_detector.hpp"
+#include "opspace/puma/singularity_detector.hpp"
 
 namespace opspace::potentials {
 

@@ -21,7 +21,7 @@
 #pragma once
 
 #include "opspace/plugin/potential.hpp"
-#include "opspace/potential_util.hpp"
+#include "opspace/plugin/potential_util.hpp"
 
 namespace opspace::potentials {
 

@@ -12,7 +12,7 @@
 // and not attempted (sense = sign(d2 + d3)).
 #pragma once
 
-#include "opspace/type_two_escape.hpp"
+#include "opspace/plugin/type_two_escape.hpp"
 
 namespace opspace::potentials {
 

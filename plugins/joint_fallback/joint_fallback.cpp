@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "opspace/error.hpp"
-#include "opspace/puma_ik.hpp"
+#include "opspace/math/error.hpp"
+#include "opspace/puma/puma_ik.hpp"
 
 namespace opspace::strategies {
 

@@ -19,8 +19,9 @@
 // terms alone (b, J^T Lambda J'q' with sigma_min 0.02 just past elbow_exit).
 #pragma once
 
-#include "opspace/osc.hpp"
-#include "opspace/singularity_detector.hpp"
+#include "opspace/math/osc.hpp"
+#include "opspace/plugin/strategy_util.hpp"
+#include "opspace/puma/singularity_detector.hpp"
 
 namespace opspace::strategies {
 

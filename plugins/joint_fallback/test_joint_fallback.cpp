@@ -8,7 +8,7 @@
 
 #include "alloc_check.hpp"
 #include "baseline_fixture.hpp"
-#include "opspace/puma_ik.hpp"
+#include "opspace/puma/puma_ik.hpp"
 
 namespace opspace {
 namespace {

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 
-#include "opspace/joint_range.hpp"
-#include "opspace/potential_util.hpp"
+#include "opspace/math/joint_range.hpp"
+#include "opspace/plugin/potential_util.hpp"
 
 namespace opspace::potentials {
 

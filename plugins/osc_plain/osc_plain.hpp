@@ -2,7 +2,8 @@
 // case of every benchmark). Gamma = J^T Lambda (F* - J'q') + b + g + N^T Gamma0.
 #pragma once
 
-#include "opspace/osc.hpp"
+#include "opspace/math/osc.hpp"
+#include "opspace/plugin/strategy_util.hpp"
 
 namespace opspace::strategies {
 

@@ -5,7 +5,7 @@
 
 #include <random>
 
-#include "opspace/osc.hpp"
+#include "opspace/math/osc.hpp"
 #include "strategy_fixture.hpp"
 
 namespace opspace::test {

@@ -2,6 +2,8 @@
 
 #include <limits>
 
+#include "opspace/puma/collapse_frame.hpp"
+
 namespace opspace::strategies {
 
 const ParamTable<RowCollapse::Config>& RowCollapse::params() {

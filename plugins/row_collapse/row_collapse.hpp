@@ -6,8 +6,9 @@
 // row regains weight and when a lock becomes active (Section 8).
 #pragma once
 
-#include "opspace/collapse.hpp"
-#include "opspace/singularity_detector.hpp"
+#include "opspace/math/collapse.hpp"
+#include "opspace/plugin/strategy_util.hpp"
+#include "opspace/puma/singularity_detector.hpp"
 
 namespace opspace::strategies {
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "opspace/error.hpp"
+#include "opspace/math/error.hpp"
 
 namespace opspace::strategies {
 

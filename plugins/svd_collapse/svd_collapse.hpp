@@ -16,8 +16,9 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
 
-#include "opspace/collapse.hpp"
-#include "opspace/singularity_detector.hpp"
+#include "opspace/math/collapse.hpp"
+#include "opspace/plugin/strategy_util.hpp"
+#include "opspace/puma/singularity_detector.hpp"
 
 namespace opspace::strategies {
 

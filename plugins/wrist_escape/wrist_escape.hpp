@@ -12,7 +12,7 @@
 // q4' = -q6': c4 + c6 (2.1 N m for the robot file's levels).
 #pragma once
 
-#include "opspace/type_two_escape.hpp"
+#include "opspace/plugin/type_two_escape.hpp"
 
 namespace opspace::potentials {
 

@@ -5,9 +5,9 @@
 #include <random>
 #include <string>
 
+#include "opspace/config/plugin_params.hpp"
+#include "opspace/math/robot_model.hpp"
 #include "opspace/plugin/host.hpp"
-#include "opspace/robot_model.hpp"
-#include "opspace/yaml_node.hpp"
 #include "puma_fixture.hpp"
 
 namespace opspace::test {
@@ -18,7 +18,8 @@ inline PluginHandle<Strategy> loadStrategy(const Model& model, const std::string
   const PluginHost host({OPSPACE_BINARY_DIR "/plugins"});
   if (yaml.empty()) return host.createStrategy(name, nullptr, model);
   const YamlNode node = YamlNode::loadString(yaml, "test:" + name);
-  return host.createStrategy(name, &node, model);
+  const YamlParams params(&node);
+  return host.createStrategy(name, &params, model);
 }
 
 /// A state and a task target, computeAll done: what the host hands to compute().

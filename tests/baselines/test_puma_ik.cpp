@@ -1,12 +1,12 @@
-// Closed-form PUMA IK (core/src/puma_ik.cpp) against the model's forward kinematics.
+// Closed-form PUMA IK (core/puma/src/puma_ik.cpp) against the model's forward kinematics.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
 
 #include "alloc_check.hpp"
-#include "opspace/puma_ik.hpp"
-#include "opspace/trajectory.hpp"
+#include "opspace/math/trajectory.hpp"
+#include "opspace/puma/puma_ik.hpp"
 #include "puma_fixture.hpp"
 
 namespace opspace {

@@ -2,8 +2,9 @@
 // that the bench must record the run as 'crashed' and finish the other runs.
 #include <cstdlib>
 
-#include "opspace/osc.hpp"
+#include "opspace/math/osc.hpp"
 #include "opspace/plugin/register.hpp"
+#include "opspace/plugin/strategy_util.hpp"
 
 namespace {
 

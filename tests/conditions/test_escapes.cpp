@@ -10,8 +10,9 @@
 #include <random>
 #include <sstream>
 
-#include "opspace/osc.hpp"
-#include "opspace/robot_model.hpp"
+#include "opspace/config/robot_file.hpp"
+#include "opspace/math/osc.hpp"
+#include "opspace/math/robot_model.hpp"
 #include "opspace/runner/closed_loop.hpp"
 
 namespace opspace {

@@ -7,9 +7,10 @@
 #include <cstdio>
 
 #include "alloc_check.hpp"
-#include "opspace/friction_compensation.hpp"
-#include "opspace/robot_model.hpp"
-#include "opspace/sim/plant.hpp"
+#include "opspace/config/robot_file.hpp"
+#include "opspace/math/robot_model.hpp"
+#include "opspace/plant/plant.hpp"
+#include "opspace/runner/friction_compensation.hpp"
 #include "sensors.hpp"
 
 namespace opspace {

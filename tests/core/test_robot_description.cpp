@@ -9,7 +9,8 @@
 #include <utility>
 #include <vector>
 
-#include "opspace/error.hpp"
+#include "opspace/config/robot_file.hpp"
+#include "opspace/math/error.hpp"
 #include "puma_fixture.hpp"
 
 namespace opspace {

@@ -6,7 +6,7 @@
 
 #include <Eigen/Eigenvalues>
 
-#include "opspace/robot_model.hpp"
+#include "opspace/math/robot_model.hpp"
 #include "puma_fixture.hpp"
 
 namespace opspace {

@@ -6,8 +6,8 @@
 #include <random>
 #include <vector>
 
-#include "opspace/alloc_counter.hpp"
-#include "opspace/trajectory.hpp"
+#include "opspace/math/alloc_counter.hpp"
+#include "opspace/math/trajectory.hpp"
 
 namespace opspace {
 namespace {

@@ -1,4 +1,4 @@
-# Included by the top-level CMakeLists.txt when OPSPACE_FUZZ is on: opspace_core and the fuzz
+# Included by the top-level CMakeLists.txt when OPSPACE_FUZZ is on: the core layers and the fuzz
 # targets only, instrumented for libFuzzer with ASan and UBSan. Needs Clang (clang-14 and
 # libclang-rt-14-dev on Debian 12); tests/fuzz/run_fuzz.sh configures it.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
@@ -24,7 +24,7 @@ add_subdirectory(core)
 
 foreach(target IN ITEMS robot_description scenario)
   add_executable(fuzz_${target} ${CMAKE_CURRENT_SOURCE_DIR}/tests/fuzz/fuzz_${target}.cpp)
-  target_link_libraries(fuzz_${target} PRIVATE opspace_core opspace_warnings)
+  target_link_libraries(fuzz_${target} PRIVATE opspace_config opspace_warnings)
   target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
   target_compile_definitions(fuzz_${target} PRIVATE OPSPACE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endforeach()

@@ -10,10 +10,10 @@
 #include <vector>
 
 #include "fuzz_check.hpp"
-#include "opspace/error.hpp"
-#include "opspace/robot_description.hpp"
-#include "opspace/robot_model.hpp"
-#include "opspace/yaml_node.hpp"
+#include "opspace/config/robot_file.hpp"
+#include "opspace/config/yaml_node.hpp"
+#include "opspace/math/error.hpp"
+#include "opspace/math/robot_model.hpp"
 
 using namespace opspace;
 using fuzz::require;

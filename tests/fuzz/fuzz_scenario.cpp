@@ -11,11 +11,11 @@
 #include <vector>
 
 #include "fuzz_check.hpp"
-#include "opspace/error.hpp"
-#include "opspace/robot_model.hpp"
-#include "opspace/scenario.hpp"
-#include "opspace/trajectory.hpp"
-#include "opspace/yaml_node.hpp"
+#include "opspace/config/scenario.hpp"
+#include "opspace/config/yaml_node.hpp"
+#include "opspace/math/error.hpp"
+#include "opspace/math/robot_model.hpp"
+#include "opspace/math/trajectory.hpp"
 
 using namespace opspace;
 using fuzz::require;

@@ -37,7 +37,7 @@ host_test_plugin(bad test_misnamed test_good.cpp TEST_PLUGIN_NAME="test_other_na
 host_test_plugin(dup dup test_good.cpp TEST_PLUGIN_NAME="dup")
 host_test_plugin(dup dup_copy test_good.cpp TEST_PLUGIN_NAME="dup")
 
-# A real shared library without the info record (not a MODULE of opspace: no opspace_core).
+# A real shared library without the info record (not a MODULE of opspace: no opspace_plugin).
 add_library(hosttest_bad_noinfo MODULE ${TEST_PLUGIN_SRC}/no_info.cpp)
 set_target_properties(hosttest_bad_noinfo PROPERTIES PREFIX "" OUTPUT_NAME opspace_test_noinfo
                       LIBRARY_OUTPUT_DIRECTORY ${TEST_PLUGIN_DIR}/bad)
@@ -46,18 +46,18 @@ file(WRITE ${TEST_PLUGIN_DIR}/bad/opspace_garbage.so "not a shared library\n")
 file(MAKE_DIRECTORY ${TEST_PLUGIN_DIR}/bad/opspace_test_dir.so)
 
 # A real shared library without the plugin entry points: the compiler's libasan (the issue's case;
-# the test skips it when the compiler has none) besides libopspace_core.
+# the test skips it when the compiler has none) besides libopspace_plugin.
 execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
                 OUTPUT_VARIABLE HOSTTEST_LIBASAN OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
 opspace_add_test(test_host SOURCES test_parameters.cpp test_plugin_host.cpp test_plugin_files.cpp
-                 LIBS opspace_core)
+                 LIBS opspace_config)
 target_compile_definitions(test_host PRIVATE OPSPACE_TEST_PLUGIN_DIR="${TEST_PLUGIN_DIR}"
-                           OPSPACE_CORE_LIBRARY="$<TARGET_FILE:opspace_core>"
+                           OPSPACE_PLUGIN_LIBRARY="$<TARGET_FILE:opspace_plugin>"
                            OPSPACE_LIBASAN="${HOSTTEST_LIBASAN}")
 add_dependencies(test_host ${TEST_PLUGIN_TARGETS})
 
 # The same through the real program (run, bench, validate, plugins, new-plugin, model).
-opspace_add_test(test_host_cli SOURCES test_host_cli.cpp LIBS opspace_core opspace_process)
+opspace_add_test(test_host_cli SOURCES test_host_cli.cpp LIBS opspace_config opspace_process)
 target_compile_definitions(test_host_cli PRIVATE OPSPACE_EXE="$<TARGET_FILE:opspace>"
                            OPSPACE_TEST_PLUGIN_DIR="${TEST_PLUGIN_DIR}"
                            OPSPACE_LIBASAN="${HOSTTEST_LIBASAN}")

@@ -12,7 +12,7 @@
 #include <Eigen/SVD>
 
 #include "../validation/process.hpp"
-#include "opspace/robot_model.hpp"
+#include "opspace/math/robot_model.hpp"
 #include "puma_fixture.hpp"
 
 namespace opspace {

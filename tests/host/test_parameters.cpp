@@ -4,9 +4,9 @@
 
 #include <stdexcept>
 
-#include "opspace/error.hpp"
+#include "opspace/config/plugin_params.hpp"
+#include "opspace/math/error.hpp"
 #include "opspace/plugin/parameters.hpp"
-#include "opspace/yaml_node.hpp"
 
 namespace opspace {
 namespace {

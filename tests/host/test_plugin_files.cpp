@@ -1,7 +1,7 @@
 // The host's checks of a plugin file made before dlopen runs any of its code: a regular file, an
 // ELF shared object of this host, with the registration line's entry points in its dynamic
 // symbol table (read by hand), named opspace_<name>.so. Damaged copies of a real plugin and
-// real libraries without the entry points (libasan, libopspace_core) give one-line errors, and
+// real libraries without the entry points (libasan, libopspace_plugin) give one-line errors, and
 // none of them gets mapped into the process.
 #include <gtest/gtest.h>
 
@@ -15,7 +15,7 @@
 #include <fstream>
 #include <iterator>
 
-#include "opspace/error.hpp"
+#include "opspace/math/error.hpp"
 #include "opspace/plugin/host.hpp"
 
 namespace opspace {
@@ -132,7 +132,7 @@ TEST_F(PluginFiles, DynsymStringTableOutsideTheFileIsRefused) {
 // The case: a strategy path to libasan ended the process with ASan's own message. Its
 // symbols are read from the file and it is refused without being loaded.
 TEST_F(PluginFiles, LibasanAndOtherLibrariesWithoutEntryPointsAreNotLoaded) {
-  std::vector<std::string> libs{OPSPACE_CORE_LIBRARY};
+  std::vector<std::string> libs{OPSPACE_PLUGIN_LIBRARY};
   if (fs::is_regular_file(OPSPACE_LIBASAN)) libs.push_back(OPSPACE_LIBASAN);
   for (const auto& lib : libs) {
     const std::string f = fs::absolute(lib).lexically_normal().string();

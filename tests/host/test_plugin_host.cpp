@@ -9,10 +9,10 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "opspace/error.hpp"
+#include "opspace/config/plugin_params.hpp"
+#include "opspace/math/error.hpp"
+#include "opspace/math/robot_model.hpp"
 #include "opspace/plugin/host.hpp"
-#include "opspace/robot_model.hpp"
-#include "opspace/yaml_node.hpp"
 #include "puma_fixture.hpp"
 
 namespace opspace {
@@ -260,7 +260,8 @@ TEST_F(Host, CreatesWithDefaultParams) {
 TEST_F(Host, CreatesWithParamsFromYaml) {
   const YamlNode cfg = YamlNode::loadString(
       "strategy:\n  params: {gain: 2, mode: b, offset: [1, 2, 3]}\n", "run.yaml");
-  const YamlNode p = cfg.at("strategy").at("params");
+  const YamlNode node = cfg.at("strategy").at("params");
+  const YamlParams p(&node);
   const auto h = PluginHost({dir("good")}).createStrategy("test_good", &p, model);
   const StrategyOutput out = run(*h);
   Vec6 expected = 2.0 * data.g;
@@ -271,7 +272,8 @@ TEST_F(Host, CreatesWithParamsFromYaml) {
 
 std::string createError(const Model& model, const std::string& params) {
   const YamlNode cfg = YamlNode::loadString("params: " + params + "\n", "run.yaml");
-  const YamlNode p = cfg.at("params");
+  const YamlNode node = cfg.at("params");
+  const YamlParams p(&node);
   return errorOf<ConfigError>(
       [&] { PluginHost({dir("good")}).createStrategy("test_good", &p, model); });
 }
@@ -289,7 +291,8 @@ TEST_F(Host, CreateRejectsBadParams) {
 TEST_F(Host, ConfigureErrors) {
   EXPECT_HAS(createError(model, "{fail: config}"), "test.yaml:3: key 'fail': asked to fail");
   const YamlNode cfg = YamlNode::loadString("params: {fail: runtime}\n", "run.yaml");
-  const YamlNode p = cfg.at("params");
+  const YamlNode node = cfg.at("params");
+  const YamlParams p(&node);
   EXPECT_HAS(errorOf<PluginError>(
                  [&] { PluginHost({dir("good")}).createStrategy("test_good", &p, model); }),
              "plugin 'test_good': configure failed: asked to fail");

@@ -2,4 +2,4 @@
 # next to it (plugins/<name>/test_<name>.cpp) and shares potential_fixture.hpp.
 # opspace_alloc_counter counts every operator new.
 opspace_add_test(test_potentials SOURCES test_potential_util.cpp test_joint_range.cpp
-  LIBS opspace_core opspace_alloc_counter)
+  LIBS opspace_config opspace_alloc_counter)

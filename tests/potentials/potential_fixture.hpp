@@ -11,11 +11,11 @@
 #include <vector>
 
 #include "alloc_check.hpp"
-#include "opspace/error.hpp"
+#include "opspace/config/plugin_params.hpp"
+#include "opspace/math/error.hpp"
+#include "opspace/math/robot_model.hpp"
 #include "opspace/plugin/host.hpp"
-#include "opspace/potential_util.hpp"
-#include "opspace/robot_model.hpp"
-#include "opspace/yaml_node.hpp"
+#include "opspace/plugin/potential_util.hpp"
 #include "puma_fixture.hpp"
 
 namespace opspace::test {
@@ -35,7 +35,8 @@ inline PluginHandle<NullSpacePotential> loadPotential(const std::string& name,
   const PluginHost host = potentialHost();
   if (yaml.empty()) return host.createPotential(name, nullptr, pumaModel());
   const YamlNode node = YamlNode::loadString(yaml, "test:" + name);
-  return host.createPotential(name, &node, pumaModel());
+  const YamlParams params(&node);
+  return host.createPotential(name, &params, pumaModel());
 }
 
 /// resolveParams of a YAML map against the plugin's own schema (what the host does at load).

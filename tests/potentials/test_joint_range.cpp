@@ -2,7 +2,7 @@
 // turn, never for a multi-turn joint (range >= 360 deg).
 #include <cstdio>
 
-#include "opspace/joint_range.hpp"
+#include "opspace/math/joint_range.hpp"
 #include "potential_fixture.hpp"
 
 namespace opspace {

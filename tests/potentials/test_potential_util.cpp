@@ -3,9 +3,9 @@
 
 #include <cmath>
 
-#include "opspace/error.hpp"
-#include "opspace/potential_util.hpp"
-#include "opspace/puma_ik.hpp"
+#include "opspace/math/error.hpp"
+#include "opspace/plugin/potential_util.hpp"
+#include "opspace/puma/puma_ik.hpp"
 #include "potential_fixture.hpp"
 
 namespace opspace {

@@ -1,4 +1,4 @@
-opspace_add_test(test_osc SOURCES test_osc.cpp LIBS opspace_sim opspace_alloc_counter)
+opspace_add_test(test_osc SOURCES test_osc.cpp LIBS opspace_plant opspace_config opspace_alloc_counter)
 opspace_add_test(test_closed_loop SOURCES test_closed_loop.cpp
                  LIBS opspace_runner opspace_alloc_counter Boost::filesystem)
 add_dependencies(test_closed_loop opspace_osc_plain)

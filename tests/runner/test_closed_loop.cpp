@@ -7,7 +7,7 @@
 #include <boost/filesystem.hpp>
 
 #include "alloc_check.hpp"
-#include "opspace/error.hpp"
+#include "opspace/math/error.hpp"
 #include "opspace/runner/closed_loop.hpp"
 
 namespace opspace {

@@ -11,8 +11,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include "alloc_check.hpp"
-#include "opspace/goal.hpp"
-#include "opspace/json_writer.hpp"
+#include "opspace/config/goal.hpp"
+#include "opspace/config/json_writer.hpp"
 #include "opspace/runner/metrics.hpp"
 
 namespace opspace {

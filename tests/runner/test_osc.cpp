@@ -4,9 +4,9 @@
 #include <random>
 
 #include "alloc_check.hpp"
-#include "opspace/osc.hpp"
-#include "opspace/sim/plant.hpp"
-#include "opspace/trajectory.hpp"
+#include "opspace/math/osc.hpp"
+#include "opspace/math/trajectory.hpp"
+#include "opspace/plant/plant.hpp"
 #include "puma_fixture.hpp"
 
 namespace opspace {

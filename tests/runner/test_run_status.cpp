@@ -9,7 +9,7 @@
 
 #include <boost/filesystem.hpp>
 
-#include "opspace/error.hpp"
+#include "opspace/math/error.hpp"
 #include "opspace/runner/closed_loop.hpp"
 #include "opspace/runner/singular_window.hpp"
 

@@ -1,4 +1,4 @@
-// The scenario key table (core/src/scenario_keys.cpp): the docs' key list is the table, the
+// The scenario key table (core/config/src/scenario_keys.cpp): the docs' key list is the table, the
 // parsing it drives reads every typed key and refuses it out of range, the allowed keys of each
 // block are those the loader always named, and the config hash of the shipped scenarios is the
 // one `opspace run` wrote before the table existed.
@@ -10,10 +10,10 @@
 #include <sstream>
 #include <string>
 
-#include "opspace/error.hpp"
-#include "opspace/json_writer.hpp"
-#include "opspace/scenario.hpp"
-#include "opspace/scenario_keys.hpp"
+#include "opspace/config/json_writer.hpp"
+#include "opspace/config/scenario.hpp"
+#include "opspace/config/scenario_keys.hpp"
+#include "opspace/math/error.hpp"
 
 namespace opspace {
 namespace {

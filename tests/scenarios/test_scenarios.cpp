@@ -12,13 +12,13 @@
 #include <string>
 #include <vector>
 
+#include "opspace/config/scenario.hpp"
+#include "opspace/math/robot_model.hpp"
+#include "opspace/math/trajectory.hpp"
 #include "opspace/plugin/task.hpp"
-#include "opspace/robot_model.hpp"
+#include "opspace/puma/singularity_detector.hpp"
 #include "opspace/runner/closed_loop.hpp"
 #include "opspace/runner/metrics.hpp"
-#include "opspace/scenario.hpp"
-#include "opspace/singularity_detector.hpp"
-#include "opspace/trajectory.hpp"
 
 namespace opspace {
 namespace {

@@ -99,10 +99,11 @@ class Install(SdkTest):
         shutil.rmtree(PREFIX, ignore_errors=True)
         self.ok(run([CMAKE, "--install", BUILD, "--prefix", PREFIX]),
                 "cmake --install (needs the whole build: cmake --build build first)")
-        for rel in ["bin/opspace", "lib/libopspace_core.so",
+        for rel in ["bin/opspace", "lib/libopspace_math.so", "lib/libopspace_puma.so",
+                    "lib/libopspace_plugin.so", "lib/libopspace_config.so",
                     "lib/opspace/plugins/opspace_osc_plain.so",
                     "lib/opspace/plugins/opspace_row_collapse.so",
-                    "include/opspace/plugin/register.hpp", "include/opspace/osc.hpp",
+                    "include/opspace/plugin/register.hpp", "include/opspace/math/osc.hpp",
                     "share/opspace/robots/puma560/puma560.yaml",
                     "share/opspace/configs/scenarios/nonsingular.yaml",
                     "share/opspace/configs/bench/paper.yaml",
@@ -114,6 +115,8 @@ class Install(SdkTest):
                     "lib/cmake/opspace/opspaceBuildInfo.cmake",
                     "lib/cmake/opspace/opspaceAbi.cmake"]:
             self.assertTrue(os.path.exists(os.path.join(PREFIX, rel)), rel)
+        # The SDK is math, puma and plugin: nothing of the config layer is installed as headers.
+        self.assertFalse(os.path.exists(os.path.join(PREFIX, "include/opspace/config")))
         with open(os.path.join(PREFIX, "lib/cmake/opspace/opspaceAbi.cmake")) as f:
             self.assertRegex(f.read(), r'OPSPACE_HOST_ABI_TAG "[^"]+/eigen-[0-9.]+/')
 
@@ -347,7 +350,7 @@ class DocReference(SdkTest):
     def test_robot_description_doc_has_every_key(self):
         with open(os.path.join(SOURCE, "docs", "robot-description.md")) as f:
             doc = f.read()
-        with open(os.path.join(SOURCE, "core", "src", "robot_description.cpp")) as f:
+        with open(os.path.join(SOURCE, "core", "config", "src", "robot_file.cpp")) as f:
             src = f.read()
         keys = set()
         for group in re.findall(r"requireOnlyKeys\(\{(.*?)\}\)", src, re.S):

@@ -4,7 +4,7 @@
 #include <random>
 
 #include "chain_dynamics.hpp"
-#include "opspace/robot_description.hpp"
+#include "opspace/config/robot_file.hpp"
 #include "puma_system.hpp"
 
 namespace opspace::sim {

@@ -9,7 +9,8 @@
 #include <stdexcept>
 #include <vector>
 
-#include "opspace/sim/engine.hpp"
+#include "opspace/config/robot_file.hpp"
+#include "opspace/plant/engine.hpp"
 
 namespace opspace::sim {
 namespace {

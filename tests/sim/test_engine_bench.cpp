@@ -6,9 +6,9 @@
 
 #include <boost/filesystem.hpp>
 
-#include "opspace/error.hpp"
+#include "opspace/config/scenario.hpp"
+#include "opspace/math/error.hpp"
 #include "opspace/runner/bench.hpp"
-#include "opspace/scenario.hpp"
 
 namespace opspace {
 namespace {

@@ -9,7 +9,8 @@
 
 #include <Eigen/Eigenvalues>
 
-#include "opspace/sim/plant.hpp"
+#include "opspace/config/robot_file.hpp"
+#include "opspace/plant/plant.hpp"
 
 namespace opspace::sim {
 namespace {

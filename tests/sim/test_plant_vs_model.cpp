@@ -5,8 +5,9 @@
 #include <algorithm>
 #include <random>
 
-#include "opspace/robot_model.hpp"
-#include "opspace/sim/plant.hpp"
+#include "opspace/config/robot_file.hpp"
+#include "opspace/math/robot_model.hpp"
+#include "opspace/plant/plant.hpp"
 
 namespace opspace::sim {
 namespace {

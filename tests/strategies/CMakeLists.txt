@@ -11,12 +11,12 @@ set(STRATEGY_TEST_INCLUDES ${PROJECT_SOURCE_DIR}/plugins/row_collapse
 
 opspace_add_test(test_strategies
   SOURCES test_detector.cpp test_singular_rows.cpp test_equivalence.cpp ${STRATEGY_TEST_SOURCES}
-  LIBS opspace_core)
+  LIBS opspace_config)
 target_include_directories(test_strategies PRIVATE ${STRATEGY_TEST_INCLUDES})
 
 # Its own program: the counting operator new applies to the whole process.
 opspace_add_test(test_strategies_alloc SOURCES test_alloc.cpp ${STRATEGY_TEST_SOURCES}
-  LIBS opspace_core opspace_alloc_counter)
+  LIBS opspace_config opspace_alloc_counter)
 target_include_directories(test_strategies_alloc PRIVATE ${STRATEGY_TEST_INCLUDES})
 
 # The host's Section 8 order (opspace_runner's runControlCycle) with the strategies compiled in,

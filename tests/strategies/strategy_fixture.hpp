@@ -9,8 +9,8 @@
 #include <utility>
 #include <vector>
 
-#include "opspace/collapse.hpp"
-#include "opspace/singularity_detector.hpp"
+#include "opspace/math/collapse.hpp"
+#include "opspace/puma/singularity_detector.hpp"
 #include "osc_plain.hpp"
 #include "puma_fixture.hpp"
 #include "row_collapse.hpp"

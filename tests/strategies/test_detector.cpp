@@ -4,7 +4,8 @@
 #include <cstdio>
 #include <random>
 
-#include "opspace/error.hpp"
+#include "opspace/math/error.hpp"
+#include "opspace/puma/collapse_frame.hpp"
 #include "strategy_fixture.hpp"
 
 namespace opspace::test {

@@ -9,6 +9,8 @@
 
 #include "strategy_fixture.hpp"
 
+#include "opspace/puma/collapse_frame.hpp"
+
 namespace opspace::test {
 namespace {
 

@@ -4,7 +4,7 @@
 // checks hold vacuously and only the code they call is checked, by the sanitizers.
 #pragma once
 
-#include "opspace/alloc_counter.hpp"
+#include "opspace/math/alloc_counter.hpp"
 
 namespace opspace::test {
 

@@ -4,8 +4,8 @@
 #include <random>
 #include <string>
 
-#include "opspace/robot_description.hpp"
-#include "opspace/types.hpp"
+#include "opspace/config/robot_file.hpp"
+#include "opspace/math/types.hpp"
 
 namespace opspace::test {
 

@@ -114,7 +114,7 @@ std::string repeated(const std::string& s, std::size_t n) {
 }
 
 // Inputs past the limits of the bounded reader (input_file.hpp) and of the YAML checks
-// (core/src/yaml_guard.hpp): each stops early with a message naming the limit.
+// (core/config/src/yaml_guard.hpp): each stops early with a message naming the limit.
 void addBoundedInputCases(std::vector<Case>& c) {
   c.push_back(special("ConfigIsDevZero", "/dev/zero",
                       "/dev/zero: expected an input of at most 16 MiB (16777216 bytes), got more",

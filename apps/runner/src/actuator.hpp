@@ -5,7 +5,7 @@
 
 #include <vector>
 
-#include "opspace/types.hpp"
+#include "opspace/math/types.hpp"
 
 namespace opspace {
 

@@ -6,13 +6,13 @@
 
 #include <boost/filesystem.hpp>
 
-#include "opspace/error.hpp"
-#include "opspace/json_writer.hpp"
-#include "opspace/names.hpp"
+#include "opspace/config/json_writer.hpp"
+#include "opspace/config/names.hpp"
+#include "opspace/config/scenario.hpp"
+#include "opspace/math/error.hpp"
+#include "opspace/math/robot_model.hpp"
 #include "opspace/plugin/host.hpp"
-#include "opspace/robot_model.hpp"
 #include "opspace/runner/validate.hpp"
-#include "opspace/scenario.hpp"
 
 namespace opspace {
 

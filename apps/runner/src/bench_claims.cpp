@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cctype>
 
-#include "opspace/json_writer.hpp"
+#include "opspace/config/json_writer.hpp"
 
 namespace opspace {
 

@@ -15,8 +15,8 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "opspace/error.hpp"
-#include "opspace/json_writer.hpp"
+#include "opspace/config/json_writer.hpp"
+#include "opspace/math/error.hpp"
 #include "run_files.hpp"
 
 namespace opspace {

@@ -13,9 +13,9 @@
 #include <spdlog/spdlog.h>
 #include <boost/filesystem.hpp>
 
-#include "opspace/error.hpp"
+#include "opspace/config/scenario.hpp"
+#include "opspace/math/error.hpp"
 #include "opspace/process/children.hpp"
-#include "opspace/scenario.hpp"
 
 namespace opspace {
 

@@ -13,16 +13,16 @@
 #include <spdlog/spdlog.h>
 #include <boost/filesystem.hpp>
 
-#include "opspace/error.hpp"
-#include "opspace/json_writer.hpp"
+#include "opspace/config/json_writer.hpp"
+#include "opspace/config/scenario.hpp"
+#include "opspace/config/scenario_keys.hpp"
+#include "opspace/math/error.hpp"
+#include "opspace/math/robot_description.hpp"
 #include "opspace/process/children.hpp"
-#include "opspace/robot_description.hpp"
 #include "opspace/runner/bench.hpp"
 #include "opspace/runner/bench_out.hpp"
 #include "opspace/runner/bench_pictures.hpp"
 #include "opspace/runner/progress.hpp"
-#include "opspace/scenario.hpp"
-#include "opspace/scenario_keys.hpp"
 #include "run_files.hpp"
 
 namespace opspace {
@@ -250,7 +250,7 @@ int benchInto(const BenchConfig& b, const BenchOptions& o, const std::string& ou
   for (const auto& s : b.scenarios)
     for (const auto& c : b.controllers)
       for (int r = 0; r < b.repeats; ++r) {
-        // Names are safe path components (checked at load: opspace/names.hpp).
+        // Names are safe path components (checked at load: opspace/config/names.hpp).
         RunSlot slot{&s, &c, r, dir + "/runs/" + s.name + "/" + c.label + "/" + std::to_string(r),
                      -1, ""};
         fs::create_directories(slot.dir);

@@ -4,7 +4,7 @@
 #include <chrono>
 #include <exception>
 
-#include "opspace/alloc_counter.hpp"
+#include "opspace/math/alloc_counter.hpp"
 
 namespace opspace {
 

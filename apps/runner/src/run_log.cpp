@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "opspace/osc.hpp"
-#include "opspace/potential_util.hpp"
+#include "opspace/math/osc.hpp"
+#include "opspace/plugin/potential_util.hpp"
 #include "opspace/runner/singular_window.hpp"
 
 namespace opspace {

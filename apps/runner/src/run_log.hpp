@@ -5,11 +5,11 @@
 
 #include <string>
 
+#include "opspace/config/scenario.hpp"
+#include "opspace/math/trajectory.hpp"
 #include "opspace/plugin/strategy.hpp"
 #include "opspace/runner/metrics.hpp"
 #include "opspace/runner/trace.hpp"
-#include "opspace/scenario.hpp"
-#include "opspace/trajectory.hpp"
 
 namespace opspace {
 

@@ -5,8 +5,8 @@
 
 #include <random>
 
-#include "opspace/scenario.hpp"
-#include "opspace/types.hpp"
+#include "opspace/config/scenario.hpp"
+#include "opspace/math/types.hpp"
 
 namespace opspace {
 

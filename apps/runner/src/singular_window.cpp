@@ -2,9 +2,9 @@
 
 #include <algorithm>
 
-#include "opspace/error.hpp"
-#include "opspace/puma_ik.hpp"
-#include "opspace/robot_model.hpp"
+#include "opspace/math/error.hpp"
+#include "opspace/math/robot_model.hpp"
+#include "opspace/puma/puma_ik.hpp"
 
 namespace opspace {
 

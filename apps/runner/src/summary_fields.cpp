@@ -1,6 +1,6 @@
 // The columns of summary.json and summary.csv: the one list (name, unit, type, table label,
 // description, value), and the writers every output of them goes through.
-#include "opspace/json_writer.hpp"
+#include "opspace/config/json_writer.hpp"
 #include "opspace/runner/metrics.hpp"
 
 namespace opspace {

@@ -1,7 +1,8 @@
 #include "opspace/runner/validate.hpp"
 
-#include "opspace/error.hpp"
-#include "opspace/robot_model.hpp"
+#include "opspace/config/plugin_params.hpp"
+#include "opspace/math/error.hpp"
+#include "opspace/math/robot_model.hpp"
 #include "opspace/runner/bench.hpp"
 #include "opspace/runner/singular_window.hpp"
 
@@ -42,11 +43,15 @@ ScenarioPlugins createScenarioPlugins(const Scenario& s, const PluginHost& host,
                                       const Model& model) {
   ScenarioPlugins out;
   const PluginConfig& st = s.strategy;
-  out.strategy = located<Strategy>(
-      st, [&] { return host.createStrategy(st.name, st.params ? &*st.params : nullptr, model); });
+  out.strategy = located<Strategy>(st, [&] {
+    const YamlParams params(st.params ? &*st.params : nullptr);
+    return host.createStrategy(st.name, &params, model);
+  });
   for (const PluginConfig& p : s.potentials)
-    out.potentials.push_back(located<NullSpacePotential>(
-        p, [&] { return host.createPotential(p.name, p.params ? &*p.params : nullptr, model); }));
+    out.potentials.push_back(located<NullSpacePotential>(p, [&] {
+      const YamlParams params(p.params ? &*p.params : nullptr);
+      return host.createPotential(p.name, &params, model);
+    }));
   return out;
 }
 

@@ -10,7 +10,7 @@
 #include <sqlite3.h>
 #include <boost/filesystem.hpp>
 
-#include "opspace/error.hpp"
+#include "opspace/math/error.hpp"
 #include "opspace/process/children.hpp"
 #include "opspace/runner/closed_loop.hpp"
 #include "opspace/runner/metrics.hpp"

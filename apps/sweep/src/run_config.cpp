@@ -4,7 +4,7 @@
 
 #include <boost/filesystem.hpp>
 
-#include "opspace/error.hpp"
+#include "opspace/math/error.hpp"
 #include "opspace/plugin/host.hpp"
 #include "opspace/runner/metrics.hpp"
 #include "opspace/runner/validate.hpp"

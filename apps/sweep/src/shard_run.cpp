@@ -6,8 +6,8 @@
 
 #include <boost/filesystem.hpp>
 
-#include "opspace/error.hpp"
-#include "opspace/json_writer.hpp"
+#include "opspace/config/json_writer.hpp"
+#include "opspace/math/error.hpp"
 #include "opspace/runner/closed_loop.hpp"
 #include "opspace/runner/metrics.hpp"
 

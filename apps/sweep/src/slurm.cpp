@@ -8,7 +8,7 @@
 
 #include <boost/filesystem.hpp>
 
-#include "opspace/error.hpp"
+#include "opspace/math/error.hpp"
 #include "opspace/process/children.hpp"
 #include "opspace/process/find_program.hpp"
 #include "opspace/sweep/shard_run.hpp"

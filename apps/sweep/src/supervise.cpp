@@ -8,7 +8,7 @@
 
 #include <spdlog/spdlog.h>
 
-#include "opspace/error.hpp"
+#include "opspace/math/error.hpp"
 #include "opspace/process/children.hpp"
 #include "opspace/runner/progress.hpp"
 #include "opspace/sweep/shard_run.hpp"

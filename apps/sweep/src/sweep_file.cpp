@@ -7,8 +7,8 @@
 
 #include <boost/filesystem.hpp>
 
-#include "opspace/error.hpp"
-#include "opspace/names.hpp"
+#include "opspace/config/names.hpp"
+#include "opspace/math/error.hpp"
 #include "opspace/sweep/run_config.hpp"
 
 namespace opspace::sweep {

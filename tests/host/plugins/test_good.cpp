@@ -3,7 +3,7 @@
 // make the libraries the host must accept or refuse.
 #include <stdexcept>
 
-#include "opspace/error.hpp"
+#include "opspace/math/error.hpp"
 #include "opspace/plugin/register.hpp"
 
 #ifndef TEST_PLUGIN_NAME

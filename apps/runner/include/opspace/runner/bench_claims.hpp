@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include "opspace/yaml_node.hpp"
+#include "opspace/config/yaml_node.hpp"
 
 namespace opspace {
 

@@ -16,8 +16,8 @@
 #include <string>
 #include <vector>
 
+#include "opspace/config/scenario.hpp"
 #include "opspace/runner/metrics.hpp"
-#include "opspace/scenario.hpp"
 
 namespace opspace {
 

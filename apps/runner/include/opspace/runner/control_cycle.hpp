@@ -9,8 +9,8 @@
 #include <cstdint>
 #include <string>
 
+#include "opspace/math/trajectory.hpp"
 #include "opspace/plugin/strategy.hpp"
-#include "opspace/trajectory.hpp"
 
 namespace opspace {
 

@@ -10,11 +10,11 @@
 #include <string>
 #include <vector>
 
-#include "opspace/goal.hpp"
+#include "opspace/config/goal.hpp"
+#include "opspace/math/robot_model.hpp"
+#include "opspace/math/types.hpp"
 #include "opspace/plugin/task.hpp"
-#include "opspace/robot_model.hpp"
 #include "opspace/runner/run_status.hpp"
-#include "opspace/types.hpp"
 
 namespace opspace {
 

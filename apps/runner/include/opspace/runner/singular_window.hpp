@@ -4,8 +4,8 @@
 
 #include <optional>
 
+#include "opspace/config/scenario.hpp"
 #include "opspace/runner/metrics.hpp"
-#include "opspace/scenario.hpp"
 
 namespace opspace {
 

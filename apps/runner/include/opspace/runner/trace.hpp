@@ -3,8 +3,8 @@
 
 #include <string>
 
+#include "opspace/math/types.hpp"
 #include "opspace/plugin/strategy.hpp"
-#include "opspace/types.hpp"
 
 namespace opspace {
 

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "opspace/config/scenario.hpp"
 #include "opspace/plugin/host.hpp"
-#include "opspace/scenario.hpp"
 
 namespace opspace {
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "opspace/scenario.hpp"
+#include "opspace/config/scenario.hpp"
 #include "opspace/sweep/sweep_file.hpp"
 
 namespace opspace::sweep {

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "opspace/config/yaml_node.hpp"
 #include "opspace/runner/bench.hpp"
-#include "opspace/yaml_node.hpp"
 
 namespace opspace::sweep {
 

@@ -1,0 +1,3 @@
+# opspace_config: the YAML side (bounded reader, robot description files, scenarios, plugin
+# params blocks, goals, names, JSON writer), on opspace_plugin. Not part of the installed SDK.
+opspace_add_layer(config PUBLIC_LIBS opspace_plugin yaml-cpp Boost::filesystem)
