@@ -21,12 +21,16 @@ set(OPSPACE_SDK_DIR ${CMAKE_BINARY_DIR}/sdk)
 # --- programs, library, headers, data -------------------------------------------------------
 # The SDK: math, puma and plugin; nothing of config or the runner.
 foreach(_opspace_layer IN ITEMS math puma plugin)
-  set_target_properties(opspace_${_opspace_layer} PROPERTIES EXPORT_NAME ${_opspace_layer})
+  # $ORIGIN: each layer finds the ones below it beside itself (a plugin's test links only
+  # opspace::plugin; the executable's RUNPATH does not apply to its libraries' own dependencies).
+  set_target_properties(opspace_${_opspace_layer} PROPERTIES EXPORT_NAME ${_opspace_layer}
+                                                            INSTALL_RPATH "$ORIGIN")
   install(TARGETS opspace_${_opspace_layer} EXPORT opspaceTargets
           LIBRARY DESTINATION lib
           INCLUDES DESTINATION include)
 endforeach()
 # The program's own library (not part of the SDK: no headers, no export).
+set_target_properties(opspace_config PROPERTIES INSTALL_RPATH "$ORIGIN")
 install(TARGETS opspace_config LIBRARY DESTINATION lib)
 # The SDK headers: exactly those hashed into the fingerprint (OPSPACE_SDK_INCLUDE_DIRS, set in
 # plugins/CMakeLists.txt), each root's opspace/ folder into include/.
