@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "alloc_check.hpp"
-#include "opspace/error.hpp"
+#include "opspace/math/error.hpp"
 #include "opspace/runner/closed_loop.hpp"
 
 namespace opspace {

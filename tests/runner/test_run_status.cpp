@@ -8,7 +8,7 @@
 #include <sstream>
 #include <vector>
 
-#include "opspace/error.hpp"
+#include "opspace/math/error.hpp"
 #include "opspace/runner/closed_loop.hpp"
 #include "opspace/runner/singular_window.hpp"
 

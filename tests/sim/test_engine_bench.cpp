@@ -7,9 +7,9 @@
 
 #include <stdlib.h>
 
-#include "opspace/error.hpp"
+#include "opspace/config/scenario.hpp"
+#include "opspace/math/error.hpp"
 #include "opspace/runner/bench.hpp"
-#include "opspace/scenario.hpp"
 
 namespace opspace {
 namespace {

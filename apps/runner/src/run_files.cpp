@@ -8,8 +8,8 @@
 
 #include <unistd.h>
 
-#include "opspace/error.hpp"
-#include "opspace/json_writer.hpp"
+#include "opspace/config/json_writer.hpp"
+#include "opspace/math/error.hpp"
 #include "opspace/runner/singular_window.hpp"
 
 namespace opspace {

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 
-#include "opspace/error.hpp"
+#include "opspace/math/error.hpp"
 #include "opspace/plugin/host.hpp"
 #include "opspace/runner/metrics.hpp"
 #include "opspace/runner/validate.hpp"

@@ -5,8 +5,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "opspace/error.hpp"
-#include "opspace/json_writer.hpp"
+#include "opspace/config/json_writer.hpp"
+#include "opspace/math/error.hpp"
 #include "opspace/runner/closed_loop.hpp"
 #include "opspace/runner/metrics.hpp"
 

@@ -6,8 +6,8 @@
 #include <random>
 #include <set>
 
-#include "opspace/error.hpp"
-#include "opspace/names.hpp"
+#include "opspace/config/names.hpp"
+#include "opspace/math/error.hpp"
 #include "opspace/sweep/run_config.hpp"
 
 namespace opspace::sweep {
