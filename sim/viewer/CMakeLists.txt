@@ -23,26 +23,29 @@ target_compile_options(opspace_viewer PRIVATE -UNDEBUG)
 
 # The viewer's program, simbody-visualizer (Debian: libsimbody3.7, in Simbody_VIZ_DIR). Debian's
 # SimTKsimbody was built without NDEBUG, so its Visualizer looks for "simbody-visualizer_d",
-# first in the folder of the running program: the build links that name to the real program in
-# bin/ (next to `opspace`), and so does the install. The viewer also falls back to naming the real
-# program itself (SIMBODY_VISUALIZER_NAME) when the link is missing. Nobody makes links by hand.
+# first in the folder of the running program: bin/simbody-visualizer_d (next to `opspace`, built
+# and installed) is src/visualizer_launcher.cpp, which gives the real program a parent-death
+# signal (Simbody's fork sets none) and becomes it. The viewer also falls back to naming the real
+# program itself (SIMBODY_VISUALIZER_NAME) when the launcher is missing.
 find_program(OPSPACE_SIMBODY_VISUALIZER simbody-visualizer HINTS ${Simbody_VIZ_DIR}
              /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/simbody/libexec)
 if(OPSPACE_SIMBODY_VISUALIZER)
   get_filename_component(OPSPACE_SIMBODY_VISUALIZER_REAL "${OPSPACE_SIMBODY_VISUALIZER}" REALPATH)
   target_compile_definitions(opspace_viewer PRIVATE
     OPSPACE_SIMBODY_VISUALIZER="${OPSPACE_SIMBODY_VISUALIZER_REAL}")
-  set(OPSPACE_VISUALIZER_LINK ${CMAKE_BINARY_DIR}/bin/simbody-visualizer_d)
-  add_custom_command(OUTPUT ${OPSPACE_VISUALIZER_LINK}
-    COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/bin
-    COMMAND ${CMAKE_COMMAND} -E create_symlink ${OPSPACE_SIMBODY_VISUALIZER_REAL}
-            ${OPSPACE_VISUALIZER_LINK}
-    COMMENT "Linking bin/simbody-visualizer_d -> ${OPSPACE_SIMBODY_VISUALIZER_REAL}")
-  add_custom_target(opspace_visualizer_link ALL DEPENDS ${OPSPACE_VISUALIZER_LINK})
-  add_dependencies(opspace_viewer opspace_visualizer_link)
-  install(CODE "file(MAKE_DIRECTORY \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/bin\")
-    file(CREATE_LINK \"${OPSPACE_SIMBODY_VISUALIZER_REAL}\"
-         \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/bin/simbody-visualizer_d\" SYMBOLIC)")
+  add_executable(opspace_visualizer_launcher src/visualizer_launcher.cpp)
+  set_target_properties(opspace_visualizer_launcher PROPERTIES OUTPUT_NAME simbody-visualizer_d
+                        RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+  target_compile_definitions(opspace_visualizer_launcher PRIVATE
+    OPSPACE_SIMBODY_VISUALIZER="${OPSPACE_SIMBODY_VISUALIZER_REAL}")
+  target_link_libraries(opspace_visualizer_launcher PRIVATE opspace_warnings)
+  # Earlier builds made bin/simbody-visualizer_d a symbolic link to the real program: remove it
+  # first, so that the linker never writes through it.
+  add_custom_command(TARGET opspace_visualizer_launcher PRE_LINK
+    COMMAND ${CMAKE_COMMAND} -E rm -f ${CMAKE_BINARY_DIR}/bin/simbody-visualizer_d)
+  add_dependencies(opspace_viewer opspace_visualizer_launcher)
+  install(CODE "file(REMOVE \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/bin/simbody-visualizer_d\")")
+  install(TARGETS opspace_visualizer_launcher RUNTIME DESTINATION bin)
 else()
   message(STATUS "simbody-visualizer not found: `opspace run --visualize` and `opspace snapshot` "
                  "will say so (it ships in Debian's libsimbody3.7)")

@@ -3,7 +3,8 @@
 foreach(pair IN ITEMS snapshot_qz:SnapshotQz visualize_no_display:VisualizeNoDisplay
                       visualize_xvfb:VisualizeXvfb visual_keys:VisualKeys
                       snapshot_tools_missing:SnapshotToolsMissing bench_snapshots:BenchSnapshots
-                      snapshot_frames:SnapshotFrames bench_pictures_signal:BenchPicturesSignal)
+                      snapshot_frames:SnapshotFrames bench_pictures_signal:BenchPicturesSignal
+                      visualizer_launcher:VisualizerLauncher)
   string(REPLACE ":" ";" pair ${pair})
   list(GET pair 0 name)
   list(GET pair 1 class)

@@ -336,6 +336,15 @@ def children_of(pid):
     return out
 
 
+def comm(pid):
+    """The program name of pid (15 characters, as the kernel keeps it), or "" once it is gone."""
+    try:
+        with open("/proc/%d/comm" % pid) as f:
+            return f.read().strip()
+    except OSError:
+        return ""
+
+
 def alive(pid):
     """True while pid runs (a zombie, reaped by nobody yet, counts as gone)."""
     try:
@@ -348,7 +357,9 @@ def alive(pid):
 
 class BenchPicturesSignal(VisualTest):
     """SIGTERM while the bench's drawing process lives: the bench ends by the signal, and the
-    drawing process, its Xvfb and its visualizer are gone with the staging folder."""
+    drawing process, its Xvfb and its visualizer are gone with the staging folder. The signal
+    comes once the visualizer runs: Simbody starts it without a parent-death signal, so only
+    bin/simbody-visualizer_d (sim/viewer/src/visualizer_launcher.cpp) makes it end."""
     needs_xvfb = True
 
     def test_sigterm(self):
@@ -370,10 +381,10 @@ class BenchPicturesSignal(VisualTest):
             drawer = next((c for c in children_of(p.pid)
                            if b"--frames" in open("/proc/%d/cmdline" % c, "rb").read()), None)
             helpers = children_of(drawer) if drawer else []
-            if helpers:  # its Xvfb is up (and the first run goes on)
+            if any(comm(h).startswith("simbody-visuali") for h in helpers):  # and its Xvfb
                 break
             time.sleep(0.05)
-        self.assertTrue(helpers, "no drawing process with an Xvfb came up")
+        self.assertTrue(helpers, "no drawing process with a visualizer came up")
         p.send_signal(signal.SIGTERM)
         _, err = p.communicate(timeout=60)
         self.assertEqual(p.returncode, -signal.SIGTERM, err)
@@ -383,6 +394,32 @@ class BenchPicturesSignal(VisualTest):
         while any(alive(x) for x in [drawer] + helpers):
             self.assertLess(time.monotonic(), deadline, "the drawing process or its Xvfb lives on")
             time.sleep(0.05)
+
+
+class VisualizerLauncher(unittest.TestCase):
+    """bin/simbody-visualizer_d ends the program it becomes when its parent ends, SIGKILL
+    included (PR_SET_PDEATHSIG outlives exec). It becomes `sleep 60` here
+    (OPSPACE_VISUALIZER_PROGRAM), which nothing else would end; no display needed."""
+
+    def test_parent_death_ends_the_program(self):
+        launcher = os.path.join(os.path.dirname(EXE), "simbody-visualizer_d")
+        self.assertTrue(os.access(launcher, os.X_OK), launcher)
+        self.assertFalse(os.path.islink(launcher), "a link to the real program, not the launcher")
+        env = dict(os.environ, OPSPACE_VISUALIZER_PROGRAM=shutil.which("sleep"))
+        parent = subprocess.Popen(["/bin/sh", "-c", '"$0" 60 & echo $!; wait', launcher],
+                                  stdout=subprocess.PIPE, text=True, env=env)
+        pid = int(parent.stdout.readline())
+        deadline = time.monotonic() + 20
+        while comm(pid) != "sleep":  # the launcher has become the program
+            self.assertLess(time.monotonic(), deadline, "the launcher did not exec its program")
+            time.sleep(0.02)
+        parent.kill()
+        parent.wait()
+        parent.stdout.close()
+        deadline = time.monotonic() + 20
+        while alive(pid):
+            self.assertLess(time.monotonic(), deadline, "the program outlived its parent")
+            time.sleep(0.02)
 
 
 def main():
