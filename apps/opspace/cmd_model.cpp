@@ -9,6 +9,7 @@
 #include "opspace/config/robot_file.hpp"
 #include "opspace/math/error.hpp"
 #include "opspace/math/robot_model.hpp"
+#include "opspace/puma/puma_geometry.hpp"
 
 namespace opspace::cli {
 
@@ -65,7 +66,7 @@ void runModel(const ModelOptions& o) {
   const Model model(desc);
   Data data(model);
   computeAll(model, data, q, qd);
-  const SingularityMeasures& s = data.measures;
+  const SingularityMeasures s = computeSingularityMeasures(model, q);
   const double sigma_min = computeJacobianSigmaMin(data, o.length_m);
   if (o.json) {
     JsonWriter w(12);

@@ -11,7 +11,7 @@
 #include "alloc_check.hpp"
 #include "baseline_fixture.hpp"
 #include "opspace/math/osc.hpp"
-#include "opspace/math/trajectory.hpp"
+#include "opspace/math/so3.hpp"
 
 namespace opspace {
 namespace {

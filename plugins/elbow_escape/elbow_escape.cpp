@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "opspace/puma/puma_geometry.hpp"
 #include "opspace/puma/singularity_detector.hpp"
 
 namespace opspace::potentials {
@@ -40,12 +41,13 @@ const ParamTable<EscapeConfig>& ElbowEscape::params() {
 
 void ElbowEscape::configure(const Params& p, const Model& model) {
   c_ = params().read(p);
-  a3_ = model.a3();
-  d4_ = model.d4();
+  const PumaLengths l = pumaLengths(model);
+  a3_ = l.a3;
+  d4_ = l.d4;
   R_ = std::hypot(a3_, d4_);
   long dir = c_.direction;
   if (dir == 0) {  // q3 of the stretch, moved by 2 pi k nearest the range centre
-    const auto& j3 = model.description().joints[2];
+    const auto& j3 = model.description.joints[2];
     double q3s = std::atan2(d4_, a3_);
     q3s += kTwoPi * std::round((0.5 * (j3.q_min_rad + j3.q_max_rad) - q3s) / kTwoPi);
     dir = (j3.q_max_rad - q3s >= q3s - j3.q_min_rad) ? 1 : -1;
@@ -55,7 +57,7 @@ void ElbowEscape::configure(const Params& p, const Model& model) {
 
 void ElbowEscape::compute(const PotentialInput& in, Vec6& gamma0) {
   gamma0.setZero();
-  const double elbow_m = in.data.measures.elbow_m;
+  const double elbow_m = computeSingularityMeasures(in.model, in.data.q).elbow_m;
   const double measure_w =
       singularityWeight(elbow_m, SingularityThresholds{c_.measure_full, c_.measure_off});
   const double sigma_s = singularActivation(c_.source, in.singular.elbow_weight, measure_w);

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <random>
 
+#include "opspace/puma/puma_geometry.hpp"
 #include "potential_fixture.hpp"
 
 namespace opspace {
@@ -13,7 +14,7 @@ namespace {
 using test::PotScene;
 
 double q3Stretch() {
-  return std::atan2(test::pumaModel().d4(), test::pumaModel().a3());
+  return std::atan2(pumaLengths(test::pumaModel()).d4, pumaLengths(test::pumaModel()).a3);
 }
 
 Vec6 elbowQ(double s) {  // s: bend from the stretch
@@ -42,7 +43,7 @@ TEST(ElbowEscape, InwardOnlyAtTheStretchAndZeroOffTheLock) {
   needMotion(s, -1.0 * pHat(s));
   EXPECT_EQ(s.run(*p), Vec6::Zero());
   s.setState(elbowQ(0.0));
-  ASSERT_LT(std::abs(s.data.measures.elbow_m), 1e-12);
+  ASSERT_LT(std::abs(computeSingularityMeasures(s.model, s.data.q).elbow_m), 1e-12);
   const Vec3 tangent = pHat(s).cross(Vec3::UnitZ()).normalized();
   for (const Vec3& v : {Vec3::Zero().eval(), tangent, (0.01 * pHat(s)).eval(),
                         (1.0 * pHat(s)).eval(), (1.0 * pHat(s) + 0.5 * tangent).eval()}) {
@@ -66,18 +67,18 @@ TEST(ElbowEscape, FullDriveAtTheStretchAboveFriction) {
     auto p = test::loadPotential("elbow_escape", cfg);
     const double g = test::runCycles(*p, s, 3)[2];
     // Auto: toward the farther limit of joint 3 from the stretch (the plugin's documented rule).
-    const JointDescription& r3 = m.description().joints[2];
-    const double q3s = std::atan2(m.d4(), m.a3());
+    const JointDescription& r3 = m.description.joints[2];
+    const double q3s = std::atan2(pumaLengths(m).d4, pumaLengths(m).a3);
     const double auto_sense = r3.q_max_rad - q3s >= q3s - r3.q_min_rad ? 1.0 : -1.0;
     const double sense = cfg.empty() ? auto_sense : cfg == "bend_direction: -1" ? -1.0 : 1.0;
     Vec6 e;
     e << pHat(s), Vec3::Zero();
     const double f = nullMotionFriction(m, s.data, e, 2, sense);
-    const JointDescription& j3 = m.description().joints[2];
+    const JointDescription& j3 = m.description.joints[2];
     std::printf("  %s: friction along the null motion %.2f N m, drive %.2f N m\n",
                 cfg.empty() ? "auto" : cfg.c_str(), f, g);
     EXPECT_GE(f, (sense > 0 ? j3.coulomb_pos_Nm : j3.coulomb_neg_Nm) - 1e-9);
-    EXPECT_NEAR(g, sense * std::min(std::max(20.0, 2.0 * f), m.torqueLimits()[2]), 1e-9) << cfg;
+    EXPECT_NEAR(g, sense * std::min(std::max(20.0, 2.0 * f), m.torque_limits[2]), 1e-9) << cfg;
     const Vec6 q2 = elbowQ(0.0) + 1e-3 * sense * Vec6::Unit(2);
     EXPECT_LT(rho(q2), rho(elbowQ(0.0))) << cfg;
   }

@@ -13,7 +13,7 @@ void headAxes(const Data& data, Vec3& d, Vec3& d_q) {
 const TypeTwoLock kHeadLockEscape{0,
                                   0,
                                   headAxes,
-                                  [](const Data& data) { return data.measures.head_m; },
+                                  [](const SingularityMeasures& m) { return m.head_m; },
                                   [](const SingularitySet& set) { return set.head_weight; },
                                   headReachableSense};
 

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <random>
 
+#include "opspace/puma/puma_geometry.hpp"
 #include "potential_fixture.hpp"
 
 namespace opspace {
@@ -14,8 +15,9 @@ using test::PotScene;
 // q2 of the head lock for q3: (a2 + a3 C3 + d4 S3) C2 + (d4 C3 - a3 S3) S2 = 0 (eq. 6).
 double headLockQ2(double q3, bool other_branch = false) {
   const Model& m = test::pumaModel();
-  const double A = m.a2() + m.a3() * std::cos(q3) + m.d4() * std::sin(q3);
-  const double B = m.d4() * std::cos(q3) - m.a3() * std::sin(q3);
+  const double A =
+      pumaLengths(m).a2 + pumaLengths(m).a3 * std::cos(q3) + pumaLengths(m).d4 * std::sin(q3);
+  const double B = pumaLengths(m).d4 * std::cos(q3) - pumaLengths(m).a3 * std::sin(q3);
   return other_branch ? std::atan2(A, -B) : std::atan2(-A, B);
 }
 
@@ -44,9 +46,9 @@ TEST(HeadEscape, OutwardOnlyAndZeroOffTheLock) {
   auto p = test::loadPotential("head_escape");
   PotScene s;
   s.setState(headQ(0.0));
-  ASSERT_LT(std::abs(s.data.measures.head_m), 1e-12);
+  ASSERT_LT(std::abs(computeSingularityMeasures(s.model, s.data.q).head_m), 1e-12);
   const Vec3 p1 = s.data.T_0[1].linear().transpose() * s.data.T_0[4].translation();
-  ASSERT_NEAR(p1[1], s.model.d2() + s.model.d3(), 1e-12);
+  ASSERT_NEAR(p1[1], pumaLengths(s.model).d2 + pumaLengths(s.model).d3, 1e-12);
   ASSERT_GT(p1[1], 0.0);
   for (const Vec3& v :
        {Vec3::Zero().eval(), (2.0 * x1(s)).eval(), Vec3(0, 0, 2.0), (0.01 * y1(s)).eval(),
@@ -72,7 +74,7 @@ TEST(HeadEscape, FullDriveAtAlignmentAboveJointOneFriction) {
   for (long dir : {1L, -1L}) {
     auto p = test::loadPotential("head_escape", "turn_direction: " + std::to_string(dir));
     const double g = test::runCycles(*p, s, 3)[0];
-    const JointDescription& j1 = m.description().joints[0];
+    const JointDescription& j1 = m.description.joints[0];
     const double c1 = dir > 0 ? j1.coulomb_pos_Nm : j1.coulomb_neg_Nm;
     Vec6 e;
     e << y1(s), Vec3::Zero();
@@ -80,7 +82,7 @@ TEST(HeadEscape, FullDriveAtAlignmentAboveJointOneFriction) {
     std::printf("  turn %+ld: friction along the null motion %.2f N m (c1 %.2f), drive %.2f N m\n",
                 dir, f, c1, g);
     EXPECT_GE(f, c1 - 1e-9);
-    EXPECT_NEAR(g, static_cast<double>(dir) * std::min(2.0 * f, m.torqueLimits()[0]), 1e-9);
+    EXPECT_NEAR(g, static_cast<double>(dir) * std::min(2.0 * f, m.torque_limits[0]), 1e-9);
   }
 }
 

@@ -38,7 +38,7 @@ const ParamTable<JointFallback::Config>& JointFallback::params() {
 
 void JointFallback::configure(const Params& p, const Model& model) {
   if (!pumaIkApplies(model))
-    throw PluginError("joint_fallback: the robot '" + model.description().name +
+    throw PluginError("joint_fallback: the robot '" + model.description.name +
                       "' does not have the AKB PUMA 560 geometry its IK assumes");
   c_ = params().read(p);
   detector_ = SingularityDetector(c_.detector);

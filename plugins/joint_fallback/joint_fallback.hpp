@@ -20,6 +20,7 @@
 #pragma once
 
 #include "opspace/math/osc.hpp"
+#include "opspace/plugin/detector_params.hpp"
 #include "opspace/plugin/strategy_util.hpp"
 #include "opspace/puma/singularity_detector.hpp"
 

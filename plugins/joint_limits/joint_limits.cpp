@@ -25,7 +25,7 @@ const ParamTable<JointLimits::Config>& JointLimits::params() {
 void JointLimits::configure(const Params& p, const Model& model) {
   c_ = params().read(p);
   for (int i = 0; i < kDof; ++i) {
-    const auto& j = model.description().joints[static_cast<std::size_t>(i)];
+    const auto& j = model.description.joints[static_cast<std::size_t>(i)];
     lo_[i] = j.q_min_rad;
     hi_[i] = j.q_max_rad;
   }

@@ -7,6 +7,7 @@
 #pragma once
 
 #include "opspace/math/collapse.hpp"
+#include "opspace/plugin/detector_params.hpp"
 #include "opspace/plugin/strategy_util.hpp"
 #include "opspace/puma/singularity_detector.hpp"
 

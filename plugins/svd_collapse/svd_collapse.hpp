@@ -17,6 +17,7 @@
 #include <Eigen/SVD>
 
 #include "opspace/math/collapse.hpp"
+#include "opspace/plugin/detector_params.hpp"
 #include "opspace/plugin/strategy_util.hpp"
 #include "opspace/puma/singularity_detector.hpp"
 

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <random>
 
+#include "opspace/puma/puma_geometry.hpp"
 #include "potential_fixture.hpp"
 
 namespace opspace {
@@ -34,7 +35,7 @@ void needRotation(PotScene& s, const Vec3& w) {
 }
 
 const JointDescription& joint(int i) {
-  return test::pumaModel().description().joints[static_cast<std::size_t>(i)];
+  return test::pumaModel().description.joints[static_cast<std::size_t>(i)];
 }
 
 // At the lock z6 = z4, so the null-space motion is q4' = -q6': the friction along it is
@@ -47,7 +48,8 @@ TEST(WristEscape, FrictionAlongTheNullMotionIsC4PlusC6) {
     q[4] = 0.0;
     q[2] = 0.5 + 0.5 * (q[2] / M_PI);  // off the elbow lock (q3 = 1.62)
     s.setState(q);
-    if (std::abs(s.data.measures.head_m) < 0.05) continue;  // and off the head lock
+    if (std::abs(computeSingularityMeasures(s.model, s.data.q).head_m) < 0.05)
+      continue;  // and off the head lock
     Vec6 e;
     e << Vec3::Zero(), x4(s);
     EXPECT_NEAR(nullMotionFriction(s.model, s.data, e, 3, 1.0),

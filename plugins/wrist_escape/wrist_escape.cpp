@@ -14,7 +14,7 @@ void wristAxes(const Data& data, Vec3& d, Vec3& d_q) {
 const TypeTwoLock kWristLockEscape{3,
                                    3,
                                    wristAxes,
-                                   [](const Data& data) { return data.measures.wrist; },
+                                   [](const SingularityMeasures& m) { return m.wrist; },
                                    [](const SingularitySet& set) { return set.wrist_weight; },
                                    nullptr};
 

@@ -8,6 +8,7 @@
 #include "opspace/config/plugin_params.hpp"
 #include "opspace/math/robot_model.hpp"
 #include "opspace/plugin/host.hpp"
+#include "opspace/puma/puma_geometry.hpp"
 #include "puma_fixture.hpp"
 
 namespace opspace::test {
@@ -59,12 +60,10 @@ inline void randomTask(std::mt19937& rng, Scene& s) {
 /// Random q in [-pi, pi]^6 whose eq. 6 measures all exceed the given margins.
 inline Vec6 randomRegularQ(std::mt19937& rng, const Model& model, double head_m, double elbow_m,
                            double wrist) {
-  Data d(model);
   for (;;) {
     const Vec6 q = randomVec6(rng, M_PI);
-    computeForwardKinematics(model, d, q);
-    if (std::abs(d.measures.head_m) > head_m && std::abs(d.measures.elbow_m) > elbow_m &&
-        std::abs(d.measures.wrist) > wrist)
+    const SingularityMeasures m = computeSingularityMeasures(model, q);
+    if (std::abs(m.head_m) > head_m && std::abs(m.elbow_m) > elbow_m && std::abs(m.wrist) > wrist)
       return q;
   }
 }

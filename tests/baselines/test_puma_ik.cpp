@@ -5,7 +5,8 @@
 #include <cstdio>
 
 #include "alloc_check.hpp"
-#include "opspace/math/trajectory.hpp"
+#include "opspace/math/so3.hpp"
+#include "opspace/puma/puma_geometry.hpp"
 #include "opspace/puma/puma_ik.hpp"
 #include "puma_fixture.hpp"
 
@@ -78,11 +79,10 @@ TEST(PumaIk, RoundTripAt200RandomPoses) {
       worst_fk = std::max(worst_fk, poseError(qi, T));
       branches |= 1u << s.branch[static_cast<std::size_t>(i)];
       // The branch bits are the signs of the eq. 6 measures of the solution.
-      Data d(model());
-      computeForwardKinematics(model(), d, qi);
-      const unsigned expect = (d.measures.head_m < 0 ? kIkHeadNegative : 0u) |
-                              (d.measures.elbow_m < 0 ? kIkElbowNegative : 0u) |
-                              (d.measures.wrist < 0 ? kIkWristNegative : 0u);
+      const SingularityMeasures m = computeSingularityMeasures(model(), qi);
+      const unsigned expect = (m.head_m < 0 ? kIkHeadNegative : 0u) |
+                              (m.elbow_m < 0 ? kIkElbowNegative : 0u) |
+                              (m.wrist < 0 ? kIkWristNegative : 0u);
       EXPECT_EQ(s.branch[static_cast<std::size_t>(i)], expect);
     }
     EXPECT_EQ(branches, 0xFFu) << "all eight sign combinations, pose " << k;
@@ -106,7 +106,8 @@ TEST(PumaIk, NamedPoses) {
 }
 
 TEST(PumaIk, SingularPoses) {
-  const double a2 = model().a2(), a3 = model().a3(), d4 = model().d4();
+  const double a2 = pumaLengths(model()).a2, a3 = pumaLengths(model()).a3,
+               d4 = pumaLengths(model()).d4;
   const double q3_elbow = std::atan2(d4, a3);  // elbow_m = d4 C3 - a3 S3 = 0
   // Head lock: k1 C2 + k2 S2 = 0 with k1 = a2 + a3 C3 + d4 S3, k2 = d4 C3 - a3 S3.
   auto headQ2 = [&](double q3) {
@@ -119,12 +120,10 @@ TEST(PumaIk, SingularPoses) {
   wrist << 0.2, -0.4, 1.1, 0.5, 0.0, -0.7;
   wrist_pi << 0.2, -0.4, 1.1, 0.5, M_PI, -0.7;
   all << 1.0, headQ2(q3_elbow), q3_elbow, -0.6, 0.0, 0.4;
-  Data d(model());
-  computeForwardKinematics(model(), d, head);
-  ASSERT_NEAR(d.measures.head_m, 0.0, 1e-15);
-  computeForwardKinematics(model(), d, all);
-  ASSERT_NEAR(d.measures.head_m, 0.0, 1e-15);
-  ASSERT_NEAR(d.measures.elbow_m, 0.0, 1e-15);
+  ASSERT_NEAR(computeSingularityMeasures(model(), head).head_m, 0.0, 1e-15);
+  const SingularityMeasures at_all = computeSingularityMeasures(model(), all);
+  ASSERT_NEAR(at_all.head_m, 0.0, 1e-15);
+  ASSERT_NEAR(at_all.elbow_m, 0.0, 1e-15);
   // Coincident branches are returned once: head lock 2 x 2, elbow 2 x 2, a locked wrist gives
   // one wrist solution on its own arm branch, all three locks one solution.
   EXPECT_EQ(checkPose(head, "head lock"), 4);

@@ -13,6 +13,7 @@
 #include "opspace/config/robot_file.hpp"
 #include "opspace/math/osc.hpp"
 #include "opspace/math/robot_model.hpp"
+#include "opspace/puma/puma_geometry.hpp"
 #include "opspace/runner/closed_loop.hpp"
 
 namespace opspace {
@@ -67,15 +68,14 @@ Vec6 draw(std::mt19937& rng, const Vec6& lo, const Vec6& hi) {
 double headLockQ2(double q3_deg) {
   const Model& m = puma();
   const double q3 = q3_deg * kDeg;
-  const double A = m.a2() + m.a3() * std::cos(q3) + m.d4() * std::sin(q3);
-  const double B = m.d4() * std::cos(q3) - m.a3() * std::sin(q3);
+  const double A =
+      pumaLengths(m).a2 + pumaLengths(m).a3 * std::cos(q3) + pumaLengths(m).d4 * std::sin(q3);
+  const double B = pumaLengths(m).d4 * std::cos(q3) - pumaLengths(m).a3 * std::sin(q3);
   return std::atan2(-A, B) / kDeg;
 }
 
 SingularityMeasures measuresAt(const Vec6& q_deg) {
-  Data d(puma());
-  computeForwardKinematics(puma(), d, q_deg * kDeg);
-  return d.measures;
+  return computeSingularityMeasures(puma(), q_deg * kDeg);
 }
 
 void expectConverged(const RunMetrics& m, const std::string& what) {
@@ -125,7 +125,7 @@ TEST(Escapes, HeadLockOutward) {
 // Elbow stretched (q3 = atan2(d4, a3)), 10 cm inward along x_B in 2.5 s (outward is unreachable).
 TEST(Escapes, ElbowLockInward) {
   std::mt19937 rng(1203);
-  const double q3s = std::atan2(puma().d4(), puma().a3()) / kDeg;
+  const double q3s = std::atan2(pumaLengths(puma()).d4, pumaLengths(puma()).a3) / kDeg;
   for (int k = 0; k < kPosesPerLock;) {
     Vec6 q = draw(rng, (Vec6() << -90, -60, 0, -90, -60, -90).finished(),
                   (Vec6() << 90, 0, 0, 90, -30, 90).finished());

@@ -42,12 +42,12 @@ struct Fixture {
 
 TEST(FrictionCompensation, ViscousPlusCoulombOutsideTheBand) {
   Fixture f;
-  const FrictionCompensator c(f.model.description().joints, 0.01);
+  const FrictionCompensator c(f.model.description.joints, 0.01);
   const Vec6 qd = (Vec6() << 0.5, -0.3, 0.02, -0.011, 1.0, -2.0).finished();
   const Vec6 tau = (Vec6() << -50, 40, 3, -2, 1, 0).finished();  // any command: not used here
   const Vec6 out = c.torque(tau, f.data, qd);
   for (int i = 0; i < 6; ++i) {
-    const JointDescription& j = f.model.description().joints[static_cast<std::size_t>(i)];
+    const JointDescription& j = f.model.description.joints[static_cast<std::size_t>(i)];
     const double coulomb = qd[i] > 0 ? j.coulomb_pos_Nm : -j.coulomb_neg_Nm;
     EXPECT_NEAR(out[i], j.viscous_Nms_per_rad * qd[i] + coulomb, 1e-12) << i;
   }
@@ -57,13 +57,13 @@ TEST(FrictionCompensation, ViscousPlusCoulombOutsideTheBand) {
 // the level: never more than the drive, nothing when no drive is commanded.
 TEST(FrictionCompensation, AtRestFollowsTheCommandedDriveAndNeverExceedsIt) {
   Fixture f;
-  const FrictionCompensator c(f.model.description().joints, 0.01);
+  const FrictionCompensator c(f.model.description.joints, 0.01);
   const Vec6 g = f.data.g + f.data.b;
   EXPECT_EQ(c.torque(g, f.data, Vec6::Zero()), Vec6::Zero());
   for (double u : {-100.0, -0.5, -1e-3, 1e-3, 0.5, 100.0}) {
     const Vec6 out = c.torque(g + Vec6::Constant(u), f.data, Vec6::Zero());
     for (int i = 0; i < 6; ++i) {
-      const JointDescription& j = f.model.description().joints[static_cast<std::size_t>(i)];
+      const JointDescription& j = f.model.description.joints[static_cast<std::size_t>(i)];
       const double expect = u >= 0 ? std::min(u, j.coulomb_pos_Nm) : std::max(u, -j.coulomb_neg_Nm);
       EXPECT_NEAR(out[i], expect, 1e-9) << i << " u " << u;
       EXPECT_LE(std::abs(out[i]), std::abs(u) + 1e-9);
@@ -76,7 +76,7 @@ TEST(FrictionCompensation, AtRestFollowsTheCommandedDriveAndNeverExceedsIt) {
 TEST(FrictionCompensation, ContinuousInSpeed) {
   Fixture f;
   const double band = 0.01;
-  const FrictionCompensator c(f.model.description().joints, band);
+  const FrictionCompensator c(f.model.description.joints, band);
   const Vec6 tau = f.data.g + f.data.b + Vec6::Constant(-0.3);
   double worst = 0.0;
   Vec6 prev = c.torque(tau, f.data, Vec6::Constant(-0.05));
@@ -97,7 +97,7 @@ TEST(FrictionCompensation, BandFromSpeedNoise) {
 
 TEST(FrictionCompensation, DoesNotAllocate) {
   Fixture f;
-  const FrictionCompensator c(f.model.description().joints, 0.01);
+  const FrictionCompensator c(f.model.description.joints, 0.01);
   ASSERT_EQ(allocationCountingEnabled(), test::kCountsAllocations);
   Vec6 sum = Vec6::Zero();
   const auto before = allocationCount();
@@ -129,7 +129,7 @@ TEST(FrictionCompensation, ArmAtRestUnderOverCompensationDoesNotDrift) {
     const Vec6 q0 = (Vec6() << 0.2, -0.6, 1.0, 0.3, 0.7, -0.2).finished();
     plant.setState(q0, Vec6::Zero());
     Sensors sensors(im, 3, dt);
-    const FrictionCompensator c(model.description().joints,
+    const FrictionCompensator c(model.description.joints,
                                 FrictionCompensator::bandFor(sensors.speedNoiseStd()));
     double drift = 0.0;
     Vec6 q, qd;

@@ -5,6 +5,7 @@
 
 #include "opspace/math/error.hpp"
 #include "opspace/plugin/potential_util.hpp"
+#include "opspace/puma/puma_geometry.hpp"
 #include "opspace/puma/puma_ik.hpp"
 #include "potential_fixture.hpp"
 
@@ -77,9 +78,10 @@ bool reachable(const Model& m, const Vec6& q, const Vec3& step) {
 TEST(PotentialUtil, ReachableSensesAtTheLocksMatchTheInverseKinematics) {
   const Model& m = test::pumaModel();
   Data d(m);
-  const double R = std::hypot(m.a3(), m.d4()), psi = std::atan2(m.a3(), m.d4());
-  const double q2 = -0.3, q3_head = std::asin(-m.a2() * std::cos(q2) / R) - psi - q2;
-  const double q3_stretch = std::atan2(m.d4(), m.a3());
+  const double R = std::hypot(pumaLengths(m).a3, pumaLengths(m).d4),
+               psi = std::atan2(pumaLengths(m).a3, pumaLengths(m).d4);
+  const double q2 = -0.3, q3_head = std::asin(-pumaLengths(m).a2 * std::cos(q2) / R) - psi - q2;
+  const double q3_stretch = std::atan2(pumaLengths(m).d4, pumaLengths(m).a3);
   struct Case {
     const char* name;
     Vec6 q;
@@ -103,7 +105,7 @@ TEST(PotentialUtil, ReachableSensesAtTheLocksMatchTheInverseKinematics) {
     EXPECT_EQ(unreachableSpeed(m, d, 0.02 * sense * dir, c.lock), 0.0);
     EXPECT_EQ(unreachableSpeed(m, d, -0.02 * sense * dir, kWristLock), 0.0);  // both senses
   }
-  EXPECT_EQ(headReachableSense(m), m.d2() + m.d3() > 0.0 ? 1.0 : -1.0);
+  EXPECT_EQ(headReachableSense(m), pumaLengths(m).d2 + pumaLengths(m).d3 > 0.0 ? 1.0 : -1.0);
 }
 
 }  // namespace

@@ -5,8 +5,9 @@
 
 #include "alloc_check.hpp"
 #include "opspace/math/osc.hpp"
-#include "opspace/math/trajectory.hpp"
+#include "opspace/math/so3.hpp"
 #include "opspace/plant/plant.hpp"
+#include "opspace/puma/puma_geometry.hpp"
 #include "puma_fixture.hpp"
 
 namespace opspace {
@@ -20,11 +21,8 @@ Vec6 regularState(std::mt19937& rng) {
   for (;;) {
     const Vec6 q = randomVec6(rng, M_PI);
     const Model model(puma());
-    Data d(model);
-    computeForwardKinematics(model, d, q);
-    if (std::abs(d.measures.head_m) > 0.2 && std::abs(d.measures.elbow_m) > 0.2 &&
-        std::abs(d.measures.wrist) > 0.3)
-      return q;
+    const SingularityMeasures m = computeSingularityMeasures(model, q);
+    if (std::abs(m.head_m) > 0.2 && std::abs(m.elbow_m) > 0.2 && std::abs(m.wrist) > 0.3) return q;
   }
 }
 

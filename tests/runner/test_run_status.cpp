@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "opspace/math/error.hpp"
+#include "opspace/puma/puma_geometry.hpp"
 #include "opspace/runner/closed_loop.hpp"
 #include "opspace/runner/singular_window.hpp"
 
@@ -231,7 +232,8 @@ TEST(RunStatus, UnreachableSenseAtHeadLockIsWrittenToTheSummary) {
   const char* const q0 = "[90, -60, 32.8189376, 0, -45, 0]";
   const Scenario probe = scenario(q0, kWristTurn, 0.1, "{name: osc_plain}");
   const Model robot(probe.robot);
-  const double outward = robot.d2() + robot.d3() > 0.0 ? 1.0 : -1.0;  // puma560-parameters.md
+  const double outward =
+      pumaLengths(robot).d2 + pumaLengths(robot).d3 > 0.0 ? 1.0 : -1.0;  // puma560-parameters.md
   for (const double sense : {-1.0, 1.0}) {
     const double dy = 0.02 * sense * outward;
     const std::string wp =

@@ -16,6 +16,7 @@
 #include "opspace/math/robot_model.hpp"
 #include "opspace/math/trajectory.hpp"
 #include "opspace/plugin/task.hpp"
+#include "opspace/puma/puma_geometry.hpp"
 #include "opspace/puma/singularity_detector.hpp"
 #include "opspace/runner/closed_loop.hpp"
 #include "opspace/runner/metrics.hpp"
@@ -72,7 +73,7 @@ Lost lostAt(const Model& model, const Vec6& q) {
   computeForwardKinematics(model, data, q);
   Lost l;
   computeDegenerateDirections(model, data, l.dirs);
-  l.m = data.measures;
+  l.m = computeSingularityMeasures(model, q);
   return l;
 }
 

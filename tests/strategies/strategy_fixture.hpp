@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "opspace/math/collapse.hpp"
+#include "opspace/puma/puma_geometry.hpp"
 #include "opspace/puma/singularity_detector.hpp"
 #include "osc_plain.hpp"
 #include "puma_fixture.hpp"
@@ -26,12 +27,13 @@ inline const Model& pumaModel() {
 /// Head lock for a given q2: a3 C23 + d4 S23 = -a2 C2 (eq. 6, Section 5), solved for q3 with
 /// a3 cos(phi) + d4 sin(phi) = R sin(phi + psi), R = hypot(a3, d4), psi = atan2(a3, d4).
 inline double headLockQ3(const Model& m, double q2) {
-  const double R = std::hypot(m.a3(), m.d4()), psi = std::atan2(m.a3(), m.d4());
-  return std::asin(-m.a2() * std::cos(q2) / R) - psi - q2;
+  const double R = std::hypot(pumaLengths(m).a3, pumaLengths(m).d4),
+               psi = std::atan2(pumaLengths(m).a3, pumaLengths(m).d4);
+  return std::asin(-pumaLengths(m).a2 * std::cos(q2) / R) - psi - q2;
 }
 /// Elbow lock: d4 C3 - a3 S3 = 0, q3 = atan2(d4, a3) (92.68 deg).
 inline double elbowLockQ3(const Model& m) {
-  return std::atan2(m.d4(), m.a3());
+  return std::atan2(pumaLengths(m).d4, pumaLengths(m).a3);
 }
 
 struct Pose {
@@ -62,12 +64,10 @@ inline std::vector<Pose> singularPoses() {
 /// Random state whose three measures are well beyond the default exit thresholds.
 inline Vec6 regularQ(std::mt19937& rng) {
   const Model& m = pumaModel();
-  Data d(m);
   for (;;) {
     const Vec6 q = randomVec6(rng, M_PI);
-    computeForwardKinematics(m, d, q);
-    if (std::abs(d.measures.head_m) > 0.15 && std::abs(d.measures.elbow_m) > 0.12 &&
-        std::abs(d.measures.wrist) > 0.4)
+    const SingularityMeasures s = computeSingularityMeasures(m, q);
+    if (std::abs(s.head_m) > 0.15 && std::abs(s.elbow_m) > 0.12 && std::abs(s.wrist) > 0.4)
       return q;
   }
 }

@@ -11,6 +11,7 @@
 #include <functional>
 #include <random>
 
+#include "opspace/puma/puma_geometry.hpp"
 #include "opspace/runner/control_cycle.hpp"
 #include "strategy_fixture.hpp"
 
@@ -160,7 +161,7 @@ TEST(Reanchor, RowCollapseEntriesFullAndPartialHaveZeroErrorOnTheEntryCycle) {
   q0[4] = 0.3;
   qd[4] = -0.25;
   Vec6 q0e = singularPoses()[3].q, qde = wristExitSpeed();
-  q0e[2] = std::atan2(m.d4(), m.a3()) + 0.15;
+  q0e[2] = std::atan2(pumaLengths(m).d4, pumaLengths(m).a3) + 0.15;
   qde[2] = -0.15;
   qde[4] = 0.0;  // the wrist stays at q5 = 0
   for (const bool partial : {false, true}) {

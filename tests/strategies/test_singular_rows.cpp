@@ -10,6 +10,7 @@
 #include "strategy_fixture.hpp"
 
 #include "opspace/puma/collapse_frame.hpp"
+#include "opspace/puma/puma_geometry.hpp"
 
 namespace opspace::test {
 namespace {
@@ -40,7 +41,7 @@ TEST(SingularRows, ZeroRowInThePapersFrameAndFullRankCollapse) {
     SCOPED_TRACE(pose.name);
     Data d(m);
     computeAll(m, d, pose.q, Vec6::Zero());
-    const SingularityMeasures& s = d.measures;
+    const SingularityMeasures s = computeSingularityMeasures(m, pose.q);
     EXPECT_EQ(std::abs(s.head_m) < 1e-12, (pose.expected & kHeadLock) != 0) << s.head_m;
     EXPECT_EQ(std::abs(s.elbow_m) < 1e-12, (pose.expected & kElbowLock) != 0) << s.elbow_m;
     EXPECT_EQ(std::abs(s.wrist) < 1e-12, (pose.expected & kWristLock) != 0) << s.wrist;

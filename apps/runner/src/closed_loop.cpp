@@ -164,8 +164,7 @@ ClosedLoop::ClosedLoop(const Scenario& s, const RunOptions& o, RunResult& result
       control_(controlSettings(s, potential_ptrs_)),
       sensors_(s.imperfections, s.seed, s.dt()),
       compensate_(s.friction_compensation == FrictionCompensation::kModel),
-      friction_(model_.description().joints,
-                FrictionCompensator::bandFor(sensors_.speedNoiseStd())),
+      friction_(model_.description.joints, FrictionCompensator::bandFor(sensors_.speedNoiseStd())),
       actuator_(s.robot.torqueLimits(), s.imperfections.control_delay_cycles),
       log_(s, original_, o.write_trace) {
   const auto& strategy = plugins_.strategy.record;

@@ -3,7 +3,9 @@
 #include <cmath>
 
 #include "opspace/math/osc.hpp"
+#include "opspace/math/so3.hpp"
 #include "opspace/plugin/potential_util.hpp"
+#include "opspace/puma/puma_geometry.hpp"
 #include "opspace/runner/singular_window.hpp"
 
 namespace opspace {
@@ -41,7 +43,7 @@ unsigned RunLog::add(const LoggedCycle& c) {
   const Vec6 e = computeTaskError(truth_data_.T_0c, path.pose);
   const Vec6 e_ref = computeTaskError(truth_data_.T_0c, c.reference.pose);
   const Vec6 e_goal = computeTaskError(truth_data_.T_0c, original_.goal());
-  const SingularityMeasures& sm = truth_data_.measures;
+  const SingularityMeasures sm = computeSingularityMeasures(truth_, c.q);
   const unsigned host_active = HostDetector::activeFlags(sm);
 
   CycleSample cs;

@@ -4,6 +4,7 @@
 
 #include "opspace/math/error.hpp"
 #include "opspace/math/robot_model.hpp"
+#include "opspace/puma/puma_geometry.hpp"
 #include "opspace/puma/puma_ik.hpp"
 
 namespace opspace {
@@ -11,7 +12,6 @@ namespace opspace {
 std::optional<TimeWindow> pathSingularWindow(const Scenario& s) {
   const Model model(s.robot);  // exact kinematics, as the host's detector uses
   if (!pumaIkApplies(model)) return std::nullopt;
-  Data data(model);
   const Trajectory path = buildTrajectory(s);
   const long n = s.cycles();
   const double dt = s.dt();
@@ -20,8 +20,7 @@ std::optional<TimeWindow> pathSingularWindow(const Scenario& s) {
   for (long k = 0; k < n; ++k) {
     const double t = static_cast<double>(k) * dt;
     const bool reached = solvePumaIkNearest(model, path.evaluate(t).pose, q, Vec6::Ones(), q);
-    computeForwardKinematics(model, data, q);
-    if (!reached || HostDetector::activeFlags(data.measures) != 0) {
+    if (!reached || HostDetector::activeFlags(computeSingularityMeasures(model, q)) != 0) {
       if (first < 0) first = k;
       last = k;
     }

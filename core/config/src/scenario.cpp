@@ -9,6 +9,7 @@
 #include "opspace/config/scenario_keys.hpp"
 #include "opspace/math/error.hpp"
 #include "opspace/math/robot_model.hpp"
+#include "opspace/math/so3.hpp"
 #include "scenario_read.hpp"
 
 namespace opspace {

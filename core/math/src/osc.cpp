@@ -1,6 +1,6 @@
 #include "opspace/math/osc.hpp"
 
-#include "opspace/math/trajectory.hpp"
+#include "opspace/math/so3.hpp"
 
 namespace opspace {
 

@@ -42,12 +42,12 @@ Vec6 backwardPass(const Model& model, Data& data, const Vec6& qdd) {
   Vec3 f_next = Vec3::Zero(), n_next = Vec3::Zero(), p_next = Vec3::Zero();
   for (int k = kDof - 1; k >= 0; --k) {
     const std::size_t i = static_cast<std::size_t>(k);
-    const Vec3 F = model.mass(k) * data.a_com[i];
+    const Vec3 F = model.joints[i].mass_kg * data.a_com[i];
     const Vec3 N = data.I_0[i] * data.wd[i] + data.w[i].cross(data.I_0[i] * data.w[i]);
     data.f[i] = F + f_next;
     data.n[i] = N + n_next + (data.c[i] - data.p[i]).cross(F) +
                 (k + 1 < kDof ? (p_next - data.p[i]).cross(f_next) : Vec3::Zero());
-    tau[k] = data.z[i].dot(data.n[i]) + model.armature()[k] * qdd[k];
+    tau[k] = data.z[i].dot(data.n[i]) + model.armature[k] * qdd[k];
     f_next = data.f[i];
     n_next = data.n[i];
     p_next = data.p[i];
@@ -57,24 +57,21 @@ Vec6 backwardPass(const Model& model, Data& data, const Vec6& qdd) {
 
 }  // namespace
 
-Model::Model(const RobotDescription& description) : description_(description) {
+Model::Model(const RobotDescription& d) : description(d) {
   for (std::size_t i = 0; i < static_cast<std::size_t>(kDof); ++i) {
-    const JointDescription& j = description.joints[i];
-    const LinkDescription& l = description.links[i];
-    Iso3 t = Iso3::Identity();
-    t.linear() = Eigen::AngleAxisd(j.alpha_rad, Vec3::UnitX()).toRotationMatrix();
-    t.translation() = Vec3(j.a_m, 0.0, 0.0);
-    placement_[i] = t;
-    a_[i] = j.a_m;
-    d_[i] = j.d_m;
-    mass_[i] = l.mass_kg;
-    com_[i] = l.com_m;
-    inertia_[i] = l.inertia_com_kgm2;
-    armature_[static_cast<int>(i)] =
-        description.reflected_motor_inertia ? j.reflectedInertia() : 0.0;
-    torque_limits_[static_cast<int>(i)] = j.torque_limit_Nm;
+    const JointDescription& j = d.joints[i];
+    const LinkDescription& l = d.links[i];
+    ModelJoint& m = joints[i];
+    m.placement.linear() = Eigen::AngleAxisd(j.alpha_rad, Vec3::UnitX()).toRotationMatrix();
+    m.placement.translation() = Vec3(j.a_m, 0.0, 0.0);
+    m.d_m = j.d_m;
+    m.mass_kg = l.mass_kg;
+    m.com_m = l.com_m;
+    m.inertia_com_kgm2 = l.inertia_com_kgm2;
+    armature[static_cast<int>(i)] = d.reflected_motor_inertia ? j.reflectedInertia() : 0.0;
+    torque_limits[static_cast<int>(i)] = j.torque_limit_Nm;
   }
-  gravity_ = description.gravity_mps2;
+  gravity = d.gravity_mps2;
 }
 
 Data::Data(const Model& /*model*/) {
@@ -93,22 +90,16 @@ void computeForwardKinematics(const Model& model, Data& data, const Vec6& q) {
   data.q = q;
   for (std::size_t i = 0; i < static_cast<std::size_t>(kDof); ++i) {
     const int k = static_cast<int>(i);
-    data.T_0[i + 1] = data.T_0[i] * model.jointPlacement(k) * jointMotion(q[k], model.d(k));
+    data.T_0[i + 1] =
+        data.T_0[i] * model.joints[i].placement * jointMotion(q[k], model.joints[i].d_m);
     const Mat3& R = data.T_0[i + 1].linear();
     data.z[i] = R.col(2);
     data.p[i] = data.T_0[i + 1].translation();
-    data.c[i] = data.p[i] + R * model.com(k);
-    data.I_0[i] = R * model.inertiaCom(k) * R.transpose();
+    data.c[i] = data.p[i] + R * model.joints[i].com_m;
+    data.I_0[i] = R * model.joints[i].inertia_com_kgm2 * R.transpose();
   }
   data.T_0c.linear() = data.T_0[6].linear();
   data.T_0c.translation() = data.T_0[4].translation();
-
-  // Eq. 6 factors (erratum: the head-lock factor is the expression of Section 5).
-  const double c2 = std::cos(q[1]), c3 = std::cos(q[2]), s3 = std::sin(q[2]);
-  const double c23 = std::cos(q[1] + q[2]), s23 = std::sin(q[1] + q[2]);
-  data.measures.head_m = model.a2() * c2 + model.a3() * c23 + model.d4() * s23;
-  data.measures.elbow_m = model.d4() * c3 - model.a3() * s3;
-  data.measures.wrist = std::sin(q[4]);
 }
 
 void computeJacobian(const Model& /*model*/, Data& data) {
@@ -132,7 +123,7 @@ void computeJdotQdot(const Model& /*model*/, Data& data, const Vec6& qd) {
 void computeDynamics(const Model& model, Data& data, const Vec6& qd) {
   data.qd = qd;
   // Centre-of-mass Jacobians of every link: A = sum m Jv^T Jv + Jw^T I Jw, g = -sum m Jv^T g0.
-  data.A = model.armature().asDiagonal();
+  data.A = model.armature.asDiagonal();
   data.g.setZero();
   for (std::size_t i = 0; i < static_cast<std::size_t>(kDof); ++i) {
     const int k = static_cast<int>(i);
@@ -142,9 +133,9 @@ void computeDynamics(const Model& model, Data& data, const Vec6& qd) {
     }
     const auto Jv = data.Jv_com[i].leftCols(k + 1);
     const auto Jw = data.Jw[i].leftCols(k + 1);
-    data.A.topLeftCorner(k + 1, k + 1).noalias() += model.mass(k) * Jv.transpose() * Jv;
+    data.A.topLeftCorner(k + 1, k + 1).noalias() += model.joints[i].mass_kg * Jv.transpose() * Jv;
     data.A.topLeftCorner(k + 1, k + 1).noalias() += Jw.transpose() * data.I_0[i] * Jw;
-    data.g.head(k + 1).noalias() -= model.mass(k) * Jv.transpose() * model.gravity();
+    data.g.head(k + 1).noalias() -= model.joints[i].mass_kg * Jv.transpose() * model.gravity;
   }
   data.A_llt.compute(data.A);
   forwardPass(data, qd, Vec6::Zero(), Vec3::Zero());
@@ -162,7 +153,7 @@ void computeAll(const Model& model, Data& data, const Vec6& q, const Vec6& qd) {
 
 Vec6 computeInverseDynamics(const Model& model, Data& data, const Vec6& qd, const Vec6& qdd,
                             bool with_gravity) {
-  forwardPass(data, qd, qdd, with_gravity ? Vec3(-model.gravity()) : Vec3::Zero());
+  forwardPass(data, qd, qdd, with_gravity ? Vec3(-model.gravity) : Vec3::Zero());
   return backwardPass(model, data, qdd);
 }
 
@@ -176,7 +167,8 @@ double computeJacobianSigmaMin(const Data& data, double length_m) {
 
 Vec3 computeWristCentre(const Model& model, const Vec6& q) {
   Iso3 t = Iso3::Identity();
-  for (int k = 0; k < 4; ++k) t = t * model.jointPlacement(k) * jointMotion(q[k], model.d(k));
+  for (std::size_t i = 0; i < 4; ++i)
+    t = t * model.joints[i].placement * jointMotion(q[static_cast<int>(i)], model.joints[i].d_m);
   return t.translation();
 }
 

@@ -6,6 +6,7 @@
 #include <Eigen/SVD>
 
 #include "opspace/math/error.hpp"
+#include "opspace/puma/puma_geometry.hpp"
 #include "opspace/puma/singularity_detector.hpp"
 
 namespace opspace {
@@ -70,14 +71,14 @@ double nullMotionFriction(const Model& model, const Data& data, const Vec6& e, i
   const Vec6 v = u / u[joint] * sign;  // joint speeds per unit speed of `joint` in `sign`
   double f = 0.0;
   for (int i = 0; i < kDof; ++i) {
-    const JointDescription& j = model.description().joints[static_cast<std::size_t>(i)];
+    const JointDescription& j = model.description.joints[static_cast<std::size_t>(i)];
     f += std::abs(v[i]) * (v[i] >= 0.0 ? j.coulomb_pos_Nm : j.coulomb_neg_Nm);
   }
   return f;
 }
 
 double escapeMagnitude(const EscapeConfig& c, const Model& model, int joint, double friction) {
-  return std::min(std::max(c.kp, c.friction_factor * friction), model.torqueLimits()[joint]);
+  return std::min(std::max(c.kp, c.friction_factor * friction), model.torque_limits[joint]);
 }
 
 void setEscapeLatch(const EscapeConfig& c, const Model& model, const Data& data, const Vec6& e,
@@ -115,13 +116,15 @@ double typeTwoEscapeTorque(const EscapeConfig& c, EscapeLatch& l, const Model& m
 }
 
 double headReachableSense(const Model& model) {
-  const double offset = model.d2() + model.d3();
+  const PumaLengths l = pumaLengths(model);
+  const double offset = l.d2 + l.d3;
   return offset > 0.0 ? 1.0 : (offset < 0.0 ? -1.0 : 0.0);
 }
 
 double elbowReachableSense(const Model& model, const Data& data) {
   const double q3 = data.q[2];
-  const double cos_s = model.a3() * std::cos(q3) + model.d4() * std::sin(q3);  // R cos s
+  const PumaLengths l = pumaLengths(model);
+  const double cos_s = l.a3 * std::cos(q3) + l.d4 * std::sin(q3);  // R cos s
   return cos_s > 0.0 ? -1.0 : (cos_s < 0.0 ? 1.0 : 0.0);
 }
 

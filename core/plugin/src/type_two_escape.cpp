@@ -13,7 +13,7 @@ void TypeTwoEscape::compute(const PotentialInput& in, Vec6& gamma0) {
   const int part = lock_.task_part;
   const Vec3 x_d = in.desired.twist.segment<3>(part);
   TypeTwoEscapeInput e;
-  e.measure = lock_.measure(in.data);
+  e.measure = lock_.measure(computeSingularityMeasures(in.model, in.data.q));
   e.strategy_weight = lock_.weight(in.singular);
   e.need = in.task_accel.segment<3>(part) + c_.velocity_gain * x_d;
   e.path = in.desired.accel.segment<3>(part) + c_.velocity_gain * x_d;

@@ -16,7 +16,8 @@
 
 #include <cmath>
 
-#include "opspace/math/trajectory.hpp"
+#include "opspace/math/so3.hpp"
+#include "opspace/puma/puma_geometry.hpp"
 
 namespace opspace {
 
@@ -40,8 +41,9 @@ Mat3 rotY(double q) {
 
 // ^0R_3 from the model's placements.
 Mat3 rotation03(const Model& model, double q1, double q2, double q3) {
-  return model.jointPlacement(0).linear() * rotZ(q1) * model.jointPlacement(1).linear() * rotZ(q2) *
-         model.jointPlacement(2).linear() * rotZ(q3);
+  const auto& j = model.joints;
+  return j[0].placement.linear() * rotZ(q1) * j[1].placement.linear() * rotZ(q2) *
+         j[2].placement.linear() * rotZ(q3);
 }
 
 bool near(double x, double y) {
@@ -51,21 +53,22 @@ bool near(double x, double y) {
 }  // namespace
 
 bool pumaIkApplies(const Model& model) {
-  const auto& j = model.description().joints;
+  const auto& j = model.description.joints;
   const double alpha[6] = {0.0, -kPi / 2, 0.0, kPi / 2, -kPi / 2, kPi / 2};
   for (std::size_t i = 0; i < 6; ++i)
     if (!near(j[i].alpha_rad, alpha[i])) return false;
-  return near(j[0].a_m, 0.0) && near(j[1].a_m, 0.0) && near(j[0].d_m, 0.0) && model.a2() != 0.0;
+  return near(j[0].a_m, 0.0) && near(j[1].a_m, 0.0) && near(j[0].d_m, 0.0) &&
+         pumaLengths(model).a2 != 0.0;
 }
 
 Iso3 pumaControlPointPose(const Model& model, const Vec6& q) {
   Iso3 t = Iso3::Identity(), t4 = Iso3::Identity();
-  for (int k = 0; k < kDof; ++k) {
+  for (std::size_t i = 0; i < static_cast<std::size_t>(kDof); ++i) {
     Iso3 m = Iso3::Identity();
-    m.linear() = rotZ(q[k]);
-    m.translation() = Vec3(0.0, 0.0, model.d(k));
-    t = t * model.jointPlacement(k) * m;
-    if (k == 3) t4 = t;
+    m.linear() = rotZ(q[static_cast<int>(i)]);
+    m.translation() = Vec3(0.0, 0.0, model.joints[i].d_m);
+    t = t * model.joints[i].placement * m;
+    if (i == 3) t4 = t;
   }
   Iso3 out = Iso3::Identity();
   out.linear() = t.linear();
@@ -76,7 +79,8 @@ Iso3 pumaControlPointPose(const Model& model, const Vec6& q) {
 PumaIkSolutions solvePumaIk(const Model& model, const Iso3& T_0c, double q4_ref,
                             const PumaIkOptions& opt) {
   PumaIkSolutions out;
-  const double a2 = model.a2(), a3 = model.a3(), d4 = model.d4(), h = model.d2() + model.d3();
+  const PumaLengths l = pumaLengths(model);
+  const double a2 = l.a2, a3 = l.a3, d4 = l.d4, h = l.d2 + l.d3;
   const Vec3 p = T_0c.translation();
   const Mat3 R_06 = T_0c.linear();
   const Mat3 Rx_m90 = Eigen::AngleAxisd(-kPi / 2, Vec3::UnitX()).toRotationMatrix();

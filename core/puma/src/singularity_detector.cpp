@@ -4,6 +4,7 @@
 #include <string>
 
 #include "opspace/math/error.hpp"
+#include "opspace/puma/puma_geometry.hpp"
 
 namespace opspace {
 
@@ -55,7 +56,7 @@ void SingularityDetector::reset() {
 }
 
 void SingularityDetector::update(const Model& model, const Data& data, SingularitySet& set) {
-  const SingularityMeasures& m = data.measures;
+  const SingularityMeasures m = computeSingularityMeasures(model, data.q);
   const unsigned on = config_.enabled;
   unsigned next = kNoSingularity;
   if ((on & kHeadLock) && latch(active_ & kHeadLock, m.head_m, config_.head)) next |= kHeadLock;

@@ -14,6 +14,7 @@
 #include "opspace/math/robot_model.hpp"
 #include "opspace/math/types.hpp"
 #include "opspace/plugin/task.hpp"
+#include "opspace/puma/puma_geometry.hpp"
 #include "opspace/runner/run_status.hpp"
 
 namespace opspace {

@@ -13,46 +13,27 @@
 
 namespace opspace {
 
-/// The paper's singularity measures (eq. 6 with the erratum of docs/robot-description.md):
-/// det(J11) = -a2 * elbow_m * head_m, det(J22) = -wrist, for J_0 of the wrist centre.
-struct SingularityMeasures {
-  double head_m = 0.0;   ///< a2 C2 + a3 C23 + d4 S23: head lock at 0 (degenerate: y of {1}).
-  double elbow_m = 0.0;  ///< d4 C3 - a3 S3: elbow lock at 0 (degenerate: x of {B}).
-  double wrist = 0.0;    ///< S5: wrist lock at 0 (degenerate: rotation about x of {4}).
+/// Joint i and the link it moves (i = 1..6), at index i - 1 of Model::joints like the
+/// description's joints and links. Craig's modified DH: ^{i-1}T_i = placement Rz(q_i) Tz(d_i).
+struct ModelJoint {
+  Iso3 placement = Iso3::Identity();     ///< Rx(alpha_{i-1}) Tx(a_{i-1}), fixed.
+  double d_m = 0.0;                      ///< d_i, offset along z_i (m).
+  double mass_kg = 0.0;                  ///< Link i.
+  Vec3 com_m = Vec3::Zero();             ///< Centre of mass of link i in {i} (m).
+  Mat3 inertia_com_kgm2 = Mat3::Zero();  ///< Link i about its centre of mass, axes of {i}.
 };
 
-class Model {
- public:
+/// Plain data, built once from a description and then only read (callers hold a const Model&).
+/// Nothing robot-specific: the PUMA's lengths and measures are in opspace/puma/puma_geometry.hpp.
+struct Model {
   explicit Model(const RobotDescription& description);
 
-  const RobotDescription& description() const { return description_; }
-  /// Fixed part of ^{i-1}T_i: Rx(alpha_{i-1}) Tx(a_{i-1}) (i = 1..6 at index i-1).
-  const Iso3& jointPlacement(int i) const { return placement_[static_cast<std::size_t>(i)]; }
-  double d(int i) const { return d_[static_cast<std::size_t>(i)]; }
-  double mass(int i) const { return mass_[static_cast<std::size_t>(i)]; }
-  const Vec3& com(int i) const { return com_[static_cast<std::size_t>(i)]; }
-  const Mat3& inertiaCom(int i) const { return inertia_[static_cast<std::size_t>(i)]; }
-  /// G^2 Jm per joint, or zeros when the description does not enable reflected inertia.
-  const Vec6& armature() const { return armature_; }
-  const Vec3& gravity() const { return gravity_; }
-  const Vec6& torqueLimits() const { return torque_limits_; }
-
-  // PUMA lengths of eq. 6-11 (m), read from the DH table.
-  double a2() const { return a_[2]; }
-  double a3() const { return a_[3]; }
-  double d2() const { return d_[1]; }
-  double d3() const { return d_[2]; }
-  double d4() const { return d_[3]; }
-
- private:
-  RobotDescription description_;
-  std::array<Iso3, kDof> placement_;
-  std::array<double, kDof> a_{}, d_{}, mass_{};
-  std::array<Vec3, kDof> com_;
-  std::array<Mat3, kDof> inertia_;
-  Vec6 armature_ = Vec6::Zero();
-  Vec3 gravity_ = Vec3::Zero();
-  Vec6 torque_limits_ = Vec6::Zero();
+  RobotDescription description;         ///< What the model was built from.
+  std::array<ModelJoint, kDof> joints;  ///< joints[i - 1]: joint i and link i.
+  /// G^2 Jm per joint (kg m^2), or zeros when the description does not enable reflected inertia.
+  Vec6 armature = Vec6::Zero();
+  Vec3 gravity = Vec3::Zero();        ///< In {0} (m/s^2).
+  Vec6 torque_limits = Vec6::Zero();  ///< Per joint (N m).
 };
 
 /// Per-cycle workspace. Everything the compute* functions produce lives here.
@@ -71,7 +52,6 @@ struct Data {
   Eigen::LLT<Mat6> A_llt;       ///< Cholesky factor of A (computeDynamics).
   Vec6 b = Vec6::Zero();        ///< Coriolis and centrifugal torques b(q, q').
   Vec6 g = Vec6::Zero();        ///< Gravity torques g(q): A q'' + b + g = tau.
-  SingularityMeasures measures;
 
   // Recursion workspaces (world frame).
   std::array<Vec3, kDof> z, p, c, w, wd, a_origin, a_com, f, n;
@@ -79,7 +59,7 @@ struct Data {
   std::array<Eigen::Matrix<double, 3, kDof>, kDof> Jv_com, Jw;
 };
 
-/// ^0T_i (i = 1..6), the control-point pose and the eq. 6 measures. q: joint angles (rad, 6).
+/// ^0T_i (i = 1..6) and the control-point pose. q: joint angles (rad, 6).
 void computeForwardKinematics(const Model& model, Data& data, const Vec6& q);
 /// J_0 of the control point (needs computeForwardKinematics).
 void computeJacobian(const Model& model, Data& data);

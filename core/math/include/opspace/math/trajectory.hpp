@@ -51,9 +51,4 @@ class Trajectory {
   double t0_ = 0.0;
 };
 
-/// Log map of a rotation: axis * angle (rad), angle in [0, pi].
-Vec3 rotationLog(const Mat3& R);
-/// Exp map: rotation of angle |w| about w.
-Mat3 rotationExp(const Vec3& w);
-
 }  // namespace opspace

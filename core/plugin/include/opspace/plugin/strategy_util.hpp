@@ -1,12 +1,12 @@
-// What the strategy plugins share on top of the maths: the potentials' sum, the OSC fallback and
-// the detector's parameters (declared once), the end of an OSC cycle and the collapsed cycle.
+// What the strategy plugins share on top of the maths: the potentials' sum, the OSC fallback
+// (declared once), the end of an OSC cycle and the collapsed cycle.
 #pragma once
 
 #include "opspace/math/collapse.hpp"
 #include "opspace/math/osc.hpp"
 #include "opspace/plugin/param_table.hpp"
 #include "opspace/plugin/strategy.hpp"
-#include "opspace/puma/singularity_detector.hpp"
+#include "opspace/puma/singularity_set.hpp"
 
 namespace opspace {
 
@@ -38,14 +38,5 @@ void finishOscCycle(const StrategyInput& in, const OscWorkspace& ws, SolveStatus
 void computeCollapsedControl(const StrategyInput& in, const CollapseSpec& spec,
                              CollapseWorkspace& ws, const OscFallback& fallback,
                              StrategyOutput& out);
-
-/// The detector's parameters, for a plugin's table (include(&Config::detector, ...)):
-/// detect_head, detect_elbow, detect_wrist (bool), head_enter_m, head_exit_m, elbow_enter_m,
-/// elbow_exit_m (m), wrist_enter, wrist_exit (|S5|), with the defaults of
-/// SingularityDetectorConfig; the check 0 < enter < exit (ConfigError).
-const ParamTable<SingularityDetectorConfig>& singularityDetectorParams();
-/// The same added to a schema, and read back.
-void addSingularityDetectorParams(ParamSchema& schema);
-SingularityDetectorConfig singularityDetectorConfig(const Params& params);
 
 }  // namespace opspace

@@ -5,6 +5,7 @@
 
 #include "opspace/plugin/potential.hpp"
 #include "opspace/plugin/potential_util.hpp"
+#include "opspace/puma/puma_geometry.hpp"
 
 namespace opspace {
 
@@ -14,9 +15,9 @@ struct TypeTwoLock {
   int task_part;  ///< Rows of the task the lost direction is in: 0 translation, 3 rotation.
   /// The degenerate axis d in {0} and dd/dq of the driven joint (z_j x d), from forward kinematics.
   void (*axes)(const Data& data, Vec3& d, Vec3& d_q);
-  double (*measure)(const Data& data);          ///< The lock's eq. 6 measure.
-  double (*weight)(const SingularitySet& set);  ///< The strategy's weight of the lock.
-  double (*sense)(const Model& model);          ///< Reachable sense of d (nullptr: both).
+  double (*measure)(const SingularityMeasures& m);  ///< The lock's eq. 6 measure.
+  double (*weight)(const SingularitySet& set);      ///< The strategy's weight of the lock.
+  double (*sense)(const Model& model);              ///< Reachable sense of d (nullptr: both).
 };
 
 class TypeTwoEscape : public NullSpacePotential {

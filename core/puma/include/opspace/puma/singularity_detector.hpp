@@ -42,8 +42,9 @@ class SingularityDetector {
   const SingularityDetectorConfig& config() const { return config_; }
   /// Forgets the hysteresis state (nothing active).
   void reset();
-  /// From data.measures (computeForwardKinematics done): updates the hysteresis state and fills
-  /// `set`: active bits, the three directions (always), and the weights (0 for disabled ones).
+  /// From the measures at data.q (computeSingularityMeasures): updates the hysteresis state and
+  /// fills `set`: active bits, the three directions (always), and the weights (0 for disabled
+  /// ones).
   void update(const Model& model, const Data& data, SingularitySet& set);
   unsigned active() const { return active_; }
   /// True on the one update at which the active set went from non-empty to empty (Section 8).

@@ -7,6 +7,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "opspace/math/robot_model.hpp"
+#include "opspace/puma/puma_geometry.hpp"
 #include "puma_fixture.hpp"
 
 namespace opspace {
@@ -111,8 +112,9 @@ TEST(Singularity, DeterminantsMatchEquation6) {
     EXPECT_NEAR(det_top, det11, 1e-12);
     const double det_bottom = data.J_0.bottomRightCorner<3, 3>().determinant();
     EXPECT_NEAR(det_bottom, -std::sin(q[4]), 1e-12);
-    EXPECT_NEAR(-a2 * data.measures.elbow_m * data.measures.head_m, det11, 1e-12);
-    EXPECT_NEAR(data.measures.wrist, std::sin(q[4]), 1e-15);
+    const SingularityMeasures m = computeSingularityMeasures(model, q);
+    EXPECT_NEAR(-a2 * m.elbow_m * m.head_m, det11, 1e-12);
+    EXPECT_NEAR(m.wrist, std::sin(q[4]), 1e-15);
   }
 }
 
@@ -135,7 +137,7 @@ TEST(Singularity, HeadLockZeroesSecondRowInFrame1) {
     q[2] = phi + std::acos(-a2 * std::cos(q[1]) / R) - q[1];
     computeForwardKinematics(model, data, q);
     computeJacobian(model, data);
-    ASSERT_NEAR(data.measures.head_m, 0.0, 1e-12);
+    ASSERT_NEAR(computeSingularityMeasures(model, q).head_m, 0.0, 1e-12);
     const Mat6 J1 = inFrame(data.T_0[1].linear(), data.J_0);
     EXPECT_LT(J1.row(1).norm(), 1e-12) << J1;
     EXPECT_GT(J1.row(0).norm(), 1e-3);
@@ -193,7 +195,7 @@ TEST(Dynamics, MassMatrixSymmetricPositiveDefiniteWithArmature) {
     EXPECT_GT(Eigen::SelfAdjointEigenSolver<Mat6>(data.A).eigenvalues()[0], 0.1);
   }
   // The armature dominates the wrist: A55 about G5^2 Jm5 = 0.1811 plus link inertia.
-  EXPECT_NEAR(model.armature()[4], 71.923 * 71.923 * 35e-6, 1e-12);
+  EXPECT_NEAR(model.armature[4], 71.923 * 71.923 * 35e-6, 1e-12);
 }
 
 // g = dV/dq with V = -sum m_i g0 . c_i, by central differences.
@@ -204,7 +206,8 @@ TEST(Dynamics, GravityIsGradientOfPotentialEnergy) {
     computeForwardKinematics(model, probe, q);
     double V = 0;
     for (int i = 0; i < 6; ++i)
-      V -= model.mass(i) * model.gravity().dot(probe.c[static_cast<std::size_t>(i)]);
+      V -= model.joints[static_cast<std::size_t>(i)].mass_kg *
+           model.gravity.dot(probe.c[static_cast<std::size_t>(i)]);
     return V;
   };
   std::mt19937 rng(9);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "opspace/math/alloc_counter.hpp"
+#include "opspace/math/so3.hpp"
 #include "opspace/math/trajectory.hpp"
 
 namespace opspace {

@@ -1,1 +1,0 @@
-opspace_add_test(test_core SOURCES test_robot_model.cpp test_robot_description.cpp test_trajectory.cpp LIBS opspace_config opspace_alloc_counter)

@@ -1,0 +1,1 @@
+opspace_add_test(test_math SOURCES test_robot_model.cpp test_robot_description.cpp test_trajectory.cpp LIBS opspace_config opspace_alloc_counter)
