@@ -7,6 +7,7 @@
 #include "commands.hpp"
 #include "opspace/math/error.hpp"
 #include "opspace/plugin/host.hpp"
+#include "opspace/plugin/requirements.hpp"
 
 namespace opspace::cli {
 
@@ -41,9 +42,14 @@ void listPlugins(const PluginHost& host) {
   for (const auto& d : index.search_path)
     std::printf("  %s%s\n", d.path.c_str(), d.exists ? "" : " (missing)");
 
-  std::vector<std::vector<std::string>> rows{{"KIND", "NAME", "VERSION", "FILE", "DESCRIPTION"}};
-  for (const auto& r : index.plugins)
-    rows.push_back({pluginKindName(r.kind), r.name, r.version, r.file, r.description});
+  std::vector<std::vector<std::string>> rows{
+      {"KIND", "NAME", "VERSION", "REQUIRES", "FILE", "DESCRIPTION"}};
+  for (const auto& r : index.plugins) {
+    std::string req;
+    for (const std::string& q : r.requirements) req += (req.empty() ? "" : ",") + q;
+    rows.push_back({pluginKindName(r.kind), r.name, r.version, req.empty() ? "-" : req, r.file,
+                    r.description});
+  }
   std::printf("plugins:\n");
   if (index.plugins.empty())
     std::printf("  (none)\n");
@@ -73,6 +79,8 @@ void describePlugin(const PluginHost& host, const std::string& name) {
   const ParamSchema schema = host.schema(r);
   std::printf("%s %s %s\n  %s\n  file: %s\n", pluginKindName(r.kind), r.name.c_str(),
               r.version.c_str(), r.description.c_str(), r.file.c_str());
+  for (const std::string& q : r.requirements)
+    std::printf("  requires: %s (%s)\n", q.c_str(), findRobotRequirement(q)->description);
   if (schema.specs().empty()) {
     std::printf("parameters: none\n");
     return;

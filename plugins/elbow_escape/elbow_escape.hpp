@@ -27,6 +27,8 @@ namespace opspace::potentials {
 
 class ElbowEscape final : public NullSpacePotential {
  public:
+  /// Its analytic directions and measures assume the PUMA's structure (the host checks it).
+  static constexpr const char* kRequires = "puma_geometry";
   static const ParamTable<EscapeConfig>& params();
   static ParamSchema schema() { return params().schema(); }
 

@@ -36,10 +36,7 @@ const ParamTable<JointFallback::Config>& JointFallback::params() {
   return t;
 }
 
-void JointFallback::configure(const Params& p, const Model& model) {
-  if (!pumaIkApplies(model))
-    throw PluginError("joint_fallback: the robot '" + model.description.name +
-                      "' does not have the AKB PUMA 560 geometry its IK assumes");
+void JointFallback::configure(const Params& p, const Model& /*model*/) {
   c_ = params().read(p);
   detector_ = SingularityDetector(c_.detector);
   ws_.resize(6);

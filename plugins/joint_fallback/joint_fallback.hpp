@@ -28,6 +28,8 @@ namespace opspace::strategies {
 
 class JointFallback final : public Strategy {
  public:
+  /// Its closed-form IK assumes the PUMA's structure (the host checks it).
+  static constexpr const char* kRequires = "puma_geometry";
   struct Config {
     bool use_sigma = false;  ///< detector: sigma_min (true) or measures.
     SingularityDetectorConfig detector;

@@ -15,6 +15,8 @@ namespace opspace::strategies {
 
 class RowCollapse final : public Strategy {
  public:
+  /// Its analytic directions and measures assume the PUMA's structure (the host checks it).
+  static constexpr const char* kRequires = "puma_geometry";
   struct Config {
     SingularityDetectorConfig detector;
     bool blend = false;

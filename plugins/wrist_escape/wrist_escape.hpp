@@ -18,6 +18,8 @@ namespace opspace::potentials {
 
 class WristEscape final : public TypeTwoEscape {
  public:
+  /// Its analytic directions and measures assume the PUMA's structure (the host checks it).
+  static constexpr const char* kRequires = "puma_geometry";
   WristEscape();
   static const ParamTable<EscapeConfig>& params();
   static ParamSchema schema() { return params().schema(); }

@@ -56,6 +56,38 @@ int checkPose(const Vec6& q, const char* what, double tol_q = 1e-9) {
   return s.count;
 }
 
+// The structure the PUMA layer assumes, entry by entry: the shipped PUMA meets it; each entry
+// changed alone is named with the value found.
+TEST(PumaGeometry, NamesTheFirstEntryAtFault) {
+  EXPECT_EQ(pumaGeometryMismatch(model()), "");
+  const struct {
+    std::size_t joint;
+    double JointDescription::*field;
+    double value;
+    const char* expect;
+  } cases[] = {
+      {1, &JointDescription::alpha_rad, 0.0,
+       "joints[1].alpha_rad: expected -1.5707963267948966 (-90 deg), got 0"},
+      {0, &JointDescription::a_m, 0.1, "joints[0].a_m: expected 0, got 0.1"},
+      {1, &JointDescription::a_m, -0.2, "joints[1].a_m: expected 0, got -0.2"},
+      {0, &JointDescription::d_m, 0.6, "joints[0].d_m: expected 0, got 0.6"},
+      {4, &JointDescription::a_m, 0.05, "joints[4].a_m: expected 0, got 0.05"},
+      {5, &JointDescription::a_m, 0.01, "joints[5].a_m: expected 0, got 0.01"},
+      {4, &JointDescription::d_m, 0.1, "joints[4].d_m: expected 0, got 0.1"},
+      {2, &JointDescription::a_m, 0.0, "joints[2].a_m: expected a nonzero upper arm a_2, got 0"},
+  };
+  for (const auto& c : cases) {
+    RobotDescription d = test::puma();
+    d.joints[c.joint].*c.field = c.value;
+    EXPECT_EQ(pumaGeometryMismatch(Model(d)), c.expect);
+    EXPECT_FALSE(pumaIkApplies(Model(d))) << c.expect;
+  }
+  // d_6 does not move the wrist centre: allowed.
+  RobotDescription tool = test::puma();
+  tool.joints[5].d_m = 0.1;
+  EXPECT_EQ(pumaGeometryMismatch(Model(tool)), "");
+}
+
 TEST(PumaIk, ApplicableToTheShippedModelAndFkMatchesModel) {
   ASSERT_TRUE(pumaIkApplies(model()));
   std::mt19937 rng(5);

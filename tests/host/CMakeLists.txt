@@ -1,9 +1,11 @@
 # Plugin host and parameter tests. The test plugins go to test_plugins/<case>/, away from the
 # real plugin folder, one folder per situation the host must handle:
-#   good/    valid: test_good, test_potential, test_nan, test_throw
+#   good/    valid: test_good, test_potential, test_nan, test_throw, test_puma_only (requires
+#            puma_geometry)
 #   shadow/  a second opspace_test_good.so (version 2.0.0): first in the search path wins
 #   bad/     refused: other interface version, other ABI tag, other fingerprint (as built against
-#            other SDK headers), no info record, a text file, a
+#            other SDK headers), a requirement the host does not know, no info record, a text
+#            file, a
 #            directory named like a plugin, a name that does not match the file name
 #   dup/     opspace_dup.so and a misnamed copy, opspace_dup_copy.so, declaring 'dup' too
 include(${PROJECT_SOURCE_DIR}/cmake/OpspacePlugin.cmake)
@@ -26,6 +28,8 @@ host_test_plugin(good test_good test_good.cpp)
 host_test_plugin(good test_potential test_potential.cpp)
 host_test_plugin(good test_nan test_nan.cpp)
 host_test_plugin(good test_throw test_throw.cpp)
+host_test_plugin(good test_puma_only test_good.cpp TEST_PLUGIN_NAME="test_puma_only"
+                 TEST_PLUGIN_REQUIRES="puma_geometry")
 host_test_plugin(shadow test_good test_good.cpp TEST_PLUGIN_VERSION="2.0.0")
 host_test_plugin(bad test_iface test_good.cpp TEST_PLUGIN_NAME="test_iface"
                  OPSPACE_INTERFACE_VERSION=999)
@@ -33,6 +37,8 @@ host_test_plugin(bad test_abi test_good.cpp TEST_PLUGIN_NAME="test_abi"
                  OPSPACE_ABI_TAG="other-abi")
 host_test_plugin(bad test_fingerprint test_good.cpp TEST_PLUGIN_NAME="test_fingerprint"
                  OPSPACE_FINGERPRINT="sdk-0123456789abcdef/other")
+host_test_plugin(bad test_unknown_req test_good.cpp TEST_PLUGIN_NAME="test_unknown_req"
+                 TEST_PLUGIN_REQUIRES="puma_geometry,warp_drive")
 host_test_plugin(bad test_misnamed test_good.cpp TEST_PLUGIN_NAME="test_other_name")
 host_test_plugin(dup dup test_good.cpp TEST_PLUGIN_NAME="dup")
 host_test_plugin(dup dup_copy test_good.cpp TEST_PLUGIN_NAME="dup")
@@ -61,4 +67,5 @@ opspace_add_test(test_host_cli SOURCES test_host_cli.cpp LIBS opspace_config ops
 target_compile_definitions(test_host_cli PRIVATE OPSPACE_EXE="$<TARGET_FILE:opspace>"
                            OPSPACE_TEST_PLUGIN_DIR="${TEST_PLUGIN_DIR}"
                            OPSPACE_LIBASAN="${HOSTTEST_LIBASAN}")
-add_dependencies(test_host_cli opspace hosttest_good_test_good opspace_osc_plain)
+add_dependencies(test_host_cli opspace hosttest_good_test_good opspace_osc_plain
+                 opspace_row_collapse)

@@ -151,6 +151,28 @@ TEST_F(Cli, PluginDirsThatAreNotFoldersAreRefused) {
                  (root_ / "cfg/nope").string() + "', which does not exist");
 }
 
+// `opspace validate` refuses a plugin whose requirement the scenario's robot does not meet, before
+// any run: row_collapse on the PUMA with its wrist centre moved off the axis of joint 5.
+TEST_F(Cli, ValidateRefusesAPluginTheRobotCannotServe) {
+  std::ifstream in(OPSPACE_SOURCE_DIR "/robots/puma560/puma560.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string from = "  - name: wrist_bend\n    alpha_deg: -90.0\n    a_m: 0.0\n";
+  ASSERT_NE(text.find(from), std::string::npos);
+  text.replace(text.find(from), from.size(),
+               "  - name: wrist_bend\n    alpha_deg: -90.0\n    a_m: 0.05\n");
+  const std::string robot = write("cfg/offset_wrist.yaml", text);
+  std::string s = scenario("{name: row_collapse}");
+  s.replace(s.find(OPSPACE_SOURCE_DIR "/robots/puma560/puma560.yaml"),
+            std::string(OPSPACE_SOURCE_DIR "/robots/puma560/puma560.yaml").size(), robot);
+  const ProcessResult r = opspace({"validate", write("cfg/offset.yaml", s)});
+  EXPECT_NE(r.exitCode(), 0) << r.how() << r.err;
+  EXPECT_FALSE(r.signaled()) << r.how();
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_HAS(r.err, "plugin 'row_collapse' requires puma_geometry (");
+  EXPECT_HAS(r.err, "(" + robot + ") does not meet it: joints[4].a_m: expected 0, got 0.05");
+  EXPECT_EQ(validateError("{name: osc_plain}"), "");
+}
+
 TEST_F(Cli, NewPluginOutIsTheParentFolder) {
   const fs::path parent = root_ / "np";
   const ProcessResult r =

@@ -223,9 +223,47 @@ TEST_F(Host, IndexListsEveryRefusedFileWithItsReason) {
     EXPECT_EQ(r.reason, findError({}, r.file));
   }
   for (const char* name : {"garbage", "test_abi", "test_dir", "test_fingerprint", "test_iface",
-                           "test_misnamed", "test_noinfo"})
+                           "test_misnamed", "test_noinfo", "test_unknown_req"})
     EXPECT_NE(std::find(files.begin(), files.end(), lib("bad", name)), files.end()) << name;
   for (const auto& r : index.plugins) EXPECT_EQ(r.file.find(dir("bad")), std::string::npos);
+}
+
+// A requirement this host does not know is refused at lookup, naming it and the known ones.
+TEST_F(Host, UnknownRequirementIsRefusedNamingTheKnownOnes) {
+  const std::string e = findError({dir("bad")}, "test_unknown_req");
+  EXPECT_HAS(e, "plugin 'test_unknown_req' (" + lib("bad", "test_unknown_req") +
+                    "): requires 'warp_drive', which this host does not know (known: "
+                    "puma_geometry)");
+}
+
+// A plugin that requires puma_geometry: created on the PUMA; on an arm without a spherical
+// wrist (a_4 = 5 cm) refused before configure, in one line naming the plugin, the requirement,
+// the robot and the entry at fault.
+TEST_F(Host, RequirementCheckedAgainstTheRobotBeforeConfigure) {
+  const PluginHost host({dir("good")});
+  const PluginHandle<Strategy> ok = host.createStrategy("test_puma_only", nullptr, model);
+  EXPECT_EQ(ok.record.requirements, std::vector<std::string>{"puma_geometry"});
+  RobotDescription offset = test::puma();
+  offset.joints[4].a_m = 0.05;
+  const Model other(offset);
+  const std::string e =
+      errorOf<PluginError>([&] { host.createStrategy("test_puma_only", nullptr, other); });
+  EXPECT_HAS(e, "plugin 'test_puma_only' requires puma_geometry (");
+  EXPECT_HAS(e, "); robot 'puma560' (" + test::pumaPath() +
+                    ") does not meet it: joints[4].a_m: expected 0, got 0.05");
+  EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+  // The plugin without the declaration runs on either arm.
+  EXPECT_NO_THROW(host.createStrategy("test_good", nullptr, other));
+}
+
+// The shipped plugins: what assumes the PUMA says so; the generic ones require nothing.
+TEST_F(Host, ShippedPluginsDeclareThePumaGeometryTheyAssume) {
+  const PluginHost host;
+  for (const char* name :
+       {"row_collapse", "joint_fallback", "head_escape", "wrist_escape", "elbow_escape"})
+    EXPECT_EQ(host.find(name).requirements, std::vector<std::string>{"puma_geometry"}) << name;
+  for (const char* name : {"osc_plain", "dls", "svd_collapse", "posture", "joint_limits"})
+    EXPECT_TRUE(host.find(name).requirements.empty()) << name;
 }
 
 TEST_F(Host, WrongKind) {

@@ -13,6 +13,7 @@
 
 #include "elf_symbols.hpp"
 #include "opspace/math/error.hpp"
+#include "opspace/plugin/requirements.hpp"
 
 namespace opspace {
 
@@ -92,6 +93,26 @@ std::optional<PluginKind> kindFromText(const std::string& k) {
   return std::nullopt;
 }
 
+std::string unknownRequirement(const std::string& name) {
+  std::string known;
+  for (const RobotRequirement& r : robotRequirements())
+    known += (known.empty() ? "" : ", ") + std::string(r.name);
+  return "requires '" + name + "', which this host does not know (known: " + known + ")";
+}
+
+/// Throws PluginError for the first of the plugin's requirements that `model` does not meet.
+void checkRequirements(const PluginRecord& r, const Model& model) {
+  for (const std::string& q : r.requirements) {
+    const RobotRequirement* req = findRobotRequirement(q);
+    const std::string why = req->mismatch(model);
+    if (why.empty()) continue;
+    const RobotDescription& d = model.description;
+    throw PluginError("plugin '" + r.name + "' requires " + q + " (" + req->description +
+                      "); robot '" + d.name + "'" + (d.file.empty() ? "" : " (" + d.file + ")") +
+                      " does not meet it: " + why);
+  }
+}
+
 std::string nameMismatch(const PluginRecord& r) {
   return r.file + ": declares plugin name '" + r.name + "', expected '" + nameFromFile(r.file) +
          "' (from its file name)";
@@ -123,7 +144,7 @@ void checkFile(const std::string& file) {
 
 /// Loads `file` (absolute) and checks it, in the order the checks become meaningful: the file
 /// (checkFile), its info record, the kind when `kind` is given, the declared name against the
-/// file name.
+/// file name, the requirements it declares (known to this host).
 Loaded loadChecked(const std::string& file, const PluginKind* kind) {
   checkFile(file);
   Loaded out;
@@ -165,6 +186,9 @@ Loaded loadChecked(const std::string& file, const PluginKind* kind) {
   r.kind = *k;
   r.version = str(info->version);
   r.description = str(info->description);
+  r.requirements = splitRequirements(info->requirements);
+  for (const std::string& q : r.requirements)
+    if (!findRobotRequirement(q)) throw PluginError(who + ": " + unknownRequirement(q));
   return out;
 }
 
@@ -222,6 +246,7 @@ PluginHandle<T> create(const std::vector<std::string>& dirs, const std::string& 
                        const Model& model) {
   Loaded l = findLoaded(dirs, name_or_path, &kind);
   const std::string& name = l.record.name;
+  checkRequirements(l.record, model);
   PluginHandle<T> h;
   h.library = l.lib;  // shared_ptr<void> keeps the typed deleter: dlclose when the last goes
   h.record = l.record;

@@ -46,19 +46,10 @@ Mat3 rotation03(const Model& model, double q1, double q2, double q3) {
          j[2].placement.linear() * rotZ(q3);
 }
 
-bool near(double x, double y) {
-  return std::abs(x - y) < 1e-12;
-}
-
 }  // namespace
 
 bool pumaIkApplies(const Model& model) {
-  const auto& j = model.description.joints;
-  const double alpha[6] = {0.0, -kPi / 2, 0.0, kPi / 2, -kPi / 2, kPi / 2};
-  for (std::size_t i = 0; i < 6; ++i)
-    if (!near(j[i].alpha_rad, alpha[i])) return false;
-  return near(j[0].a_m, 0.0) && near(j[1].a_m, 0.0) && near(j[0].d_m, 0.0) &&
-         pumaLengths(model).a2 != 0.0;
+  return pumaGeometryMismatch(model).empty();
 }
 
 Iso3 pumaControlPointPose(const Model& model, const Vec6& q) {

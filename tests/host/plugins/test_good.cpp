@@ -1,6 +1,6 @@
 // A well-formed strategy with a schema of every kind of parameter. Built under several names and
-// flags (TEST_PLUGIN_NAME, TEST_PLUGIN_VERSION, OPSPACE_INTERFACE_VERSION, OPSPACE_ABI_TAG) to
-// make the libraries the host must accept or refuse.
+// flags (TEST_PLUGIN_NAME, TEST_PLUGIN_VERSION, TEST_PLUGIN_REQUIRES, OPSPACE_INTERFACE_VERSION,
+// OPSPACE_ABI_TAG) to make the libraries the host must accept or refuse.
 #include <stdexcept>
 
 #include "opspace/math/error.hpp"
@@ -17,6 +17,9 @@ namespace {
 
 class TestGood final : public opspace::Strategy {
  public:
+#ifdef TEST_PLUGIN_REQUIRES
+  static constexpr const char* kRequires = TEST_PLUGIN_REQUIRES;
+#endif
   static opspace::ParamSchema schema() {
     opspace::ParamSchema s;
     s.addDouble("gain", 1.0, "1/s", 0.0, 10.0, "Scale of the returned torque");

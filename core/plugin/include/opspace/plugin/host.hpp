@@ -17,6 +17,8 @@ struct PluginRecord {
   PluginKind kind;
   std::string name, version, description;
   std::string file;  ///< Absolute path of the library.
+  /// Names of opspace/plugin/requirements.hpp the robot must meet (checked before configure).
+  std::vector<std::string> requirements;
 };
 
 /// An instance and the library it came from. Members are declared so that the object dies
@@ -104,9 +106,11 @@ class PluginHost {
   /// The schema a plugin declares.
   ParamSchema schema(const PluginRecord& record) const;
 
-  /// Loads, resolves `params` (a config's params block, opspace/config/plugin_params.hpp, or
-  /// nullptr for defaults) against the plugin's schema, creates and configures an instance. Errors
-  /// name the plugin, file, key and value.
+  /// Loads, checks the plugin's requirements against `model` (a robot that does not meet one
+  /// throws PluginError naming the plugin, the requirement, the robot and the entry at fault),
+  /// resolves `params` (a config's params block, opspace/config/plugin_params.hpp, or nullptr for
+  /// defaults) against the plugin's schema, creates and configures an instance. Errors name the
+  /// plugin, file, key and value.
   PluginHandle<Strategy> createStrategy(const std::string& name_or_path, const ParamSource* params,
                                         const Model& model) const;
   PluginHandle<NullSpacePotential> createPotential(const std::string& name_or_path,

@@ -9,9 +9,10 @@
 
 /// Bumped on any change of the Strategy / NullSpacePotential / StrategyInput layouts.
 /// 2: Strategy::decide (the re-anchor decided before compute); StrategyOutput::restart_trajectory
-/// removed. 3: PluginInfo::fingerprint.
+/// removed. 3: PluginInfo::fingerprint. 4: StrategyInput::safe_hold_kd. 5:
+/// PluginInfo::requirements; the PUMA measures out of Data.
 #ifndef OPSPACE_INTERFACE_VERSION
-#define OPSPACE_INTERFACE_VERSION 4
+#define OPSPACE_INTERFACE_VERSION 5
 #endif
 
 #define OPSPACE_STR_(x) #x
@@ -96,6 +97,9 @@ struct PluginInfo {
   const char* version;
   const char* description;
   const char* fingerprint;  ///< OPSPACE_FINGERPRINT (read once interface_version matches).
+  /// What the plugin needs of the robot, ','-separated names of opspace/plugin/requirements.hpp
+  /// ("" or null: nothing).
+  const char* requirements;
 };
 
 /// The host's own interface version, ABI tag and fingerprint.

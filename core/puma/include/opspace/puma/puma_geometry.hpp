@@ -2,6 +2,8 @@
 // the PUMA layer adds to the generic kinematics. docs/notation.md gives the frames.
 #pragma once
 
+#include <string>
+
 #include "opspace/math/robot_model.hpp"
 
 namespace opspace {
@@ -15,6 +17,13 @@ struct PumaLengths {
 };
 
 PumaLengths pumaLengths(const Model& model);
+
+/// What the PUMA layer assumes of an arm (the closed-form IK, the eq. 6 measures, the degenerate
+/// directions, the analytic collapse frame): AKB's twists alpha_{i-1} = 0, -90, 0, 90, -90, 90
+/// deg; intersecting shoulder axes at the base origin (a_0 = a_1 = 0, d_1 = 0) and a_2 != 0; a
+/// spherical wrist whose centre is the origin of {4} (a_4 = a_5 = 0, d_5 = 0). "" when the
+/// model meets it, else the first entry that does not, as "joints[4].a_m: expected 0, got 0.1".
+std::string pumaGeometryMismatch(const Model& model);
 
 /// The paper's singularity measures (eq. 6 with the erratum of docs/robot-description.md):
 /// det(J11) = -a2 * elbow_m * head_m, det(J22) = -wrist, for J_0 of the wrist centre.
