@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "opspace/math/error.hpp"
+#include "opspace/puma/puma_geometry.hpp"
 #include "opspace/puma/puma_ik.hpp"
 
 namespace opspace::strategies {
@@ -26,7 +27,8 @@ const ParamTable<JointFallback::Config>& JointFallback::params() {
           .real("kp", 400.0, "1/s^2", 0.0, 1e6, "Joint-space stiffness gain (joint mode)", &C::kp)
           .real("kv", 40.0, "1/s", 0.0, 1e4, "Joint-space damping gain (joint mode)", &C::kv)
           .vec6("ik_weights", {1.0, 1.0, 1.0, 1.0, 1.0, 1.0}, "", 0.0, 1e6,
-                "Weights of the joint distance sum w_i dq_i^2 choosing the IK solution",
+                "Weights of the joint distance sum w_i dq_i^2 choosing the IK solution (the "
+                "PUMA's closed form; damped Newton takes the solution nearest the last target)",
                 &C::ik_weights)
           .include(&C::fallback, oscFallbackParams())
           .check([](const C& c) {
@@ -36,8 +38,17 @@ const ParamTable<JointFallback::Config>& JointFallback::params() {
   return t;
 }
 
-void JointFallback::configure(const Params& p, const Model& /*model*/) {
+void JointFallback::configure(const Params& p, const Model& model) {
   c_ = params().read(p);
+  const std::string not_puma = pumaGeometryMismatch(model);
+  puma_ = not_puma.empty();
+  if (!puma_ && !c_.use_sigma)
+    throw ConfigError(
+        "joint_fallback: detector 'measures' (the PUMA's eq. 6 measures) needs "
+        "puma_geometry, which robot '" +
+        model.description.name + "' does not meet (" + not_puma +
+        "); expected detector: sigma_min");
+  ik_work_.emplace(model);
   detector_ = SingularityDetector(c_.detector);
   ws_.resize(6);
   reset();
@@ -52,7 +63,7 @@ void JointFallback::reset() {
 }
 
 void JointFallback::decide(const DecisionInput& in, StrategyDecision& decision) {
-  detector_.update(in.model, in.data, singular_);
+  if (puma_) detector_.update(in.model, in.data, singular_);  // else nothing is flagged
   sigma_ = computeJacobianSigmaMin(in.data, c_.length_m);
   const bool was_joint = joint_;
   joint_ = c_.use_sigma ? sigma_ < (was_joint ? c_.sigma_exit : c_.sigma_enter)
@@ -81,7 +92,11 @@ void JointFallback::jointSpace(const StrategyInput& in, StrategyOutput& out, boo
   const Data& data = in.data;
   if (entry) q_target_ = data.q;
   Vec6 qd_d = Vec6::Zero(), q_new;
-  if (solvePumaIkNearest(in.model, in.desired.pose, q_target_, c_.ik_weights, q_new)) {
+  const bool solved =
+      puma_ ? solvePumaIkNearest(in.model, in.desired.pose, q_target_, c_.ik_weights, q_new)
+            : solveIkNewton(in.model, *ik_work_, in.desired.pose, q_target_, q_new) ==
+                  IkStatus::kConverged;
+  if (solved) {
     if (!entry && in.dt > 0.0) qd_d = (q_new - q_target_) / in.dt;
     q_target_ = q_new;
   }

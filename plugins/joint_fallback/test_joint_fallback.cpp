@@ -8,6 +8,8 @@
 
 #include "alloc_check.hpp"
 #include "baseline_fixture.hpp"
+#include "opspace/math/error.hpp"
+#include "opspace/puma/puma_geometry.hpp"
 #include "opspace/puma/puma_ik.hpp"
 
 namespace opspace {
@@ -141,6 +143,47 @@ TEST(JointFallback, ComputeDoesNotAllocate) {
   for (int k = 0; k < 100; ++k) decideAndCompute(*jf, k % 2 ? a : b, out);  // switching both ways
   EXPECT_EQ(allocationCount(), before);
   EXPECT_STREQ(out.mode, "osc");
+}
+
+// On an arm without the PUMA's spherical wrist (a_4 = 5 cm): the eq. 6 detector is refused by
+// name; with detector sigma_min the joint mode's target comes from damped Newton. At the elbow
+// stretch (still singular: the control point, the origin of {4}, moves with q1..q3 only) the
+// target recovered from the torque, q_t = q + (A^-1 (tau - b - g) + kv q') / kp, has the
+// desired pose.
+TEST(JointFallback, OnAnArmWithoutThePumaGeometryUsesDampedNewton) {
+  RobotDescription d = puma();
+  d.joints[4].a_m = 0.05;
+  const Model other(d);
+  std::string e;
+  try {
+    test::loadStrategy(other, "joint_fallback");
+  } catch (const ConfigError& x) {
+    e = x.what();
+  }
+  EXPECT_NE(e.find("joint_fallback: detector 'measures' (the PUMA's eq. 6 measures) needs "
+                   "puma_geometry, which robot 'puma560' does not meet (joints[4].a_m: expected "
+                   "0, got 0.05); expected detector: sigma_min"),
+            std::string::npos)
+      << e;
+  auto jf = test::loadStrategy(other, "joint_fallback", "{detector: sigma_min}");
+  Scene s(other);
+  const PumaLengths l = pumaLengths(other);
+  const Vec6 q = (Vec6() << 0.3, -0.5, std::atan2(l.d4, l.a3) + 0.01, 0.4, 0.6, -0.6).finished();
+  const Vec6 qd = (Vec6() << 0.1, -0.2, 0.05, 0.3, -0.1, 0.2).finished();
+  s.setState(q, qd);
+  ASSERT_LT(computeJacobianSigmaMin(s.data, 0.5), 0.04);
+  Data probe(other);
+  computeForwardKinematics(other, probe,
+                           q + (Vec6() << 0.02, -0.03, -0.05, 0.04, 0.03, -0.02).finished());
+  s.desired.pose = probe.T_0c;
+  const StrategyOutput out = s.run(*jf);
+  ASSERT_STREQ(out.mode, "joint");
+  EXPECT_EQ(out.singular.active, kNoSingularity);  // the PUMA's measures are not used here
+  const Vec6 q_t = q + (s.data.A_llt.solve(out.tau - s.data.b - s.data.g) + kKv * qd) / kKp;
+  computeForwardKinematics(other, probe, q_t);
+  const Vec6 err = computeTaskError(probe.T_0c, s.desired.pose);
+  EXPECT_LT(err.head<3>().norm(), 1e-8) << "q_t " << q_t.transpose();
+  EXPECT_LT(err.tail<3>().norm(), 1e-8) << "q_t " << q_t.transpose();
 }
 
 }  // namespace

@@ -82,10 +82,10 @@ TEST(PumaGeometry, NamesTheFirstEntryAtFault) {
     EXPECT_EQ(pumaGeometryMismatch(Model(d)), c.expect);
     EXPECT_FALSE(pumaIkApplies(Model(d))) << c.expect;
   }
-  // d_6 does not move the wrist centre: allowed.
+  // d_6 would move the control point (the origin of {6}) off the wrist centre.
   RobotDescription tool = test::puma();
   tool.joints[5].d_m = 0.1;
-  EXPECT_EQ(pumaGeometryMismatch(Model(tool)), "");
+  EXPECT_EQ(pumaGeometryMismatch(Model(tool)), "joints[5].d_m: expected 0, got 0.1");
 }
 
 TEST(PumaIk, ApplicableToTheShippedModelAndFkMatchesModel) {

@@ -262,7 +262,8 @@ TEST_F(Host, ShippedPluginsDeclareThePumaGeometryTheyAssume) {
   for (const char* name :
        {"row_collapse", "joint_fallback", "head_escape", "wrist_escape", "elbow_escape"})
     EXPECT_EQ(host.find(name).requirements, std::vector<std::string>{"puma_geometry"}) << name;
-  for (const char* name : {"osc_plain", "dls", "svd_collapse", "posture", "joint_limits"})
+  for (const char* name :
+       {"osc_plain", "dls", "svd_collapse", "joint_fallback", "posture", "joint_limits"})
     EXPECT_TRUE(host.find(name).requirements.empty()) << name;
 }
 

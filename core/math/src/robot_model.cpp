@@ -99,7 +99,7 @@ void computeForwardKinematics(const Model& model, Data& data, const Vec6& q) {
     data.I_0[i] = R * model.joints[i].inertia_com_kgm2 * R.transpose();
   }
   data.T_0c.linear() = data.T_0[6].linear();
-  data.T_0c.translation() = data.T_0[4].translation();
+  data.T_0c.translation() = data.T_0[6].translation();
 }
 
 void computeJacobian(const Model& /*model*/, Data& data) {
@@ -115,8 +115,11 @@ void computeJdotQdot(const Model& /*model*/, Data& data, const Vec6& qd) {
   data.qd = qd;
   data.twist_0 = data.J_0 * qd;
   forwardPass(data, qd, Vec6::Zero(), Vec3::Zero());
-  // The wrist centre is the origin of {4}, fixed in link 3: its acceleration at q'' = 0.
-  data.Jdot_qdot_0.head<3>() = data.a_origin[3];
+  // The control point, fixed in link 6 at r from the origin of {6} (on axis 6): its acceleration
+  // at q'' = 0 (r = 0 for the frame {6} itself).
+  const Vec3 r = data.T_0c.translation() - data.p[5];
+  data.Jdot_qdot_0.head<3>() =
+      data.a_origin[5] + data.wd[5].cross(r) + data.w[5].cross(data.w[5].cross(r));
   data.Jdot_qdot_0.tail<3>() = data.wd[5];
 }
 

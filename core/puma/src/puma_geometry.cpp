@@ -51,7 +51,8 @@ std::string pumaGeometryMismatch(const Model& model) {
     const char* key;
     double value;
   } zero[] = {{0, "a_m", j[0].a_m}, {1, "a_m", j[1].a_m}, {0, "d_m", j[0].d_m},
-              {4, "a_m", j[4].a_m}, {5, "a_m", j[5].a_m}, {4, "d_m", j[4].d_m}};
+              {4, "a_m", j[4].a_m}, {5, "a_m", j[5].a_m}, {4, "d_m", j[4].d_m},
+              {5, "d_m", j[5].d_m}};
   for (const auto& z : zero)
     if (std::abs(z.value) > kTol) return entry(z.i, z.key, "0", z.value);
   if (!(std::abs(j[2].a_m) > kTol)) return entry(2, "a_m", "a nonzero upper arm a_2", j[2].a_m);

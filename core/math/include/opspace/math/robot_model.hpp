@@ -43,7 +43,9 @@ struct Data {
   Vec6 q = Vec6::Zero();
   Vec6 qd = Vec6::Zero();
   std::array<Iso3, kDof + 1> T_0;  ///< T_0[i] = ^0T_i; T_0[0] = identity.
-  Iso3 T_0c;                       ///< Control point: position p_04 (wrist centre), rotation R_06.
+  /// Control point: the frame {6} (position p_06, rotation R_06), fixed in link 6. On the PUMA
+  /// (spherical wrist, d_6 = 0) p_06 is the wrist centre p_04.
+  Iso3 T_0c;
   Mat6 J_0 = Mat6::Zero();  ///< [v; w] of the control point = J_0 q' (rows vx vy vz wx wy wz).
   Vec6 Jdot_qdot_0 =
       Vec6::Zero();             ///< J_0' q' (classical acceleration of the point, w' of link 6).

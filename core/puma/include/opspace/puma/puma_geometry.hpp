@@ -21,7 +21,8 @@ PumaLengths pumaLengths(const Model& model);
 /// What the PUMA layer assumes of an arm (the closed-form IK, the eq. 6 measures, the degenerate
 /// directions, the analytic collapse frame): AKB's twists alpha_{i-1} = 0, -90, 0, 90, -90, 90
 /// deg; intersecting shoulder axes at the base origin (a_0 = a_1 = 0, d_1 = 0) and a_2 != 0; a
-/// spherical wrist whose centre is the origin of {4} (a_4 = a_5 = 0, d_5 = 0). "" when the
+/// spherical wrist whose centre is the origin of {4} and the control point, the origin of {6}
+/// (a_4 = a_5 = 0, d_5 = d_6 = 0). "" when the
 /// model meets it, else the first entry that does not, as "joints[4].a_m: expected 0, got 0.1".
 std::string pumaGeometryMismatch(const Model& model);
 

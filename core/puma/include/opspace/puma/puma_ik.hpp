@@ -1,8 +1,8 @@
 // Closed-form inverse kinematics of the PUMA 560 in the AKB modified-DH frames (docs/notation.md)
 // for the control point T_0c (position p_04, the wrist centre; orientation R_06). Uses the model's
 // own a2 a3 d2 d3 d4; assumes the AKB twists (0, -90, 0, +90, -90, +90 deg) and a0 = a1 = a4 =
-// a5 = 0, d1 = d5 = 0 (pumaGeometryMismatch, opspace/puma/puma_geometry.hpp, checks this; d6 does
-// not move the wrist centre). Nothing here allocates.
+// a5 = 0, d1 = d5 = d6 = 0 (pumaGeometryMismatch, opspace/puma/puma_geometry.hpp, checks this).
+// Nothing here allocates.
 //
 // The eight branches are the eight sign combinations of the eq. 6 measures: head_m (shoulder),
 // elbow_m (elbow) and S5 (wrist flip); the singular surfaces are where two branches meet.
