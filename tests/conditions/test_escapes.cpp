@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "opspace/config/robot_file.hpp"
+#include "opspace/config/scenario_yaml.hpp"
 #include "opspace/math/osc.hpp"
 #include "opspace/math/robot_model.hpp"
 #include "opspace/runner/closed_loop.hpp"

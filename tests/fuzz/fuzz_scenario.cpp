@@ -12,6 +12,7 @@
 
 #include "fuzz_check.hpp"
 #include "opspace/config/scenario.hpp"
+#include "opspace/config/scenario_yaml.hpp"
 #include "opspace/config/yaml_node.hpp"
 #include "opspace/math/error.hpp"
 #include "opspace/math/robot_model.hpp"

@@ -1,6 +1,7 @@
 // The paper's claims in closed loop (ideal conditions), asserted on the host's metrics.
 #include <gtest/gtest.h>
 
+#include "opspace/config/scenario_yaml.hpp"
 #include "opspace/runner/closed_loop.hpp"
 
 namespace opspace {

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "alloc_check.hpp"
+#include "opspace/config/scenario_yaml.hpp"
 #include "opspace/math/error.hpp"
 #include "opspace/runner/closed_loop.hpp"
 

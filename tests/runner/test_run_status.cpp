@@ -8,6 +8,7 @@
 #include <sstream>
 #include <vector>
 
+#include "opspace/config/scenario_yaml.hpp"
 #include "opspace/math/error.hpp"
 #include "opspace/runner/closed_loop.hpp"
 #include "opspace/runner/singular_window.hpp"

@@ -16,6 +16,7 @@
 #include "opspace/config/json_writer.hpp"
 #include "opspace/config/scenario.hpp"
 #include "opspace/config/scenario_keys.hpp"
+#include "opspace/config/scenario_yaml.hpp"
 #include "opspace/math/error.hpp"
 
 namespace opspace {

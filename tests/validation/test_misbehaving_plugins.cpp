@@ -6,6 +6,7 @@
 
 #include <string>
 
+#include "opspace/config/scenario_yaml.hpp"
 #include "opspace/runner/closed_loop.hpp"
 
 namespace opspace {

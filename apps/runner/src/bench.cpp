@@ -8,6 +8,7 @@
 #include "opspace/config/json_writer.hpp"
 #include "opspace/config/names.hpp"
 #include "opspace/config/scenario.hpp"
+#include "opspace/config/scenario_yaml.hpp"
 #include "opspace/math/error.hpp"
 #include "opspace/math/robot_model.hpp"
 #include "opspace/plugin/host.hpp"

@@ -1,6 +1,6 @@
 #include "opspace/runner/validate.hpp"
 
-#include "opspace/config/plugin_params.hpp"
+#include "opspace/config/param_block.hpp"
 #include "opspace/math/error.hpp"
 #include "opspace/math/robot_model.hpp"
 #include "opspace/runner/bench.hpp"
@@ -10,23 +10,17 @@ namespace opspace {
 
 namespace {
 
-/// "x.yaml:17: key 'strategy.name'" for a plugin block, or "" when it was built in code.
-std::string where(const PluginConfig& p) {
-  if (!p.node) return "";
-  return p.node->has("name") ? p.node->at("name").location() : p.node->location();
-}
-
 template <class T, class Create>
 PluginHandle<T> located(const PluginConfig& p, Create&& create) {
   try {
     return create();
   } catch (const PluginError& e) {
-    if (!p.node) throw;
-    throw PluginError(where(p) + ": " + e.what());
+    if (p.location.empty()) throw;
+    throw PluginError(p.location + ": " + e.what());
   } catch (const ConfigError& e) {
     // Parameter errors carry their own location; a plugin refusing its defaults does not.
-    if (!p.node || p.params) throw;
-    throw ConfigError(where(p) + ": " + e.what());
+    if (p.location.empty() || p.params) throw;
+    throw ConfigError(p.location + ": " + e.what());
   }
 }
 
@@ -44,12 +38,12 @@ ScenarioPlugins createScenarioPlugins(const Scenario& s, const PluginHost& host,
   ScenarioPlugins out;
   const PluginConfig& st = s.strategy;
   out.strategy = located<Strategy>(st, [&] {
-    const YamlParams params(st.params ? &*st.params : nullptr);
+    const ParamBlockSource params(st.params ? &*st.params : nullptr);
     return host.createStrategy(st.name, &params, model);
   });
   for (const PluginConfig& p : s.potentials)
     out.potentials.push_back(located<NullSpacePotential>(p, [&] {
-      const YamlParams params(p.params ? &*p.params : nullptr);
+      const ParamBlockSource params(p.params ? &*p.params : nullptr);
       return host.createPotential(p.name, &params, model);
     }));
   return out;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "opspace/config/scenario_yaml.hpp"
 #include "opspace/math/error.hpp"
 #include "opspace/plugin/host.hpp"
 #include "opspace/runner/metrics.hpp"

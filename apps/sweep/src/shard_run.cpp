@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "opspace/config/json_writer.hpp"
+#include "opspace/config/scenario_yaml.hpp"
 #include "opspace/math/error.hpp"
 #include "opspace/runner/closed_loop.hpp"
 #include "opspace/runner/metrics.hpp"

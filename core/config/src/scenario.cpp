@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "opspace/config/scenario_keys.hpp"
+#include "opspace/config/scenario_yaml.hpp"
 #include "opspace/math/error.hpp"
 #include "opspace/math/robot_model.hpp"
 #include "scenario_read.hpp"
@@ -227,11 +228,7 @@ std::string canonicalText(const Scenario& s) {
      << " restart_min=" << s.restart_min_duration_s << "\n";
   auto plugin = [&](const PluginConfig& p) {
     os << "plugin=" << p.name << " params=";
-    if (p.params) {
-      YAML::Emitter e;
-      e << YAML::Flow << p.params->raw();
-      os << e.c_str();
-    }
+    if (p.params) os << paramBlockText(*p.params);
     os << "\n";
   };
   plugin(s.strategy);

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "opspace/config/json_writer.hpp"
+#include "opspace/config/scenario_yaml.hpp"
 #include "scenario_read.hpp"
 
 namespace opspace {

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "opspace/config/names.hpp"
+#include "opspace/config/plugin_params.hpp"
 #include "opspace/config/robot_file.hpp"
 #include "opspace/config/scenario_keys.hpp"
 #include "opspace/math/error.hpp"
@@ -79,7 +80,7 @@ namespace {
 PluginConfig readPlugin(const YamlNode& n, const std::string& dir, const char* block) {
   n.requireOnlyKeys(childKeys(block));
   PluginConfig p;
-  p.node = n;
+  p.location = n.at("name").location();
   p.name = n.at("name").asString();
   if (p.name.empty()) n.at("name").fail("a plugin name or path", "an empty string");
   p.name = resolvePluginName(p.name, dir);
@@ -87,7 +88,7 @@ PluginConfig readPlugin(const YamlNode& n, const std::string& dir, const char* b
     const YamlNode params = n.at("params");
     if (!params.isMap() && !params.raw().IsNull())
       params.fail("a map of parameters", params.describe());
-    p.params = params;
+    p.params = readParamBlock(params);
   }
   return p;
 }

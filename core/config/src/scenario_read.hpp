@@ -5,6 +5,7 @@
 #include <string>
 
 #include "opspace/config/scenario.hpp"
+#include "opspace/config/yaml_node.hpp"
 
 namespace opspace::scenario_read {
 

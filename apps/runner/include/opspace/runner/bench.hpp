@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "opspace/config/scenario_yaml.hpp"
 #include "opspace/config/yaml_node.hpp"
 #include "opspace/runner/bench_claims.hpp"
 

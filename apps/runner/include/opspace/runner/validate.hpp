@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "opspace/config/scenario.hpp"
+#include "opspace/config/yaml_node.hpp"
 #include "opspace/plugin/host.hpp"
 
 namespace opspace {

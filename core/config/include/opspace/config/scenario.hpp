@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "opspace/config/goal.hpp"
-#include "opspace/config/yaml_node.hpp"
+#include "opspace/config/param_block.hpp"
 #include "opspace/math/robot_description.hpp"
 #include "opspace/math/trajectory.hpp"
 #include "opspace/plugin/strategy.hpp"
@@ -16,11 +16,11 @@
 namespace opspace {
 
 /// A plugin named in a config: by name (looked up in the search path) or by path, and its
-/// parameters (a YAML map, validated against the plugin's schema when the plugin is created).
+/// parameters as written (validated against the plugin's schema when the plugin is created).
 struct PluginConfig {
   std::string name;  ///< A name as written, or a path made absolute against the file's folder.
-  std::optional<YamlNode> params;  ///< Absent: all defaults.
-  std::optional<YamlNode> node;    ///< The block that names it (file, line, key for messages).
+  std::optional<ParamBlock> params;  ///< Absent: all defaults.
+  std::string location;  ///< Its name's file, line and key, for messages ("": built in code).
 };
 
 /// A waypoint as written: a joint configuration or a pose change, resolved against the
@@ -106,20 +106,9 @@ struct Scenario {
 
 /// Loads and validates a scenario file: unknown keys, wrong types, out-of-range values and a
 /// missing or bad robot file throw ConfigError naming the file, line and key. Plugin parameters
-/// are validated later against the plugin's schema (PluginHost).
+/// are validated later against the plugin's schema (PluginHost). The parsing of a node, and the
+/// YAML writer of a scenario: opspace/config/scenario_yaml.hpp.
 Scenario loadScenario(const std::string& path);
-/// The same from an already parsed node (used by the benchmark to build variants); `dir` is the
-/// folder that relative paths in it are resolved against.
-Scenario parseScenario(const YamlNode& root, const std::string& dir);
-
-/// Applies the keys of a scenario map over `s`, each top-level block whole (what `base:` does).
-/// The benchmark applies its overrides and controller blocks with it, so that their errors carry
-/// the bench file's lines and keys.
-void applyScenarioKeys(const YamlNode& keys, const std::string& dir, Scenario& s);
-/// The checks that need the merged scenario (1 to 1e6 control periods); messages name `root`'s
-/// duration_s or control.rate_hz when it has them.
-void checkMergedScenario(const Scenario& s, const YamlNode& root);
-
 /// The robot of the scenario with the controller's model errors applied: per link, mass and
 /// inertia scaled by factors drawn (seeded) from U[1 - e, 1 + e]; per joint, viscous and both
 /// Coulomb levels by one factor from U[1 - e_f, 1 + e_f] (a stream of its own).

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "opspace/config/scenario.hpp"
+#include "opspace/config/yaml_node.hpp"
 
 namespace opspace {
 
