@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <optional>
 
 #include <spdlog/spdlog.h>
 
@@ -134,6 +135,8 @@ class ClosedLoop {
   const bool compensate_;
   const FrictionCompensator friction_;
   Actuator actuator_;
+  /// The metrics.window_from scenario, loaded once for the window and the config hash.
+  const std::optional<Scenario> window_sibling_;
   RunLog log_;
   const bool counting_ = allocationCountingEnabled();
   std::vector<double> cycle_us_;
@@ -167,12 +170,14 @@ ClosedLoop::ClosedLoop(const Scenario& s, const RunOptions& o, RunResult& result
       friction_(model_.description().joints,
                 FrictionCompensator::bandFor(sensors_.speedNoiseStd())),
       actuator_(s.robot.torqueLimits(), s.imperfections.control_delay_cycles),
-      log_(s, original_, o.write_trace) {
+      window_sibling_(s.metrics.window_from.empty() ? std::nullopt
+                                                    : std::optional(loadWindowSibling(s))),
+      log_(s, window_sibling_ ? &*window_sibling_ : nullptr, original_, o.write_trace) {
   const auto& strategy = plugins_.strategy.record;
   result_.plugins.push_back({"strategy", strategy.name, strategy.version, strategy.file});
   for (auto& p : plugins_.potentials)
     result_.plugins.push_back({"potential", p.record.name, p.record.version, p.record.file});
-  result_.config_hash = hashText(canonicalText(s));
+  result_.config_hash = hashText(canonicalText(s, window_sibling_ ? &*window_sibling_ : nullptr));
   plugins_.strategy->reset();
   for (auto& p : plugins_.potentials) p->reset();
   cycle_us_.reserve(static_cast<std::size_t>(s.cycles()));

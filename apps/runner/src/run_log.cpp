@@ -10,14 +10,14 @@ namespace opspace {
 
 namespace {
 
-MetricSettings settingsOf(const Scenario& s) {
+MetricSettings settingsOf(const Scenario& s, const Scenario* window_sibling) {
   MetricSettings m;
   m.tau_limit = s.robot.torqueLimits();
   m.dt = s.dt();
   m.expected_cycles = s.cycles();
   m.goal = s.goal;
   m.settle_s = goalSettleTime(s.goal, s.gains);
-  const std::optional<TimeWindow> w = runSingularWindow(s);
+  const std::optional<TimeWindow> w = runSingularWindow(s, window_sibling);
   m.has_window = w.has_value();
   if (w) m.window = *w;
   m.exit_cycles = exitWindowCycles(s.gains, s.dt());
@@ -26,11 +26,12 @@ MetricSettings settingsOf(const Scenario& s) {
 
 }  // namespace
 
-RunLog::RunLog(const Scenario& s, const Trajectory& original, bool write_trace)
+RunLog::RunLog(const Scenario& s, const Scenario* window_sibling, const Trajectory& original,
+               bool write_trace)
     : original_(original),
       truth_(s.robot),
       truth_data_(truth_),
-      acc_(settingsOf(s)),
+      acc_(settingsOf(s, window_sibling)),
       trace_(write_trace ? s.cycles() : 0),
       write_trace_(write_trace) {}
 

@@ -27,9 +27,10 @@ struct LoggedCycle {
 
 class RunLog {
  public:
-  /// Computes the singular window (runSingularWindow: may throw ConfigError) and the goal
-  /// settings of `s`. `original` must outlive the log.
-  RunLog(const Scenario& s, const Trajectory& original, bool write_trace);
+  /// Computes the singular window (runSingularWindow, over `window_sibling` when set: may throw
+  /// ConfigError) and the goal settings of `s`. `original` must outlive the log.
+  RunLog(const Scenario& s, const Scenario* window_sibling, const Trajectory& original,
+         bool write_trace);
   RunLog(const RunLog&) = delete;
   RunLog& operator=(const RunLog&) = delete;
 

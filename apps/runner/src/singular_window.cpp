@@ -31,20 +31,12 @@ std::optional<TimeWindow> pathSingularWindow(const Scenario& s) {
                     static_cast<double>(last) * dt + kSingularWindowMargin_s};
 }
 
-Scenario windowSibling(const Scenario& s) {
-  try {
-    return loadScenario(s.metrics.window_from);
-  } catch (const ConfigError& e) {
-    const std::string what = std::string("in the window_from scenario: ") + e.what();
-    if (!s.metrics.window_from_at.empty())
-      throw ConfigError(s.metrics.window_from_at + ": " + what);
-    throw ConfigError(s.metrics.window_from + ": " + what);
-  }
-}
-
-std::optional<TimeWindow> runSingularWindow(const Scenario& s) {
-  std::optional<TimeWindow> w =
-      pathSingularWindow(s.metrics.window_from.empty() ? s : windowSibling(s));
+std::optional<TimeWindow> runSingularWindow(const Scenario& s, const Scenario* window_sibling) {
+  std::optional<TimeWindow> w;
+  if (s.metrics.window_from.empty())
+    w = pathSingularWindow(s);
+  else
+    w = pathSingularWindow(window_sibling ? *window_sibling : loadWindowSibling(s));
   if (!w) return w;
   const double t_last = static_cast<double>(s.cycles() - 1) * s.dt();
   w->start_s = std::max(0.0, w->start_s);

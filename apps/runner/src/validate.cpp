@@ -4,7 +4,6 @@
 #include "opspace/math/error.hpp"
 #include "opspace/math/robot_model.hpp"
 #include "opspace/runner/bench.hpp"
-#include "opspace/runner/singular_window.hpp"
 
 namespace opspace {
 
@@ -53,7 +52,7 @@ void validateScenario(const Scenario& s, const std::vector<std::string>& extra_p
   const PluginHost host(scenarioPluginDirs(s, extra_plugin_dirs));
   const Model model(perturbedModel(s, s.seed));
   (void)createScenarioPlugins(s, host, model);
-  if (!s.metrics.window_from.empty()) (void)windowSibling(s);
+  if (!s.metrics.window_from.empty()) (void)loadWindowSibling(s);
 }
 
 ConfigKind configKind(const YamlNode& root) {

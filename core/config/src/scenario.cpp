@@ -179,23 +179,26 @@ namespace {
 /// What metrics.window_from contributes: the window scenario's content (its canonical text, one
 /// level: the window is that scenario's own path), not its absolute path, so that a twin's hash
 /// does not depend on where the files live and changes when its sibling does. "" without one.
-std::string windowIdentity(const Scenario& s) {
+std::string windowIdentity(const Scenario& s, const Scenario* sibling) {
   if (s.metrics.window_from.empty()) return "";
-  Scenario w;
-  try {
-    w = loadScenario(s.metrics.window_from);
-  } catch (const ConfigError& e) {
-    const std::string at =
-        s.metrics.window_from_at.empty() ? s.metrics.window_from : s.metrics.window_from_at;
-    throw ConfigError(at + ": in the window_from scenario: " + e.what());
-  }
+  Scenario w = sibling ? *sibling : loadWindowSibling(s);
   w.metrics.window_from.clear();
   return "scenario:" + hashText(canonicalText(w));
 }
 
 }  // namespace
 
-std::string canonicalText(const Scenario& s) {
+Scenario loadWindowSibling(const Scenario& s) {
+  try {
+    return loadScenario(s.metrics.window_from);
+  } catch (const ConfigError& e) {
+    const std::string at =
+        s.metrics.window_from_at.empty() ? s.metrics.window_from : s.metrics.window_from_at;
+    throw ConfigError(at + ": in the window_from scenario: " + e.what());
+  }
+}
+
+std::string canonicalText(const Scenario& s, const Scenario* window_sibling) {
   std::ostringstream os;
   os.precision(17);
   auto vec = [&](const auto& v) {
@@ -242,7 +245,7 @@ std::string canonicalText(const Scenario& s) {
     os << *s.goal.settle_s;
   else
     os << "derived";
-  os << " window_from=" << windowIdentity(s) << "\n";
+  os << " window_from=" << windowIdentity(s, window_sibling) << "\n";
   return os.str();
 }
 

@@ -20,13 +20,11 @@ inline constexpr double kSingularWindowMargin_s = 0.2;
 /// flagged or the robot is not a PUMA-structured arm (pumaIkApplies).
 std::optional<TimeWindow> pathSingularWindow(const Scenario& s);
 
-/// The scenario of metrics.window_from. Throws ConfigError naming the key when it cannot be
-/// loaded (validateScenario checks this).
-Scenario windowSibling(const Scenario& s);
-
-/// The window a run of `s` uses: that of metrics.window_from (a twin's singular sibling) when
-/// set, else its own; clipped to the run's times [0, (cycles - 1) dt]. Throws ConfigError naming
-/// the window_from key when the sibling scenario cannot be loaded.
-std::optional<TimeWindow> runSingularWindow(const Scenario& s);
+/// The window a run of `s` uses: that of metrics.window_from (a twin's singular sibling,
+/// `window_sibling` when already loaded, else loaded here: loadWindowSibling) when set, else its
+/// own; clipped to the run's times [0, (cycles - 1) dt]. Throws ConfigError naming the
+/// window_from key when the sibling scenario cannot be loaded.
+std::optional<TimeWindow> runSingularWindow(const Scenario& s,
+                                            const Scenario* window_sibling = nullptr);
 
 }  // namespace opspace

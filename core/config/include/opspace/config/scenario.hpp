@@ -117,9 +117,14 @@ RobotDescription perturbedModel(const Scenario& scenario, unsigned long seed);
 /// The trajectory of the scenario, from the pose at q0.
 Trajectory buildTrajectory(const Scenario& scenario);
 
+/// The scenario of metrics.window_from (which must be set), loaded. Throws ConfigError
+/// "<its key's file:line: key>: in the window_from scenario: <why>".
+Scenario loadWindowSibling(const Scenario& scenario);
+
 /// A canonical text of the resolved scenario (every value, defaults included), for hashing; a
 /// metrics.window_from scenario enters by its content, not its path (no location in the text).
-std::string canonicalText(const Scenario& scenario);
+/// `window_sibling`: that scenario already loaded (loadWindowSibling); nullptr: loaded here.
+std::string canonicalText(const Scenario& scenario, const Scenario* window_sibling = nullptr);
 /// FNV-1a 64-bit hash, as 16 hex digits.
 std::string hashText(const std::string& text);
 
