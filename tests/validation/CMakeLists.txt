@@ -37,3 +37,7 @@ opspace_add_test(test_misbehaving_plugins SOURCES test_misbehaving_plugins.cpp
 target_compile_definitions(test_misbehaving_plugins PRIVATE
                            OPSPACE_VALIDATION_PLUGIN_DIR="${VALIDATION_PLUGIN_DIR}")
 add_dependencies(test_misbehaving_plugins ${SHIPPED_PLUGINS} ${VALIDATION_PLUGINS})
+
+# Each run's config.yaml, written whole (writeScenarioYaml), reads back as the run's scenario.
+opspace_add_test(test_run_config SOURCES test_run_config.cpp LIBS opspace_runner)
+add_dependencies(test_run_config ${SHIPPED_PLUGINS})

@@ -2,10 +2,7 @@
 
 #include <climits>
 #include <filesystem>
-#include <sstream>
-#include <stdexcept>
 
-#include "opspace/config/json_writer.hpp"
 #include "opspace/config/names.hpp"
 #include "opspace/config/scenario.hpp"
 #include "opspace/config/scenario_yaml.hpp"
@@ -22,16 +19,6 @@ namespace {
 
 std::string absolute(const std::string& dir, const std::string& p) {
   return fs::absolute(fs::path(dir) / p).lexically_normal().string();  // `p` if absolute
-}
-
-// One line of flow YAML. The emitter keeps a parsed node's own style, so a block map (e.g. an
-// `overrides: control:` written as a block) is turned to flow first, else "key: " + it is invalid.
-std::string emit(const YAML::Node& n) {
-  YAML::Node flow = YAML::Clone(n);
-  flow.SetStyle(YAML::EmitterStyle::Flow);
-  YAML::Emitter e;
-  e << flow;
-  return e.c_str();
 }
 
 // The first comment lines of a scenario file after "# Paper figures ...": what it reproduces.
@@ -86,21 +73,6 @@ void loadClaims(const YamlNode& root, const std::string& dir, BenchConfig& b) {
       }
 }
 
-/// A plugin block, or a sequence of them, with a path in `name:` made absolute against the bench
-/// file's folder `dir` (as the validation reads it): the run's config.yaml lives elsewhere.
-std::string emitPlugins(const YAML::Node& n, const std::string& dir) {
-  YAML::Node out = YAML::Clone(n);
-  auto resolve = [&](YAML::Node p) {
-    if (p.IsMap() && p["name"] && p["name"].IsScalar())
-      p["name"] = resolvePluginName(p["name"].as<std::string>(), dir);
-  };
-  if (out.IsSequence())
-    for (YAML::Node p : out) resolve(p);
-  else
-    resolve(out);
-  return emit(out);
-}
-
 // `--engine`: as a plant.engine key over the scenario, refused where MuJoCo cannot follow.
 void applyEngineOverride(const std::string& engine, Scenario& sc) {
   if (engine != "simbody" && engine != "mujoco")
@@ -119,43 +91,29 @@ unsigned long runSeed(const BenchConfig& bench, const BenchScenario& s, int repe
   return (bench.seed * 1000003ul + std::stoul(h.substr(0, 8), nullptr, 16)) % 2147483647ul;
 }
 
+Scenario benchRunScenario(const BenchConfig& bench, const BenchScenario& s, std::size_t ci,
+                          const Scenario& base, int repeat) {
+  const BenchController& c = bench.controllers.at(ci);
+  const std::string dir = fs::path(bench.file).parent_path().string();
+  Scenario sc = base;
+  if (bench.overrides) applyScenarioKeys(overridesFor(*bench.overrides, c), dir, sc);
+  if (!bench.engine_override.empty()) applyEngineOverride(bench.engine_override, sc);
+  const YamlNode keys = controllerKeys(c, bench.file, ci);
+  applyScenarioKeys(keys, dir, sc);
+  sc.seed = runSeed(bench, s, repeat);
+  checkMergedScenario(
+      sc, bench.overrides && bench.overrides->has("duration_s") ? *bench.overrides : keys);
+  return sc;
+}
+
 std::string runConfigText(const BenchConfig& bench, const BenchScenario& s,
                           const BenchController& c, int repeat) {
-  std::ostringstream os;
-  os << "# opspace bench " << bench.name << ": scenario " << s.name << ", controller " << c.label
-     << ", repeat " << repeat << "\n";
-  os << "base: " << JsonWriter::escape(s.file) << "\n";
-  if (bench.overrides)
-    for (const auto& key : bench.overrides->keys()) {
-      if (key == "control" && c.control) continue;  // the controller's block replaces it
-      if (key == "plugin_dirs") {
-        // Relative to the bench file; the run's config.yaml lives elsewhere.
-        const YamlNode dirs = bench.overrides->at(key);
-        os << "plugin_dirs: [";
-        for (std::size_t i = 0; i < dirs.size(); ++i)
-          os << (i ? ", " : "")
-             << JsonWriter::escape(
-                    absolute(fs::path(bench.file).parent_path().string(), dirs.at(i).asString()));
-        os << "]\n";
-        continue;
-      }
-      if (key == "plant" && !bench.engine_override.empty()) {
-        YAML::Node plant = YAML::Clone(bench.overrides->at(key).raw());
-        plant["engine"] = bench.engine_override;
-        os << "plant: " << emit(plant) << "\n";
-        continue;
-      }
-      os << key << ": " << emit(bench.overrides->at(key).raw()) << "\n";
-    }
-  if (!bench.engine_override.empty() && !(bench.overrides && bench.overrides->has("plant")))
-    os << "plant: {engine: " << bench.engine_override << "}\n";
-  const std::string dir = fs::path(bench.file).parent_path().string();
-  os << "strategy: " << emitPlugins(c.strategy.raw(), dir) << "\n";
-  os << "potentials: " << (c.potentials ? emitPlugins(c.potentials->raw(), dir) : std::string("[]"))
-     << "\n";
-  if (c.control) os << "control: " << emit(c.control->raw()) << "\n";
-  os << "seed: " << runSeed(bench, s, repeat) << "\n";
-  return os.str();
+  std::size_t ci = 0;
+  while (ci < bench.controllers.size() && bench.controllers[ci].label != c.label) ++ci;
+  const Scenario run = benchRunScenario(bench, s, ci, loadScenario(s.file), repeat);
+  return "# opspace bench " + bench.name + ": scenario " + s.name + ", controller " + c.label +
+         ", repeat " + std::to_string(repeat) + " (the resolved scenario)\n" +
+         writeScenarioYaml(run);
 }
 
 namespace {
@@ -216,30 +174,13 @@ void loadControllers(const YamlNode& root, BenchConfig& b) {
 
 /// One run checked as loadBench says (the engine of the bench noted in b.engine); the errors
 /// name the scenario and the controller.
-void validateRun(BenchConfig& b, const BenchScenario& s, const Scenario& base, std::size_t ci,
-                 const std::string& dir) {
+void validateRun(BenchConfig& b, const BenchScenario& s, const Scenario& base, std::size_t ci) {
   const BenchController& c = b.controllers[ci];
   const std::string context = " (scenario '" + s.name + "', controller '" + c.label + "')";
   try {
-    Scenario sc = base;
-    if (b.overrides) applyScenarioKeys(overridesFor(*b.overrides, c), dir, sc);
-    if (!b.engine_override.empty()) applyEngineOverride(b.engine_override, sc);
+    const Scenario sc = benchRunScenario(b, s, ci, base, 0);
     b.engine = b.engine.empty() || b.engine == sc.plant.engine ? sc.plant.engine : "mixed";
-    const YamlNode keys = controllerKeys(c, b.file, ci);
-    applyScenarioKeys(keys, dir, sc);
-    sc.seed = runSeed(b, s, 0);
-    checkMergedScenario(sc, b.overrides && b.overrides->has("duration_s") ? *b.overrides : keys);
     validateScenario(sc);
-    // What each run's process reads: the same scenario, from the text written for it.
-    const std::string text = runConfigText(b, s, c, 0);
-    const Scenario run =
-        parseScenario(YamlNode::loadString(text, b.file + " [generated config of scenario " +
-                                                     s.name + ", controller " + c.label + "]"),
-                      dir);
-    if (canonicalText(run) != canonicalText(sc))
-      throw std::logic_error("bench: the generated run config of scenario '" + s.name +
-                             "', controller '" + c.label + "' differs from the validated one:\n" +
-                             text);
   } catch (const PluginError& e) {
     throw PluginError(e.what() + context);
   } catch (const ConfigError& e) {
@@ -273,7 +214,7 @@ BenchConfig loadBench(const std::string& path, const std::string& engine) {
   // does), then each plugin's parameters against its schema, through the plugin host.
   for (const BenchScenario& s : b.scenarios) {
     const Scenario base = loadScenario(s.file);
-    for (std::size_t ci = 0; ci < b.controllers.size(); ++ci) validateRun(b, s, base, ci, dir);
+    for (std::size_t ci = 0; ci < b.controllers.size(); ++ci) validateRun(b, s, base, ci);
   }
   return b;
 }

@@ -46,30 +46,15 @@ std::vector<std::string> split(const std::string& path) {
   return out;
 }
 
-/// The block `key` a scenario file sets, or that its `base:` chain does (nothing: a null node).
-YAML::Node inheritedBlock(const std::string& file, const std::string& key, int depth = 0) {
-  const YAML::Node root = YAML::LoadFile(file);
-  if (root[key]) return YAML::Clone(root[key]);
-  if (!root["base"] || depth > 16) return YAML::Node();
-  const fs::path base = fs::absolute(fs::path(file).parent_path() / root["base"].as<std::string>());
-  return inheritedBlock(base.string(), key, depth + 1);
-}
-
 }  // namespace
 
 RunBuilder::RunBuilder(const SweepConfig& s) : sweep_(s), bench_dir_(benchDir(s)) {
   for (const BenchScenario& sc : s.bench.scenarios) {
     base_.emplace_back();
     for (const BenchController& c : s.bench.controllers) {
+      // The run's resolved scenario, whole: an axis writes into its block, the other keys stay.
       YAML::Node n = YAML::Load(runConfigText(s.bench, sc, c, 0));
       n.remove("seed");
-      // The blocks the axes write into, whole: a block replaces the inherited one.
-      for (const Axis& a : s.axes) {
-        const std::string top = split(a.path).front();
-        if (n[top]) continue;
-        YAML::Node inherited = inheritedBlock(sc.file, top);
-        if (inherited) n[top] = inherited;
-      }
       base_.back().push_back(n);
     }
   }

@@ -166,7 +166,8 @@ Trajectory buildTrajectory(const Scenario& s) {
       const Mat3 R_f = frameAt(model, init, w.frame).linear();
       if (w.position_m) pose.translation() = *w.position_m;
       pose.translation() += R_f * w.delta_position_m;
-      pose.linear() = rotationExp(R_f * w.delta_rotation_rad) * pose.linear();
+      const Vec3 rotation_rad = w.delta_rotation_deg * scenario_read::kDeg;
+      pose.linear() = rotationExp(R_f * rotation_rad) * pose.linear();
     }
     wps.push_back({pose, w.duration_s});
     prev = pose;
@@ -223,7 +224,7 @@ std::string canonicalText(const Scenario& s, const Scenario* window_sibling) {
     os << " dp=";
     vec(w.delta_position_m);
     os << " dr=";
-    vec(w.delta_rotation_rad);
+    vec(Vec3(w.delta_rotation_deg * scenario_read::kDeg));
   }
   os << "rate=" << s.rate_hz << " duration=" << s.duration_s << " seed=" << s.seed << "\n";
   os << "gains=" << s.gains.kp_pos << "," << s.gains.kv_pos << "," << s.gains.kp_ori << ","

@@ -16,7 +16,6 @@ namespace opspace::scenario_read {
 
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
 // Bounds far beyond any arm's motion, so that an accepted scenario gives finite targets and model
 // terms: finite but huge displacements and speeds overflow them (fuzz_scenario).
 constexpr double kMaxDistance_m = 100.0;
@@ -121,8 +120,7 @@ WaypointSpec readWaypoint(const YamlNode& n) {
   if (n.has("delta_position_m"))
     w.delta_position_m = n.at("delta_position_m").asVec3In(-kMaxDistance_m, kMaxDistance_m);
   if (n.has("delta_rotation_deg"))
-    w.delta_rotation_rad =
-        n.at("delta_rotation_deg").asVec3In(-kMaxRotation_deg, kMaxRotation_deg) * kDeg;
+    w.delta_rotation_deg = n.at("delta_rotation_deg").asVec3In(-kMaxRotation_deg, kMaxRotation_deg);
   if (n.has("frame")) {
     const YamlNode f = n.at("frame");
     w.frame = f.asString();

@@ -2,12 +2,16 @@
 // them): names, paths, joint vectors, waypoints, plugins; and the checks they share with it.
 #pragma once
 
+#include <cmath>
 #include <string>
 
 #include "opspace/config/scenario.hpp"
 #include "opspace/config/yaml_node.hpp"
 
 namespace opspace::scenario_read {
+
+/// Degrees to radians, as the joint and rotation keys in degrees are read.
+constexpr double kDeg = M_PI / 180.0;
 
 /// `p` relative to `dir` (absolute and empty paths as they are).
 std::string resolvePath(const std::string& dir, const std::string& p);

@@ -64,7 +64,13 @@ struct BenchOptions {
 /// A non-empty `engine` ("simbody", "mujoco") overrides every run's plant.engine.
 BenchConfig loadBench(const std::string& path, const std::string& engine = "");
 
-/// The YAML text of one run's scenario: base scenario + controller + seed + overrides.
+/// The scenario of one run: the bench scenario `base` (its file loaded), the overrides (the
+/// controller's control block replacing theirs), the engine override, the controller's blocks
+/// (controllers[ci]) and the repeat's seed; errors name the bench file's lines and keys.
+Scenario benchRunScenario(const BenchConfig& bench, const BenchScenario& s, std::size_t ci,
+                          const Scenario& base, int repeat);
+/// The YAML text of one run's config.yaml: its benchRunScenario written whole
+/// (writeScenarioYaml), after a comment line naming the run.
 std::string runConfigText(const BenchConfig& bench, const BenchScenario& s,
                           const BenchController& c, int repeat);
 /// The seed of (scenario, repeat): the same for every controller (common random numbers), and

@@ -1,6 +1,6 @@
-// One run of a sweep: its config (the bench's run config with the point's axis values written at
-// their key paths, each block merged over the one the run inherits), its resolved scenario and
-// its run_id, the hash of its content (never of paths).
+// One run of a sweep: its config (the bench's run config, the run's resolved scenario written
+// whole, with the point's axis values written at their key paths), its resolved scenario and its
+// run_id, the hash of its content (never of paths).
 #pragma once
 
 #include <map>

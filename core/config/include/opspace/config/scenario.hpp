@@ -30,7 +30,7 @@ struct WaypointSpec {
   std::optional<Vec6> q_rad;               ///< Pose = FK(q).
   std::optional<Vec3> position_m;          ///< Absolute wrist-centre position in {0}.
   Vec3 delta_position_m = Vec3::Zero();    ///< In `frame`.
-  Vec3 delta_rotation_rad = Vec3::Zero();  ///< Rotation vector in `frame`, pre-multiplied.
+  Vec3 delta_rotation_deg = Vec3::Zero();  ///< Rotation vector in `frame`, pre-multiplied.
   std::string frame = "0";                 ///< "0", "1", "B", "4" or "6", at the initial q.
 };
 
