@@ -20,6 +20,7 @@
 #pragma once
 
 #include "opspace/math/osc.hpp"
+#include "opspace/plugin/detector_params.hpp"
 #include "opspace/plugin/strategy_util.hpp"
 #include "opspace/puma/singularity_detector.hpp"
 
@@ -27,6 +28,8 @@ namespace opspace::strategies {
 
 class JointFallback final : public Strategy {
  public:
+  /// Its closed-form IK assumes the PUMA's structure (the host checks it).
+  static constexpr const char* kRequires = "puma_geometry";
   struct Config {
     bool use_sigma = false;  ///< detector: sigma_min (true) or measures.
     SingularityDetectorConfig detector;

@@ -7,6 +7,7 @@
 #pragma once
 
 #include "opspace/math/collapse.hpp"
+#include "opspace/plugin/detector_params.hpp"
 #include "opspace/plugin/strategy_util.hpp"
 #include "opspace/puma/singularity_detector.hpp"
 
@@ -14,6 +15,8 @@ namespace opspace::strategies {
 
 class RowCollapse final : public Strategy {
  public:
+  /// Its analytic directions and measures assume the PUMA's structure (the host checks it).
+  static constexpr const char* kRequires = "puma_geometry";
   struct Config {
     SingularityDetectorConfig detector;
     bool blend = false;

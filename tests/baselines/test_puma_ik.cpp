@@ -5,7 +5,8 @@
 #include <cstdio>
 
 #include "alloc_check.hpp"
-#include "opspace/math/trajectory.hpp"
+#include "opspace/math/so3.hpp"
+#include "opspace/puma/puma_geometry.hpp"
 #include "opspace/puma/puma_ik.hpp"
 #include "puma_fixture.hpp"
 
@@ -55,6 +56,38 @@ int checkPose(const Vec6& q, const char* what, double tol_q = 1e-9) {
   return s.count;
 }
 
+// The structure the PUMA layer assumes, entry by entry: the shipped PUMA meets it; each entry
+// changed alone is named with the value found.
+TEST(PumaGeometry, NamesTheFirstEntryAtFault) {
+  EXPECT_EQ(pumaGeometryMismatch(model()), "");
+  const struct {
+    std::size_t joint;
+    double JointDescription::*field;
+    double value;
+    const char* expect;
+  } cases[] = {
+      {1, &JointDescription::alpha_rad, 0.0,
+       "joints[1].alpha_rad: expected -1.5707963267948966 (-90 deg), got 0"},
+      {0, &JointDescription::a_m, 0.1, "joints[0].a_m: expected 0, got 0.1"},
+      {1, &JointDescription::a_m, -0.2, "joints[1].a_m: expected 0, got -0.2"},
+      {0, &JointDescription::d_m, 0.6, "joints[0].d_m: expected 0, got 0.6"},
+      {4, &JointDescription::a_m, 0.05, "joints[4].a_m: expected 0, got 0.05"},
+      {5, &JointDescription::a_m, 0.01, "joints[5].a_m: expected 0, got 0.01"},
+      {4, &JointDescription::d_m, 0.1, "joints[4].d_m: expected 0, got 0.1"},
+      {2, &JointDescription::a_m, 0.0, "joints[2].a_m: expected a nonzero upper arm a_2, got 0"},
+  };
+  for (const auto& c : cases) {
+    RobotDescription d = test::puma();
+    d.joints[c.joint].*c.field = c.value;
+    EXPECT_EQ(pumaGeometryMismatch(Model(d)), c.expect);
+    EXPECT_FALSE(pumaIkApplies(Model(d))) << c.expect;
+  }
+  // d_6 does not move the wrist centre: allowed.
+  RobotDescription tool = test::puma();
+  tool.joints[5].d_m = 0.1;
+  EXPECT_EQ(pumaGeometryMismatch(Model(tool)), "");
+}
+
 TEST(PumaIk, ApplicableToTheShippedModelAndFkMatchesModel) {
   ASSERT_TRUE(pumaIkApplies(model()));
   std::mt19937 rng(5);
@@ -78,11 +111,10 @@ TEST(PumaIk, RoundTripAt200RandomPoses) {
       worst_fk = std::max(worst_fk, poseError(qi, T));
       branches |= 1u << s.branch[static_cast<std::size_t>(i)];
       // The branch bits are the signs of the eq. 6 measures of the solution.
-      Data d(model());
-      computeForwardKinematics(model(), d, qi);
-      const unsigned expect = (d.measures.head_m < 0 ? kIkHeadNegative : 0u) |
-                              (d.measures.elbow_m < 0 ? kIkElbowNegative : 0u) |
-                              (d.measures.wrist < 0 ? kIkWristNegative : 0u);
+      const SingularityMeasures m = computeSingularityMeasures(model(), qi);
+      const unsigned expect = (m.head_m < 0 ? kIkHeadNegative : 0u) |
+                              (m.elbow_m < 0 ? kIkElbowNegative : 0u) |
+                              (m.wrist < 0 ? kIkWristNegative : 0u);
       EXPECT_EQ(s.branch[static_cast<std::size_t>(i)], expect);
     }
     EXPECT_EQ(branches, 0xFFu) << "all eight sign combinations, pose " << k;
@@ -106,7 +138,8 @@ TEST(PumaIk, NamedPoses) {
 }
 
 TEST(PumaIk, SingularPoses) {
-  const double a2 = model().a2(), a3 = model().a3(), d4 = model().d4();
+  const double a2 = pumaLengths(model()).a2, a3 = pumaLengths(model()).a3,
+               d4 = pumaLengths(model()).d4;
   const double q3_elbow = std::atan2(d4, a3);  // elbow_m = d4 C3 - a3 S3 = 0
   // Head lock: k1 C2 + k2 S2 = 0 with k1 = a2 + a3 C3 + d4 S3, k2 = d4 C3 - a3 S3.
   auto headQ2 = [&](double q3) {
@@ -119,12 +152,10 @@ TEST(PumaIk, SingularPoses) {
   wrist << 0.2, -0.4, 1.1, 0.5, 0.0, -0.7;
   wrist_pi << 0.2, -0.4, 1.1, 0.5, M_PI, -0.7;
   all << 1.0, headQ2(q3_elbow), q3_elbow, -0.6, 0.0, 0.4;
-  Data d(model());
-  computeForwardKinematics(model(), d, head);
-  ASSERT_NEAR(d.measures.head_m, 0.0, 1e-15);
-  computeForwardKinematics(model(), d, all);
-  ASSERT_NEAR(d.measures.head_m, 0.0, 1e-15);
-  ASSERT_NEAR(d.measures.elbow_m, 0.0, 1e-15);
+  ASSERT_NEAR(computeSingularityMeasures(model(), head).head_m, 0.0, 1e-15);
+  const SingularityMeasures at_all = computeSingularityMeasures(model(), all);
+  ASSERT_NEAR(at_all.head_m, 0.0, 1e-15);
+  ASSERT_NEAR(at_all.elbow_m, 0.0, 1e-15);
   // Coincident branches are returned once: head lock 2 x 2, elbow 2 x 2, a locked wrist gives
   // one wrist solution on its own arm branch, all three locks one solution.
   EXPECT_EQ(checkPose(head, "head lock"), 4);
