@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "opspace/config/scenario_keys.hpp"
+#include "opspace/config/scenario_yaml.hpp"
 #include "opspace/math/error.hpp"
 #include "opspace/math/robot_model.hpp"
 #include "opspace/math/so3.hpp"
@@ -166,7 +167,8 @@ Trajectory buildTrajectory(const Scenario& s) {
       const Mat3 R_f = frameAt(model, init, w.frame).linear();
       if (w.position_m) pose.translation() = *w.position_m;
       pose.translation() += R_f * w.delta_position_m;
-      pose.linear() = rotationExp(R_f * w.delta_rotation_rad) * pose.linear();
+      const Vec3 rotation_rad = w.delta_rotation_deg * scenario_read::kDeg;
+      pose.linear() = rotationExp(R_f * rotation_rad) * pose.linear();
     }
     wps.push_back({pose, w.duration_s});
     prev = pose;
@@ -179,23 +181,26 @@ namespace {
 /// What metrics.window_from contributes: the window scenario's content (its canonical text, one
 /// level: the window is that scenario's own path), not its absolute path, so that a twin's hash
 /// does not depend on where the files live and changes when its sibling does. "" without one.
-std::string windowIdentity(const Scenario& s) {
+std::string windowIdentity(const Scenario& s, const Scenario* sibling) {
   if (s.metrics.window_from.empty()) return "";
-  Scenario w;
-  try {
-    w = loadScenario(s.metrics.window_from);
-  } catch (const ConfigError& e) {
-    const std::string at =
-        s.metrics.window_from_at.empty() ? s.metrics.window_from : s.metrics.window_from_at;
-    throw ConfigError(at + ": in the window_from scenario: " + e.what());
-  }
+  Scenario w = sibling ? *sibling : loadWindowSibling(s);
   w.metrics.window_from.clear();
   return "scenario:" + hashText(canonicalText(w));
 }
 
 }  // namespace
 
-std::string canonicalText(const Scenario& s) {
+Scenario loadWindowSibling(const Scenario& s) {
+  try {
+    return loadScenario(s.metrics.window_from);
+  } catch (const ConfigError& e) {
+    const std::string at =
+        s.metrics.window_from_at.empty() ? s.metrics.window_from : s.metrics.window_from_at;
+    throw ConfigError(at + ": in the window_from scenario: " + e.what());
+  }
+}
+
+std::string canonicalText(const Scenario& s, const Scenario* window_sibling) {
   std::ostringstream os;
   os.precision(17);
   auto vec = [&](const auto& v) {
@@ -220,7 +225,7 @@ std::string canonicalText(const Scenario& s) {
     os << " dp=";
     vec(w.delta_position_m);
     os << " dr=";
-    vec(w.delta_rotation_rad);
+    vec(Vec3(w.delta_rotation_deg * scenario_read::kDeg));
   }
   os << "rate=" << s.rate_hz << " duration=" << s.duration_s << " seed=" << s.seed << "\n";
   os << "gains=" << s.gains.kp_pos << "," << s.gains.kv_pos << "," << s.gains.kp_ori << ","
@@ -228,11 +233,7 @@ std::string canonicalText(const Scenario& s) {
      << " restart_min=" << s.restart_min_duration_s << "\n";
   auto plugin = [&](const PluginConfig& p) {
     os << "plugin=" << p.name << " params=";
-    if (p.params) {
-      YAML::Emitter e;
-      e << YAML::Flow << p.params->raw();
-      os << e.c_str();
-    }
+    if (p.params) os << paramBlockText(*p.params);
     os << "\n";
   };
   plugin(s.strategy);
@@ -246,7 +247,7 @@ std::string canonicalText(const Scenario& s) {
     os << *s.goal.settle_s;
   else
     os << "derived";
-  os << " window_from=" << windowIdentity(s) << "\n";
+  os << " window_from=" << windowIdentity(s, window_sibling) << "\n";
   return os.str();
 }
 

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "opspace/config/names.hpp"
+#include "opspace/config/plugin_params.hpp"
 #include "opspace/config/robot_file.hpp"
 #include "opspace/config/scenario_keys.hpp"
 #include "opspace/math/error.hpp"
@@ -15,7 +16,6 @@ namespace opspace::scenario_read {
 
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
 // Bounds far beyond any arm's motion, so that an accepted scenario gives finite targets and model
 // terms: finite but huge displacements and speeds overflow them (fuzz_scenario).
 constexpr double kMaxDistance_m = 100.0;
@@ -79,7 +79,7 @@ namespace {
 PluginConfig readPlugin(const YamlNode& n, const std::string& dir, const char* block) {
   n.requireOnlyKeys(childKeys(block));
   PluginConfig p;
-  p.node = n;
+  p.location = n.at("name").location();
   p.name = n.at("name").asString();
   if (p.name.empty()) n.at("name").fail("a plugin name or path", "an empty string");
   p.name = resolvePluginName(p.name, dir);
@@ -87,7 +87,7 @@ PluginConfig readPlugin(const YamlNode& n, const std::string& dir, const char* b
     const YamlNode params = n.at("params");
     if (!params.isMap() && !params.raw().IsNull())
       params.fail("a map of parameters", params.describe());
-    p.params = params;
+    p.params = readParamBlock(params);
   }
   return p;
 }
@@ -120,8 +120,7 @@ WaypointSpec readWaypoint(const YamlNode& n) {
   if (n.has("delta_position_m"))
     w.delta_position_m = n.at("delta_position_m").asVec3In(-kMaxDistance_m, kMaxDistance_m);
   if (n.has("delta_rotation_deg"))
-    w.delta_rotation_rad =
-        n.at("delta_rotation_deg").asVec3In(-kMaxRotation_deg, kMaxRotation_deg) * kDeg;
+    w.delta_rotation_deg = n.at("delta_rotation_deg").asVec3In(-kMaxRotation_deg, kMaxRotation_deg);
   if (n.has("frame")) {
     const YamlNode f = n.at("frame");
     w.frame = f.asString();
