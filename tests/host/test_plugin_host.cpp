@@ -259,8 +259,7 @@ TEST_F(Host, RequirementCheckedAgainstTheRobotBeforeConfigure) {
 // The shipped plugins: what assumes the PUMA says so; the generic ones require nothing.
 TEST_F(Host, ShippedPluginsDeclareThePumaGeometryTheyAssume) {
   const PluginHost host;
-  for (const char* name :
-       {"row_collapse", "joint_fallback", "head_escape", "wrist_escape", "elbow_escape"})
+  for (const char* name : {"row_collapse", "head_escape", "wrist_escape", "elbow_escape"})
     EXPECT_EQ(host.find(name).requirements, std::vector<std::string>{"puma_geometry"}) << name;
   for (const char* name :
        {"osc_plain", "dls", "svd_collapse", "joint_fallback", "posture", "joint_limits"})

@@ -53,9 +53,10 @@ std::string summaryJson(const Scenario& s, const RunResult& r) {
   w.key("deadline_s").value(m.goal_deadline_s);
   w.endObject();
   w.key("windows").beginObject();
-  // metrics.window_from as written (relative to its file), or null: the run's own path.
-  if (!s.metrics.window_from_given.empty()) {
-    w.key("singular_from").value(s.metrics.window_from_given);
+  // The file name of metrics.window_from, or null: the run's own path. Not the path: a bench
+  // run's config.yaml names it absolute, and the bytes must not depend on the checkout's place.
+  if (!s.metrics.window_from.empty()) {
+    w.key("singular_from").value(std::filesystem::path(s.metrics.window_from).filename().string());
   } else {
     w.key("singular_from").nullValue();
   }
