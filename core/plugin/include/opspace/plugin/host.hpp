@@ -108,7 +108,7 @@ class PluginHost {
 
   /// Loads, checks the plugin's requirements against `model` (a robot that does not meet one
   /// throws PluginError naming the plugin, the requirement, the robot and the entry at fault),
-  /// resolves `params` (a config's params block, opspace/config/plugin_params.hpp, or nullptr for
+  /// resolves `params` (a scenario's params block, opspace/config/param_block.hpp, or nullptr for
   /// defaults) against the plugin's schema, creates and configures an instance. Errors name the
   /// plugin, file, key and value.
   PluginHandle<Strategy> createStrategy(const std::string& name_or_path, const ParamSource* params,

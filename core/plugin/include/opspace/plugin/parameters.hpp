@@ -72,8 +72,9 @@ class Params {
 /// Defaults only.
 Params defaultParams(const ParamSchema& schema);
 
-/// Where a plugin's parameter values come from: a config's params block (the config layer reads
-/// it, opspace/config/plugin_params.hpp), resolved against the plugin's schema at load.
+/// Where a plugin's parameter values come from: a config's params block (the config layer holds
+/// it as a ParamBlock, opspace/config/param_block.hpp), resolved against the plugin's schema at
+/// load.
 class ParamSource {
  public:
   virtual ~ParamSource() = default;
