@@ -1,6 +1,8 @@
 // Damped Newton (Levenberg-Marquardt) inverse kinematics of the control point.
 #include "opspace/math/ik.hpp"
 
+#include <algorithm>
+
 #include <Eigen/Cholesky>
 
 #include "opspace/math/osc.hpp"
