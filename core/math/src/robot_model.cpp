@@ -115,11 +115,8 @@ void computeJdotQdot(const Model& /*model*/, Data& data, const Vec6& qd) {
   data.qd = qd;
   data.twist_0 = data.J_0 * qd;
   forwardPass(data, qd, Vec6::Zero(), Vec3::Zero());
-  // The control point, fixed in link 6 at r from the origin of {6} (on axis 6): its acceleration
-  // at q'' = 0 (r = 0 for the frame {6} itself).
-  const Vec3 r = data.T_0c.translation() - data.p[5];
-  data.Jdot_qdot_0.head<3>() =
-      data.a_origin[5] + data.wd[5].cross(r) + data.w[5].cross(data.w[5].cross(r));
+  // The control point is the origin of {6}, on axis 6: its acceleration at q'' = 0.
+  data.Jdot_qdot_0.head<3>() = data.a_origin[5];
   data.Jdot_qdot_0.tail<3>() = data.wd[5];
 }
 
