@@ -57,12 +57,11 @@ YamlParams::YamlParams(const YamlNode* node) {
 }
 
 Params YamlParams::resolve(const ParamSchema& schema, const std::string& plugin) const {
-  return resolveParamBlock(schema, block_ ? &*block_ : nullptr, plugin);
+  return ParamBlockSource(block_ ? &*block_ : nullptr).resolve(schema, plugin);
 }
 
 std::optional<std::string> YamlParams::location() const {
-  if (!block_) return std::nullopt;
-  return block_->location;
+  return ParamBlockSource(block_ ? &*block_ : nullptr).location();
 }
 
 }  // namespace opspace
