@@ -98,8 +98,8 @@ void SnapshotRecorder::observe(const CycleView& c) {
   if (k % kTrailEvery == 0) trail_.push_back(c.actual.translation());
   if (k == 0) {
     start_ = {frameAt(0.0, c, trail_)};
-    start_singular_ = c.host_active != 0;  // starts singular: its middle shows more
-  } else if (c.host_active != 0 && singular_.empty() && !start_singular_) {
+    start_singular_ = c.host_singular;  // starts singular: its middle shows more
+  } else if (c.host_singular && singular_.empty() && !start_singular_) {
     singular_ = {frameAt(c.t, c, trail_)};
   }
   if (k == mid_cycle_) mid_ = {frameAt(mid_t_, c, trail_)};

@@ -14,3 +14,6 @@ add_dependencies(test_run_status opspace_osc_plain opspace_row_collapse)
 opspace_add_test(test_trace SOURCES test_trace.cpp LIBS opspace_runner)
 opspace_add_test(test_actuator SOURCES test_actuator.cpp LIBS opspace_runner)
 target_include_directories(test_actuator PRIVATE ${PROJECT_SOURCE_DIR}/apps/runner/src)
+opspace_add_test(test_generic_arm SOURCES test_generic_arm.cpp LIBS opspace_runner)
+add_dependencies(test_generic_arm opspace_osc_plain opspace_dls opspace_svd_collapse
+                 opspace_joint_fallback)

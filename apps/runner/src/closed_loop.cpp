@@ -113,7 +113,7 @@ class ClosedLoop {
   void actuate();
   void record();
   bool step();
-  void observe(unsigned host_active) const;
+  void observe(const HostReading& host) const;
 
   const Scenario& s_;
   const RunOptions& o_;
@@ -254,12 +254,12 @@ void ClosedLoop::actuate() {
 /// The true state at t against the original path, the reference in use and the goal; then the
 /// per-cycle observer, if any.
 void ClosedLoop::record() {
-  const unsigned host_active = log_.add({t_, q_true_, qd_true_, cycle_.desired, cycle_.out,
-                                         tau_applied_, actuator_.saturated(), cycle_.reanchored});
-  if (o_.on_cycle) observe(host_active);
+  const HostReading host = log_.add({t_, q_true_, qd_true_, cycle_.desired, cycle_.out,
+                                     tau_applied_, actuator_.saturated(), cycle_.reanchored});
+  if (o_.on_cycle) observe(host);
 }
 
-void ClosedLoop::observe(unsigned host_active) const {
+void ClosedLoop::observe(const HostReading& host) const {
   const StrategyOutput& out = cycle_.out;
   CycleView v;
   v.t = t_;
@@ -268,7 +268,8 @@ void ClosedLoop::observe(unsigned host_active) const {
   v.desired = cycle_.desired.pose;
   v.mode = out.mode;
   v.strategy_active = out.singular.active;
-  v.host_active = host_active;
+  v.host_active = host.flags;
+  v.host_singular = host.singular;
   computeDegenerateDirections(log_.truth(), log_.truthData(), v.directions);
   if (out.singular.active & kHeadLock) v.directions.head_dir = out.singular.head_dir;
   if (out.singular.active & kElbowLock) v.directions.elbow_dir = out.singular.elbow_dir;

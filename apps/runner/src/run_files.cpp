@@ -10,6 +10,7 @@
 
 #include "opspace/config/json_writer.hpp"
 #include "opspace/math/error.hpp"
+#include "opspace/runner/host_measure.hpp"
 #include "opspace/runner/singular_window.hpp"
 
 namespace opspace {
@@ -62,6 +63,13 @@ std::string summaryJson(const Scenario& s, const RunResult& r) {
   }
   w.key("singular_margin_s").value(kSingularWindowMargin_s);
   w.key("exit_s").value(static_cast<double>(exitWindowCycles(s.gains, s.dt())) * s.dt());
+  // Named only off the PUMA (whose files keep their bytes): what the host detector read.
+  const HostMeasure measure = hostMeasureOf(Model(s.robot));
+  if (measure != HostMeasure::kPumaEq6) {
+    w.key("host_measure").value(hostMeasureName(measure));
+    w.key("host_sigma_length_m").value(HostSigmaDetector::kLength_m);
+    w.key("host_sigma_enter").value(HostSigmaDetector::kSigma);
+  }
   w.endObject();
   w.key("provenance").beginObject();
   w.key("opspace_revision").value(opspaceRevision());

@@ -5,7 +5,6 @@
 #include "opspace/math/osc.hpp"
 #include "opspace/math/so3.hpp"
 #include "opspace/plugin/potential_util.hpp"
-#include "opspace/puma/puma_geometry.hpp"
 #include "opspace/runner/singular_window.hpp"
 
 namespace opspace {
@@ -33,19 +32,19 @@ RunLog::RunLog(const Scenario& s, const Scenario* window_sibling, const Trajecto
     : original_(original),
       truth_(s.robot),
       truth_data_(truth_),
+      measure_(hostMeasureOf(truth_)),
       acc_(settingsOf(s, window_sibling)),
-      trace_(write_trace ? s.cycles() : 0),
+      trace_(write_trace ? s.cycles() : 0, measure_),
       write_trace_(write_trace) {}
 
-unsigned RunLog::add(const LoggedCycle& c) {
+HostReading RunLog::add(const LoggedCycle& c) {
   computeForwardKinematics(truth_, truth_data_, c.q);
   computeJacobian(truth_, truth_data_);
   const TaskTarget path = original_.evaluate(c.t);
   const Vec6 e = computeTaskError(truth_data_.T_0c, path.pose);
   const Vec6 e_ref = computeTaskError(truth_data_.T_0c, c.reference.pose);
   const Vec6 e_goal = computeTaskError(truth_data_.T_0c, original_.goal());
-  const SingularityMeasures sm = computeSingularityMeasures(truth_, c.q);
-  const unsigned host_active = HostDetector::activeFlags(sm);
+  const HostReading host = readHostMeasure(measure_, truth_, truth_data_, c.q);
 
   CycleSample cs;
   cs.t = c.t;
@@ -59,12 +58,12 @@ unsigned RunLog::add(const LoggedCycle& c) {
   cs.qd = c.qd;
   cs.saturated = c.saturated;
   cs.singular_solve = c.out.status == SolveStatus::kSingular;
-  cs.host_singular = host_active != 0;
+  cs.host_singular = host.singular;
   cs.reanchored = c.reanchored;
   cs.unreachable_m_s =
-      unreachableSpeed(truth_, truth_data_, c.reference.twist.head<3>(), host_active);
+      unreachableSpeed(truth_, truth_data_, c.reference.twist.head<3>(), host.flags);
   acc_.addCycle(cs);
-  if (!write_trace_) return host_active;
+  if (!write_trace_) return host;
 
   TraceRow r;
   r.t = c.t;
@@ -80,9 +79,7 @@ unsigned RunLog::add(const LoggedCycle& c) {
   r.ori_err_deg = cs.ori_err_rad * 180.0 / M_PI;
   r.pos_err_ref_mm = 1e3 * cs.pos_err_ref_m;
   r.ori_err_ref_deg = cs.ori_err_ref_rad * 180.0 / M_PI;
-  r.head_m = sm.head_m;
-  r.elbow_m = sm.elbow_m;
-  r.wrist = sm.wrist;
+  for (int i = 0; i < 3; ++i) r.measures[i] = host.values[i];
   r.sigma_min = computeJacobianSigmaMin(truth_data_, 1.0);
   r.host_singular = cs.host_singular;
   r.mode = c.out.mode;
@@ -90,7 +87,7 @@ unsigned RunLog::add(const LoggedCycle& c) {
   r.rows_removed = c.out.rows_removed;
   r.restart = c.reanchored;
   trace_.add(r);
-  return host_active;
+  return host;
 }
 
 void RunLog::finish(RunMetrics& m, double reference_end_s) const {

@@ -8,6 +8,7 @@
 #include "opspace/config/scenario.hpp"
 #include "opspace/math/trajectory.hpp"
 #include "opspace/plugin/strategy.hpp"
+#include "opspace/runner/host_measure.hpp"
 #include "opspace/runner/metrics.hpp"
 #include "opspace/runner/trace.hpp"
 
@@ -34,12 +35,14 @@ class RunLog {
   RunLog(const RunLog&) = delete;
   RunLog& operator=(const RunLog&) = delete;
 
-  /// Logs one cycle; returns the host detector's SingularityFlag bits of the true state.
-  unsigned add(const LoggedCycle& c);
+  /// Logs one cycle; returns the host detector's reading of the true state.
+  HostReading add(const LoggedCycle& c);
   /// The metrics and flags of the log; reference_end_s: the end of the reference in use.
   void finish(RunMetrics& m, double reference_end_s) const;
 
   const Model& truth() const { return truth_; }
+  /// The measure the host's detector reads on this robot (hostMeasureOf).
+  HostMeasure measure() const { return measure_; }
   /// The true state's kinematics of the last cycle logged.
   const Data& truthData() const { return truth_data_; }
   const std::string& traceText() const { return trace_.text(); }
@@ -48,6 +51,7 @@ class RunLog {
   const Trajectory& original_;
   Model truth_;  ///< The host's measurement model (exact kinematics).
   Data truth_data_;
+  HostMeasure measure_;
   MetricsAccumulator acc_;
   TraceWriter trace_;
   bool write_trace_;

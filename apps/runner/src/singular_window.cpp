@@ -3,24 +3,55 @@
 #include <algorithm>
 
 #include "opspace/math/error.hpp"
+#include "opspace/math/ik.hpp"
 #include "opspace/math/robot_model.hpp"
 #include "opspace/puma/puma_geometry.hpp"
 #include "opspace/puma/puma_ik.hpp"
+#include "opspace/runner/host_measure.hpp"
 
 namespace opspace {
 
+namespace {
+
+/// Whether the host's detector flags the configuration that follows the path at each cycle.
+/// PUMA: the closed-form IK nearest the previous solution, flagged by the eq. 6 detector. Any
+/// other arm: damped Newton from the previous solution, flagged by sigma_min (host_measure.hpp).
+/// A pose out of reach (no IK solution) is flagged; the last solution is kept then.
+class PathFollower {
+ public:
+  explicit PathFollower(const Scenario& s)
+      : model_(s.robot), work_(model_), measure_(hostMeasureOf(model_)), q_(s.q0) {}
+
+  bool singularAt(const Iso3& pose) {
+    if (measure_ == HostMeasure::kPumaEq6) {
+      const bool reached = solvePumaIkNearest(model_, pose, q_, Vec6::Ones(), q_);
+      return !reached || HostDetector::activeFlags(computeSingularityMeasures(model_, q_)) != 0;
+    }
+    Vec6 q;
+    if (solveIkNewton(model_, work_, pose, q_, q) != IkStatus::kConverged) return true;
+    q_ = q;
+    computeForwardKinematics(model_, work_, q_);
+    computeJacobian(model_, work_);
+    return readHostMeasure(measure_, model_, work_, q_).singular;
+  }
+
+ private:
+  const Model model_;  // exact kinematics, as the host's detector uses
+  Data work_;
+  const HostMeasure measure_;
+  Vec6 q_;
+};
+
+}  // namespace
+
 std::optional<TimeWindow> pathSingularWindow(const Scenario& s) {
-  const Model model(s.robot);  // exact kinematics, as the host's detector uses
-  if (!pumaIkApplies(model)) return std::nullopt;
+  PathFollower follow(s);
   const Trajectory path = buildTrajectory(s);
   const long n = s.cycles();
   const double dt = s.dt();
-  Vec6 q = s.q0;
   long first = -1, last = -1;
   for (long k = 0; k < n; ++k) {
-    const double t = static_cast<double>(k) * dt;
-    const bool reached = solvePumaIkNearest(model, path.evaluate(t).pose, q, Vec6::Ones(), q);
-    if (!reached || HostDetector::activeFlags(computeSingularityMeasures(model, q)) != 0) {
+    if (follow.singularAt(path.evaluate(static_cast<double>(k) * dt).pose)) {
       if (first < 0) first = k;
       last = k;
     }

@@ -34,15 +34,16 @@ const char* singularityName(unsigned f) {
   return names[f & 7u];
 }
 
-TraceWriter::TraceWriter(long expected_rows) {
+TraceWriter::TraceWriter(long expected_rows, HostMeasure measure) {
   text_.reserve(static_cast<std::size_t>(expected_rows + 1) * 1100);
   text_ += "t";
   const char* vec6[] = {"q", "qd", "tau_cmd", "tau_applied"};
   for (const char* v : vec6)
     for (int i = 1; i <= 6; ++i) text_ += std::string(",") + v + std::to_string(i);
+  text_ += ",x,y,z,x_des,y_des,z_des,rx,ry,rz,rx_des,ry_des,rz_des,pos_err_mm,ori_err_deg,";
+  text_ += hostMeasureColumns(measure);
   text_ +=
-      ",x,y,z,x_des,y_des,z_des,rx,ry,rz,rx_des,ry_des,rz_des,pos_err_mm,ori_err_deg,"
-      "head_m,elbow_m,wrist,sigma_min,host_singular,mode,active,rows_removed,restart,"
+      ",sigma_min,host_singular,mode,active,rows_removed,restart,"
       "pos_err_ref_mm,ori_err_ref_deg\n";
 }
 
@@ -55,7 +56,8 @@ void TraceWriter::add(const TraceRow& r) {
     for (int i = 0; i < 6; ++i) p = putNumber(p, end, (*v)[i], 0);
   for (const Vec3* v : {&r.pos, &r.pos_des, &r.rot, &r.rot_des})
     for (int i = 0; i < 3; ++i) p = putNumber(p, end, (*v)[i], 7);
-  for (double v : {r.pos_err_mm, r.ori_err_deg, r.head_m, r.elbow_m, r.wrist, r.sigma_min})
+  for (double v :
+       {r.pos_err_mm, r.ori_err_deg, r.measures[0], r.measures[1], r.measures[2], r.sigma_min})
     p = putNumber(p, end, v, 7);
   const int k = std::snprintf(p, static_cast<std::size_t>(end - p), ",%d,%s,%s,%d,%d",
                               r.host_singular ? 1 : 0, r.mode, singularityName(r.active),

@@ -4,6 +4,8 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "opspace/math/singular_values.hpp"
+
 namespace opspace {
 
 namespace {
@@ -158,11 +160,17 @@ Vec6 computeInverseDynamics(const Model& model, Data& data, const Vec6& qd, cons
 }
 
 double computeJacobianSigmaMin(const Data& data, double length_m) {
+  return computeJacobianSingularValues(data, length_m)[5];
+}
+
+Vec6 computeJacobianSingularValues(const Data& data, double length_m) {
   Mat6 J = data.J_0;
   J.topRows<3>() /= length_m;
   const Mat6 JJt = J * J.transpose();
   Eigen::SelfAdjointEigenSolver<Mat6> eig(JJt, Eigen::EigenvaluesOnly);
-  return std::sqrt(std::max(0.0, eig.eigenvalues()[0]));
+  Vec6 sigma;
+  for (int i = 0; i < 6; ++i) sigma[i] = std::sqrt(std::max(0.0, eig.eigenvalues()[5 - i]));
+  return sigma;
 }
 
 Vec3 computeWristCentre(const Model& model, const Vec6& q) {

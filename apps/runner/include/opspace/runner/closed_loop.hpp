@@ -30,6 +30,7 @@ struct CycleView {
   const char* mode = "";            ///< The strategy's mode this cycle.
   unsigned strategy_active = 0;     ///< SingularityFlag bits the strategy reports.
   unsigned host_active = 0;         ///< SingularityFlag bits of the host detector (true state).
+  bool host_singular = false;       ///< The host detector flags the true state (host_measure.hpp).
   /// Degenerate directions in {0}: the strategy's for the singularities it reports, the true
   /// state's (computeDegenerateDirections) for the others.
   SingularitySet directions;

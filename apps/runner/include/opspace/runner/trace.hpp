@@ -5,6 +5,7 @@
 
 #include "opspace/math/types.hpp"
 #include "opspace/plugin/strategy.hpp"
+#include "opspace/runner/host_measure.hpp"
 
 namespace opspace {
 
@@ -15,7 +16,10 @@ struct TraceRow {
   Vec3 rot = Vec3::Zero(), rot_des = Vec3::Zero();  ///< Rotation vectors (log of R_06) in {0}.
   double pos_err_mm = 0, ori_err_deg = 0;           ///< Against the original path.
   double pos_err_ref_mm = 0, ori_err_ref_deg = 0;   ///< Against the reference in use.
-  double head_m = 0, elbow_m = 0, wrist = 0, sigma_min = 0;  ///< Host-computed, true state.
+  /// Host-computed, true state: the three measures of the writer's HostMeasure
+  /// (hostMeasureColumns) and sigma_min of diag(I/L, I) J_0 with L = 1 m.
+  double measures[3] = {0, 0, 0};
+  double sigma_min = 0;
   bool host_singular = false;
   const char* mode = "";
   unsigned active = 0;  ///< Strategy's SingularityFlag bits.
@@ -25,7 +29,8 @@ struct TraceRow {
 
 class TraceWriter {
  public:
-  explicit TraceWriter(long expected_rows);
+  /// The header names the measure columns of `measure` (hostMeasureColumns).
+  explicit TraceWriter(long expected_rows, HostMeasure measure = HostMeasure::kPumaEq6);
   void add(const TraceRow& row);
   const std::string& text() const { return text_; }
 
