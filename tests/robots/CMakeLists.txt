@@ -1,0 +1,11 @@
+# The shipped robot files against independent truth (test_robot_files.py, Debian's python3 with
+# numpy and yaml): the UR5e URDF against UR's published DH, centres of mass and ur_description's
+# tensors and frames; the PUMA URDF against its YAML. One ctest per unittest class.
+foreach(class Ur5eUrdf Ur5eSidecar PumaUrdf)
+  add_test(NAME robot_files_${class}
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_robot_files.py -v ${class})
+endforeach()
+# The committed PUMA URDF and sidecar are what scripts/robot_urdf.py makes of puma560.yaml.
+add_test(NAME robot_urdf_check
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/robot_urdf.py --check
+                 ${CMAKE_SOURCE_DIR}/robots/puma560/puma560.yaml)
