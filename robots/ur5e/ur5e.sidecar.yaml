@@ -19,7 +19,8 @@ visual: {pedestal_height_m: 0.0}  # drawing only: base_link is the mounting face
 #   Reflected G^2 Jm = 0.51 and 0.10 kg m^2. For comparison, MuJoCo Menagerie's UR5e
 #   (google-deepmind/mujoco_menagerie universal_robots_ur5e/ur5e.xml) uses an armature of
 #   0.1 kg m^2 on every joint. The reflected inertia matters: wrist_3 alone has 2.6e-4 kg m^2
-#   about its axis, too stiff for a 1 ms zero-order hold (docs/toolchain.md).
+#   about its axis, and a joint damping above about 2 I / dt (0.5 N m s/rad for it, at dt =
+#   1 ms) is unstable under a 1 ms zero-order hold; with G^2 Jm the bound is 200 N m s/rad.
 # - friction (joint side): small, chosen as Coulomb about 1.4 % of the joint's torque limit
 #   (2.0 N m and 0.4 N m) and a viscous term giving the same torque at 4 rad/s (0.5 and
 #   0.1 N m s/rad); acts only when a scenario turns plant friction on.
