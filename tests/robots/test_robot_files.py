@@ -219,7 +219,8 @@ class Ur5eUrdf(unittest.TestCase):
         frames = self.urdf.frames(q)
         for i, link in enumerate(self.links):
             x, y, z, r, p, w = UR_KIN[i]
-            T = T @ homogeneous(rot_z(w) @ rot_y(p) @ rot_x(r), [x, y, z]) @ homogeneous(rot_z(q[i]))
+            T = T @ homogeneous(rot_z(w) @ rot_y(p) @ rot_x(r), [x, y, z])
+            T = T @ homogeneous(rot_z(q[i]))
             worst = max(worst, np.abs(frames[link] - T).max())
             self.assertEqual(list(self.urdf.inertial(link)[1]), UR_COG[i])
         print("UR5e link frames vs ur_description's default_kinematics: max |dT| = %.3g" % worst)
