@@ -323,6 +323,16 @@ class PumaUrdf(unittest.TestCase):
             self.assertIn("key 'joints': expected 6 entries, got 0", r.stderr)
             self.assertEqual(os.listdir(tmp), ["arm.yaml"])
 
+    def test_sidecar_is_the_yaml(self):
+        with open(PUMA_URDF[:-5] + ".sidecar.yaml", encoding="utf-8") as f:
+            car = yaml.safe_load(f)
+        for key in ("name", "gravity_mps2", "reflected_motor_inertia", "visual", "poses_deg"):
+            self.assertEqual(car[key], self.desc[key], key)
+        self.assertEqual(list(car["joints"]), [j["name"] for j in self.desc["joints"]])
+        for j in self.desc["joints"]:
+            self.assertEqual(car["joints"][j["name"]], {"motor": j["motor"],
+                                                         "friction": j["friction"]})
+
     def test_frames_are_the_yaml_table(self):
         rng = np.random.default_rng(560)
         links = [ln["name"] for ln in self.desc["links"]]
