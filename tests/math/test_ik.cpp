@@ -1,7 +1,8 @@
 // Damped Newton IK of the control point (opspace/math/ik.hpp) against forward kinematics: on the
 // PUMA from starts near a known solution it returns that solution; on an arm without a
 // spherical wrist (a_4 = 5 cm, which no closed form here covers) its result's pose is the target;
-// an unreachable or non-finite target reports it; no allocation.
+// an unreachable or non-finite target reports it; the restart offset leaves a singular start;
+// no allocation.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -75,6 +76,31 @@ TEST(IkNewton, ReportsUnreachableAndInvalidTargets) {
   bad.translation().x() = std::nan("");
   EXPECT_EQ(solveIkNewton(m, work, bad, q0, out), IkStatus::kInvalidTarget);
   EXPECT_EQ(out, q0);
+}
+
+// From a start exactly at the wrist lock (q5 = 0), the pose turned 2 deg about the lost axis x4
+// (the wrist centre, the control point, kept) has no first-order step toward it (J^T e = 0):
+// without the restart offset Newton stays short of it, with it (1e-3 rad) the pose is reached,
+// with q5 off the lock. The start and the output the same object (aliased).
+TEST(IkNewton, RestartOffsetLeavesASingularStart) {
+  const Model m(puma());
+  Data work(m);
+  const Vec6 q0 = Vec6::Zero();  // axis-aligned frames: J^T e is exactly 0 along x4
+  Data d0(m);
+  computeForwardKinematics(m, d0, q0);
+  const Vec3 x4 = d0.T_0[4].linear().col(0);
+  Iso3 target = poseAt(m, q0);
+  target.linear() = Eigen::AngleAxisd(2.0 * M_PI / 180.0, x4).toRotationMatrix() * target.linear();
+  Vec6 out;
+  IkNewtonOptions plain;
+  EXPECT_EQ(solveIkNewton(m, work, target, q0, out, plain), IkStatus::kNotConverged);
+  IkNewtonOptions offset;
+  offset.restart_offset_rad = 1e-3;
+  Vec6 q = q0;
+  ASSERT_EQ(solveIkNewton(m, work, target, q, q, offset), IkStatus::kConverged);
+  const Vec6 e = computeTaskError(poseAt(m, q), target);
+  EXPECT_LT(e.norm(), 1e-10);
+  EXPECT_GT(std::abs(q[4]), 1e-3);  // off the lock: the lost rotation needs q5
 }
 
 TEST(IkNewton, DoesNotAllocate) {

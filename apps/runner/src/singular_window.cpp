@@ -13,10 +13,21 @@ namespace opspace {
 
 namespace {
 
+/// Damped Newton for the path: near a fold (elbow, shoulder) the step along the lost direction
+/// is damped and converges slowly, and from a singular start a pose that needs the lost direction
+/// has no first-order step toward it (the restart offset).
+IkNewtonOptions pathIkOptions() {
+  IkNewtonOptions o;
+  o.max_iterations = 500;
+  o.restart_offset_rad = 1e-3;
+  return o;
+}
+
 /// Whether the host's detector flags the configuration that follows the path at each cycle.
-/// PUMA: the closed-form IK nearest the previous solution, flagged by the eq. 6 detector. Any
-/// other arm: damped Newton from the previous solution, flagged by sigma_min (host_measure.hpp).
-/// A pose out of reach (no IK solution) is flagged; the last solution is kept then.
+/// PUMA: the closed-form IK nearest the previous solution, flagged by the eq. 6 detector; a pose
+/// out of reach is flagged and the last solution kept. Any other arm: damped Newton from the
+/// previous solution, flagged by sigma_min (host_measure.hpp) or when it does not converge (out
+/// of reach, or not yet off a singular start); its last iterate is the next start.
 class PathFollower {
  public:
   explicit PathFollower(const Scenario& s)
@@ -27,9 +38,8 @@ class PathFollower {
       const bool reached = solvePumaIkNearest(model_, pose, q_, Vec6::Ones(), q_);
       return !reached || HostDetector::activeFlags(computeSingularityMeasures(model_, q_)) != 0;
     }
-    Vec6 q;
-    if (solveIkNewton(model_, work_, pose, q_, q) != IkStatus::kConverged) return true;
-    q_ = q;
+    const bool converged = solveIkNewton(model_, work_, pose, q_, q_, ik_) == IkStatus::kConverged;
+    if (!converged) return true;
     computeForwardKinematics(model_, work_, q_);
     computeJacobian(model_, work_);
     return readHostMeasure(measure_, model_, work_, q_).singular;
@@ -39,6 +49,7 @@ class PathFollower {
   const Model model_;  // exact kinematics, as the host's detector uses
   Data work_;
   const HostMeasure measure_;
+  const IkNewtonOptions ik_ = pathIkOptions();
   Vec6 q_;
 };
 

@@ -21,10 +21,8 @@ bool converged(const Vec6& e, const IkNewtonOptions& o) {
   return e.head<3>().norm() <= o.position_tol_m && e.tail<3>().norm() <= o.rotation_tol_rad;
 }
 
-}  // namespace
-
-IkStatus solveIkNewton(const Model& model, Data& work, const Iso3& T_0c, const Vec6& q_start,
-                       Vec6& q_out, const IkNewtonOptions& o) {
+IkStatus newton(const Model& model, Data& work, const Iso3& T_0c, const Vec6& q_start, Vec6& q_out,
+                const IkNewtonOptions& o) {
   q_out = q_start;
   if (!q_start.allFinite() || !T_0c.matrix().allFinite()) return IkStatus::kInvalidTarget;
   Vec6 e = errorAt(model, work, T_0c, q_out);
@@ -49,6 +47,16 @@ IkStatus solveIkNewton(const Model& model, Data& work, const Iso3& T_0c, const V
     }
   }
   return converged(e, o) ? IkStatus::kConverged : IkStatus::kNotConverged;
+}
+
+}  // namespace
+
+IkStatus solveIkNewton(const Model& model, Data& work, const Iso3& T_0c, const Vec6& q_start,
+                       Vec6& q_out, const IkNewtonOptions& o) {
+  const Vec6 start = q_start;  // q_out may be q_start
+  const IkStatus first = newton(model, work, T_0c, start, q_out, o);
+  if (first != IkStatus::kNotConverged || !(o.restart_offset_rad > 0.0)) return first;
+  return newton(model, work, T_0c, start + Vec6::Constant(o.restart_offset_rad), q_out, o);
 }
 
 }  // namespace opspace

@@ -17,6 +17,10 @@ struct IkNewtonOptions {
   /// that does.
   double damping_sq = 1e-6;
   double max_step_rad = 0.5;  ///< Largest |dq_i| of one step (the step is scaled down).
+  /// > 0: when Newton from q_start does not converge, it starts once more from q_start + this on
+  /// every joint (rad). At a singular q_start a pose that needs the lost direction has no
+  /// first-order step toward it (J^T e has no part along it): the offset breaks that tie.
+  double restart_offset_rad = 0.0;
 };
 
 enum class IkStatus {
@@ -27,7 +31,8 @@ enum class IkStatus {
 
 /// The configuration q_out (rad, 6) whose control-point pose is T_0c (position p_06, rotation
 /// R_06 in {0}), by damped Newton from q_start. `work` is a scratch workspace of `model` (its
-/// contents are overwritten). q_out is the last iterate whatever the status. No allocation.
+/// contents are overwritten). q_out is the last iterate whatever the status (it may be the same
+/// object as q_start). No allocation.
 IkStatus solveIkNewton(const Model& model, Data& work, const Iso3& T_0c, const Vec6& q_start,
                        Vec6& q_out, const IkNewtonOptions& options = {});
 
