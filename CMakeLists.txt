@@ -33,6 +33,7 @@ find_package(Simbody REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS filesystem)
 find_package(spdlog REQUIRED)
 find_package(yaml-cpp REQUIRED)
+find_package(urdfdom REQUIRED)  # URDF robot descriptions (core/config)
 find_package(CLI11 QUIET)
 
 # Flags for every target that is ours (never for third-party code).

@@ -8,6 +8,7 @@ endif()
 
 find_package(Boost 1.74 REQUIRED COMPONENTS filesystem)
 find_package(yaml-cpp REQUIRED)
+find_package(urdfdom REQUIRED)  # URDF robot descriptions (core/config)
 
 # The main (gcc) build gates the warnings; here they are shown but never fatal.
 add_library(opspace_warnings INTERFACE)
@@ -22,7 +23,7 @@ add_link_options(-fsanitize=address,undefined)
 
 add_subdirectory(core)
 
-foreach(target IN ITEMS robot_description scenario)
+foreach(target IN ITEMS robot_description scenario urdf)
   add_executable(fuzz_${target} ${CMAKE_CURRENT_SOURCE_DIR}/tests/fuzz/fuzz_${target}.cpp)
   target_link_libraries(fuzz_${target} PRIVATE opspace_config opspace_warnings)
   target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)

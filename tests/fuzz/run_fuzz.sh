@@ -3,7 +3,7 @@
 # time on a copy of its committed corpus (tests/fuzz/corpus/<target>/, never written to).
 # Fails on any finding (crash, sanitizer report, uncaught exception, timeout, leak, OOM), naming
 # the reproducer; exits 77 when Clang or libFuzzer is missing.
-#   run_fuzz.sh [--build-dir DIR] [--seconds N] [--target robot_description|scenario]
+#   run_fuzz.sh [--build-dir DIR] [--seconds N] [--target robot_description|scenario|urdf]
 # OPSPACE_FUZZ_SECONDS overrides the default time per target (25 s).
 set -euo pipefail
 
@@ -11,7 +11,7 @@ here="$(cd "$(dirname "$0")" && pwd)"
 src="$(cd "$here/../.." && pwd)"
 build="$src/build/fuzz"
 seconds="${OPSPACE_FUZZ_SECONDS:-25}"
-targets=(robot_description scenario)
+targets=(robot_description scenario urdf)
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --build-dir) build="$2"; shift 2 ;;

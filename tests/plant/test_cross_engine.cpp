@@ -1,6 +1,7 @@
-// Simbody (the reference plant) against MuJoCo (the second engine), built from the same AKB
-// description: two independent multibody codes must give the same dynamics and, within their
-// integrators' local errors, the same next state under the same held torques.
+// Simbody (the reference plant) against MuJoCo (the second engine), built from the same
+// description (the AKB PUMA, the UR5e, a random arm with generic joint origins): two independent
+// multibody codes must give the same dynamics and, within their integrators' local errors, the same
+// next state under the same held torques.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,7 +11,9 @@
 #include <vector>
 
 #include "opspace/config/robot_file.hpp"
+#include "opspace/config/urdf_file.hpp"
 #include "opspace/plant/engine.hpp"
+#include "urdf_fixture.hpp"
 
 namespace opspace::sim {
 namespace {
@@ -40,8 +43,14 @@ std::vector<State> randomStates(int n, unsigned seed, double speed) {
 
 // M + diag(G^2 Jm), gravity g(q) (= the inverse dynamics at rest, qdd = 0), bias C + g (moving,
 // qdd = 0), the link frames, and the accelerations under a torque with friction on.
-TEST(CrossEngine, DynamicsAgree) {
-  const RobotDescription r = puma();
+// tol: on M, C + g, the kinetic energy and the accelerations. MuJoCo keeps a body's inertia as
+// principal moments and axes, found by its iterative 3x3 eigensolver at compile time: exact for
+// the PUMA's diagonal tensors (1e-9 holds with 1e-15 to spare), not for full ones (the UR5e's,
+// a random arm's), where that round trip alone leaves 1.4e-9 (UR5e) and 1.9e-8 kg m^2 (random
+// arm) in M and 4e-9 and 1.9e-7 N m in C + g at 2 rad/s (measured). g, which no rotational
+// inertia enters, still agrees to 4e-14 N m, and the random arm with its tensors' off-diagonal
+// terms zeroed agrees to 6e-15 kg m^2 and 3e-14 N m: the difference is that round trip alone.
+void dynamicsAgree(const RobotDescription& r, double tol = 1e-9) {
   PlantOptions o;
   o.friction = true;
   o.stiction = true;
@@ -56,7 +65,7 @@ TEST(CrossEngine, DynamicsAgree) {
     const double dg = (sb->inverseDynamics(Vec6::Zero()) - mj->inverseDynamics(Vec6::Zero()))
                           .cwiseAbs()
                           .maxCoeff();
-    EXPECT_LT(dm, 1e-9);
+    EXPECT_LT(dm, tol);
     EXPECT_LT(dg, 1e-9);
     EXPECT_NEAR(sb->potentialEnergy(), mj->potentialEnergy(), 1e-9);
     for (int i = 1; i <= kDof; ++i)
@@ -66,18 +75,39 @@ TEST(CrossEngine, DynamicsAgree) {
     const double db = (sb->inverseDynamics(Vec6::Zero()) - mj->inverseDynamics(Vec6::Zero()))
                           .cwiseAbs()
                           .maxCoeff();
-    EXPECT_LT(db, 1e-9);
+    EXPECT_LT(db, tol);
     worst_m = std::max(worst_m, dm);
     worst_g = std::max(worst_g, dg);
     worst_b = std::max(worst_b, db);
-    EXPECT_NEAR(sb->kineticEnergy(), mj->kineticEnergy(), 1e-9);
+    EXPECT_NEAR(sb->kineticEnergy(), mj->kineticEnergy(), tol);
     Vec6 tau;
     for (int i = 0; i < kDof; ++i) tau[i] = 20.0 * u(rng);
     const Vec6 a = sb->forwardDynamics(tau), b = mj->forwardDynamics(tau);
-    EXPECT_LT((a - b).cwiseAbs().maxCoeff(), 1e-9 * std::max(1.0, a.cwiseAbs().maxCoeff()));
+    EXPECT_LT((a - b).cwiseAbs().maxCoeff(), tol * std::max(1.0, a.cwiseAbs().maxCoeff()));
   }
-  std::printf("largest differences: M %.2g kg m^2, g %.2g N m, C + g %.2g N m\n", worst_m, worst_g,
-              worst_b);
+  std::printf("%s: largest differences: M %.2g kg m^2, g %.2g N m, C + g %.2g N m\n",
+              r.name.c_str(), worst_m, worst_g, worst_b);
+}
+
+TEST(CrossEngine, DynamicsAgree) {
+  dynamicsAgree(puma());
+}
+
+TEST(CrossEngine, DynamicsAgreeOnTheUr5e) {
+  dynamicsAgree(loadRobotDescription(OPSPACE_SOURCE_DIR "/robots/ur5e/ur5e.urdf"), 1e-7);
+}
+
+// Generic joint origins and axes (URDF placements that modified DH cannot give), with friction
+// and an armature: MuJoCo's bodies from the placement's quaternion, Simbody's from its matrix.
+TEST(CrossEngine, DynamicsAgreeOnARandomArm) {
+  RobotDescription r = parseUrdfDescription(test::RandomUrdf(6).text(), "random.urdf", nullptr);
+  for (auto& j : r.joints) {
+    j.motor_inertia_kgm2 = 1e-4;
+    j.gear_ratio = 50.0;
+    j.viscous_Nms_per_rad = 0.5;
+    j.coulomb_pos_Nm = j.coulomb_neg_Nm = 1.0;
+  }
+  dynamicsAgree(r, 1e-6);
 }
 
 // Next states (q, qd stacked) after one 1 ms period of held torque from each state.

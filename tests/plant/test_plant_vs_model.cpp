@@ -1,20 +1,21 @@
 // The Simbody plant (ground rotors: the armature) against the controller's own model (core,
-// recursive Newton-Euler): two independent implementations of the same AKB dynamics must agree.
+// recursive Newton-Euler): two independent implementations of the same dynamics must agree, on
+// the PUMA (YAML), the UR5e (URDF) and a random arm with generic joint origins and axes (URDF).
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <random>
 
 #include "opspace/config/robot_file.hpp"
+#include "opspace/config/urdf_file.hpp"
 #include "opspace/math/robot_model.hpp"
 #include "opspace/plant/plant.hpp"
+#include "urdf_fixture.hpp"
 
 namespace opspace::sim {
 namespace {
 
-TEST(PlantVsModel, DynamicsAgreeWithGroundRotors) {
-  const RobotDescription r =
-      loadRobotDescription(OPSPACE_SOURCE_DIR "/robots/puma560/puma560.yaml");
+void compare(const RobotDescription& r) {
   Plant plant(r, PlantOptions{});
   const Model model(r);
   Data data(model);
@@ -43,6 +44,20 @@ TEST(PlantVsModel, DynamicsAgreeWithGroundRotors) {
     EXPECT_LT((plant.forwardDynamics(tau) - qdd_model).cwiseAbs().maxCoeff(),
               1e-10 * std::max(1.0, qdd_model.cwiseAbs().maxCoeff()));
   }
+}
+
+TEST(PlantVsModel, DynamicsAgreeWithGroundRotors) {
+  compare(loadRobotDescription(OPSPACE_SOURCE_DIR "/robots/puma560/puma560.yaml"));
+}
+
+TEST(PlantVsModel, Ur5eFromUrdf) {
+  compare(loadRobotDescription(OPSPACE_SOURCE_DIR "/robots/ur5e/ur5e.urdf"));
+}
+
+TEST(PlantVsModel, RandomArmWithGenericOrigins) {
+  RobotDescription r = parseUrdfDescription(test::RandomUrdf(5).text(), "random.urdf", nullptr);
+  for (auto& j : r.joints) j.motor_inertia_kgm2 = 1e-4, j.gear_ratio = 50.0;  // an armature too
+  compare(r);
 }
 
 }  // namespace

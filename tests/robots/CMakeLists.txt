@@ -9,3 +9,10 @@ endforeach()
 add_test(NAME robot_urdf_check
          COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/robot_urdf.py --check
                  ${CMAKE_SOURCE_DIR}/robots/puma560/puma560.yaml)
+# The URDF loader: the PUMA URDF against its YAML, the UR5e, refusals (test_urdf_file); the model
+# from a URDF against KDL built from urdfdom's own parse (test_urdf_vs_kdl).
+find_package(orocos_kdl REQUIRED)
+opspace_add_test(test_urdf_file SOURCES test_urdf_file.cpp LIBS opspace_config)
+opspace_add_test(test_urdf_vs_kdl SOURCES test_urdf_vs_kdl.cpp
+                 LIBS opspace_config urdfdom::urdfdom_model ${orocos_kdl_LIBRARIES})
+target_include_directories(test_urdf_vs_kdl SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})

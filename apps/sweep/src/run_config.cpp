@@ -122,6 +122,8 @@ std::string RunBuilder::runId(const Scenario& s) {
   c.strategy.name = pluginId(s, s.strategy.name);
   for (auto& p : c.potentials) p.name = pluginId(s, p.name);
   std::string text = canonicalText(c) + "robot_file=" + fileHash(s.robot_file) + "\n";
+  if (!s.robot.sidecar_file.empty())  // a URDF's sidecar (opspace/config/urdf_file.hpp)
+    text += "robot_sidecar=" + fileHash(s.robot.sidecar_file) + "\n";
   if (!s.metrics.window_from.empty())
     text += "window_file=" + fileHash(s.metrics.window_from) + "\n";
   return hashText(text);

@@ -3,11 +3,14 @@
 #include "opspace/config/robot_file.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <sstream>
 #include <vector>
 
+#include "opspace/config/urdf_file.hpp"
 #include "opspace/config/yaml_node.hpp"
 #include "opspace/math/error.hpp"
+#include "robot_keys.hpp"
 
 namespace opspace {
 
@@ -30,32 +33,10 @@ JointDescription readJoint(const YamlNode& n) {
   j.alpha_rad = n.at("alpha_deg").asDouble() * kDeg;
   j.a_m = n.at("a_m").asDoubleIn(-kMaxLength_m, kMaxLength_m);
   j.d_m = n.at("d_m").asDoubleIn(-kMaxLength_m, kMaxLength_m);
-  const YamlNode range = n.at("range_deg");
-  const auto r = range.asDoubles(2);
-  if (!(r[0] < r[1])) range.fail("[min, max] with min < max", range.describe());
-  j.q_min_rad = r[0] * kDeg;
-  j.q_max_rad = r[1] * kDeg;
-  const YamlNode tau = n.at("torque_limit_Nm");
-  j.torque_limit_Nm = tau.asDouble();
-  if (!(j.torque_limit_Nm > 0.0)) tau.fail("a number > 0", tau.describe());
-  if (j.torque_limit_Nm < kMinTorqueLimit_Nm || j.torque_limit_Nm > kMaxTorqueLimit_Nm)
-    tau.fail(
-        "a torque limit in [" + num(kMinTorqueLimit_Nm) + ", " + num(kMaxTorqueLimit_Nm) + "] Nm",
-        tau.describe());
-  const YamlNode motor = n.at("motor");
-  motor.requireOnlyKeys({"inertia_kgm2", "gear_ratio"});
-  j.motor_inertia_kgm2 = motor.at("inertia_kgm2").asDoubleIn(0.0, 1e3);
-  const YamlNode g = motor.at("gear_ratio");
-  j.gear_ratio = g.asDoubleIn(-kMaxGearRatio, kMaxGearRatio);
-  if (!(std::abs(j.gear_ratio) >= kMinGearRatio))
-    g.fail("a gear ratio of magnitude " + num(kMinGearRatio) + " to " + num(kMaxGearRatio) +
-               " (either sign)",
-           g.describe());
-  const YamlNode f = n.at("friction");
-  f.requireOnlyKeys({"viscous_Nms_per_rad", "coulomb_pos_Nm", "coulomb_neg_Nm"});
-  j.viscous_Nms_per_rad = f.at("viscous_Nms_per_rad").asDoubleIn(0.0, 1e6);
-  j.coulomb_pos_Nm = f.at("coulomb_pos_Nm").asDoubleIn(0.0, 1e6);
-  j.coulomb_neg_Nm = f.at("coulomb_neg_Nm").asDoubleIn(0.0, 1e6);
+  robot_keys::readRange(n.at("range_deg"), j);
+  robot_keys::readTorqueLimit(n.at("torque_limit_Nm"), j);
+  robot_keys::readMotor(n.at("motor"), j);
+  robot_keys::readFriction(n.at("friction"), j);
   return j;
 }
 
@@ -107,8 +88,10 @@ RobotDescription parseRobotDescription(const YamlNode& root) {
   RobotDescription d;
   d.file = root.file();
   d.name = root.at("name").asString();
-  d.gravity_mps2 = root.at("gravity_mps2").asVec3In(-kMaxGravity_mps2, kMaxGravity_mps2);
-  d.reflected_motor_inertia = root.at("reflected_motor_inertia").asBool();
+  // Required here (a URDF sidecar may omit them), then read by the reader both share.
+  static_cast<void>(root.at("gravity_mps2"));
+  static_cast<void>(root.at("reflected_motor_inertia"));
+  robot_keys::readCommon(root, d);
   const YamlNode joints = root.at("joints");
   if (!joints.isSequence() || joints.size() != kDof)
     joints.fail("a sequence of " + std::to_string(kDof) + " joints", joints.describe());
@@ -119,21 +102,6 @@ RobotDescription parseRobotDescription(const YamlNode& root) {
     d.joints[i] = readJoint(joints.at(i));
     d.links[i] = readLink(links.at(i));
   }
-  if (root.has("poses_deg")) {
-    const YamlNode poses = root.at("poses_deg");
-    if (!poses.isMap()) poses.fail("a map of pose name to 6 angles", poses.describe());
-    for (const auto& name : poses.keys()) {
-      for (const auto& p : d.poses)
-        if (p.name == name) poses.at(name).failMessage("duplicate pose name");
-      d.poses.push_back({name, poses.at(name).asVec6() * kDeg});
-    }
-  }
-  if (root.has("visual")) {  // drawing-only sizes (VisualDescription)
-    const YamlNode visual = root.at("visual");
-    visual.requireOnlyKeys({"pedestal_height_m"});
-    if (visual.has("pedestal_height_m"))
-      d.visual.pedestal_height_m = visual.at("pedestal_height_m").asDoubleIn(0.0, 100.0);
-  }
   // The physical checks, reported at the line of the key they concern.
   checkRobotDescription(d, [&](const std::string& key, const std::string& message) {
     nodeAtPath(root, key).failMessage(message);
@@ -142,6 +110,7 @@ RobotDescription parseRobotDescription(const YamlNode& root) {
 }
 
 RobotDescription loadRobotDescription(const std::string& path) {
+  if (std::filesystem::path(path).extension() == ".urdf") return loadUrdfDescription(path);
   return parseRobotDescription(YamlNode::loadFile(path));
 }
 

@@ -11,6 +11,7 @@
 #include "opspace/config/scenario_keys.hpp"
 #include "opspace/math/error.hpp"
 #include "opspace/plugin/host.hpp"
+#include "opspace/puma/puma_geometry.hpp"
 
 namespace opspace::scenario_read {
 
@@ -183,7 +184,17 @@ void readTrajectory(const YamlNode& traj, const std::string&, Scenario& s) {
   if (!wps.isSequence() || wps.size() == 0)
     wps.fail("a non-empty sequence of waypoints", wps.describe());
   s.waypoints.clear();
-  for (std::size_t i = 0; i < wps.size(); ++i) s.waypoints.push_back(readWaypoint(wps.at(i)));
+  for (std::size_t i = 0; i < wps.size(); ++i) {
+    s.waypoints.push_back(readWaypoint(wps.at(i)));
+    // {B} is defined by the PUMA's lengths (paper eq. 11); {1}, {4}, {6} are any arm's frames.
+    if (s.waypoints.back().frame != "B") continue;
+    const std::string not_puma = pumaGeometryMismatch(Model(s.robot));
+    if (!not_puma.empty())
+      wps.at(i).at("frame").failMessage(
+          "frame \"B\" is the PUMA's elbow-lock frame (paper eq. 11) and needs puma_geometry, "
+          "which robot '" +
+          s.robot.name + "' does not meet (" + not_puma + ")");
+  }
 }
 
 void readStrategy(const YamlNode& n, const std::string& dir, Scenario& s) {

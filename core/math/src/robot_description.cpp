@@ -54,6 +54,19 @@ std::string inertiaText(const Mat3& I) {
          ", " + num(I(1, 2)) + ", " + num(I(0, 2)) + "]";
 }
 
+/// A generic joint placement: finite, a rotation (orthonormal to 1e-9, det +1), within reach.
+void checkOrigin(const Iso3& t, const std::string& key, const CheckFailure& fail) {
+  using description_limits::kMaxLength_m;
+  const Mat3 R = t.linear();
+  if (!t.matrix().allFinite() || !(t.translation().cwiseAbs().maxCoeff() <= kMaxLength_m))
+    fail(key, "expected a finite offset within " + num(kMaxLength_m) + " m, got " +
+                  vec3Text(t.translation()));
+  const double err = (R.transpose() * R - Mat3::Identity()).cwiseAbs().maxCoeff();
+  if (!(err <= 1e-9) || !(R.determinant() > 0.0))
+    fail(key, "expected a rotation (orthonormal, det +1), got orthonormality error " + num(err) +
+                  ", det " + num(R.determinant()));
+}
+
 }  // namespace
 
 void checkRobotDescription(const RobotDescription& d, const CheckFailure& fail) {
@@ -94,12 +107,23 @@ void checkRobotDescription(const RobotDescription& d, const CheckFailure& fail) 
       fail(key + ".motor", "expected a gear ratio of magnitude " + num(kMinGearRatio) + " to " +
                                num(kMaxGearRatio) + " and an inertia >= 0, got gear ratio " +
                                num(j.gear_ratio) + ", inertia " + num(j.motor_inertia_kgm2));
-    if (!std::isfinite(j.alpha_rad) || !std::isfinite(j.a_m) || !std::isfinite(j.d_m))
-      fail(key, "expected finite alpha_deg, a_m and d_m, got " + num(j.alpha_rad / kDeg) + ", " +
-                    num(j.a_m) + ", " + num(j.d_m));
+    if (!std::isfinite(j.alpha_rad) || !(std::abs(j.a_m) <= description_limits::kMaxLength_m) ||
+        !(std::abs(j.d_m) <= description_limits::kMaxLength_m))
+      fail(key, "expected finite alpha_deg, and a_m and d_m within " +
+                    num(description_limits::kMaxLength_m) + " m, got " + num(j.alpha_rad / kDeg) +
+                    ", " + num(j.a_m) + ", " + num(j.d_m));
+    if (j.origin) checkOrigin(*j.origin, key + ".origin", fail);
   }
   if (!d.gravity_mps2.allFinite())
     fail("gravity_mps2", "expected finite numbers, got " + vec3Text(d.gravity_mps2));
+}
+
+Iso3 JointDescription::placementAtZero() const {
+  if (origin) return *origin;
+  Iso3 t = Iso3::Identity();
+  t.linear() = Eigen::AngleAxisd(alpha_rad, Vec3::UnitX()).toRotationMatrix();
+  t.translation() = Vec3(a_m, -std::sin(alpha_rad) * d_m, std::cos(alpha_rad) * d_m);
+  return t;
 }
 
 void validateRobotDescription(const RobotDescription& d) {

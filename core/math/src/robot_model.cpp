@@ -62,9 +62,14 @@ Model::Model(const RobotDescription& d) : description(d) {
     const JointDescription& j = d.joints[i];
     const LinkDescription& l = d.links[i];
     ModelJoint& m = joints[i];
-    m.placement.linear() = Eigen::AngleAxisd(j.alpha_rad, Vec3::UnitX()).toRotationMatrix();
-    m.placement.translation() = Vec3(j.a_m, 0.0, 0.0);
-    m.d_m = j.d_m;
+    if (j.origin) {  // ^{i-1}T_i = origin Rz(q_i)
+      m.placement = *j.origin;
+      m.d_m = 0.0;
+    } else {
+      m.placement.linear() = Eigen::AngleAxisd(j.alpha_rad, Vec3::UnitX()).toRotationMatrix();
+      m.placement.translation() = Vec3(j.a_m, 0.0, 0.0);
+      m.d_m = j.d_m;
+    }
     m.mass_kg = l.mass_kg;
     m.com_m = l.com_m;
     m.inertia_com_kgm2 = l.inertia_com_kgm2;
@@ -147,7 +152,7 @@ void computeAll(const Model& model, Data& data, const Vec6& q, const Vec6& qd) {
   computeJacobian(model, data);
   computeDynamics(model, data, qd);  // leaves the q'' = 0 forward pass in data
   data.twist_0 = data.J_0 * qd;
-  data.Jdot_qdot_0.head<3>() = data.a_origin[3];
+  data.Jdot_qdot_0.head<3>() = data.a_origin[5];
   data.Jdot_qdot_0.tail<3>() = data.wd[5];
 }
 

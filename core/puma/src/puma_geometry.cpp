@@ -38,6 +38,9 @@ std::string entry(std::size_t i, const char* key, const std::string& expected, d
 
 std::string pumaGeometryMismatch(const Model& model) {
   const auto& j = model.description.joints;
+  for (std::size_t i = 0; i < 6; ++i)  // a generic placement (URDF) that modified DH cannot give
+    if (j[i].origin)
+      return "joints[" + std::to_string(i) + "]: expected modified DH, got a generic placement";
   const double alpha_deg[6] = {0.0, -90.0, 0.0, 90.0, -90.0, 90.0};
   for (std::size_t i = 0; i < 6; ++i)
     if (std::abs(j[i].alpha_rad - alpha_deg[i] * kPi / 180.0) > kTol)

@@ -33,11 +33,18 @@ std::string bodyXml(const JointDescription& j, const LinkDescription& link, int 
     r = Vec3(0.0, 0.0, r.z());
   }
   const Mat3 ic = 0.5 * (link.inertia_com_kgm2 + link.inertia_com_kgm2.transpose());
-  // Rx(alpha) Tx(a) Tz(d): origin (a, 0, 0) + Rx(alpha) (0, 0, d); rotation Rx(alpha).
+  // Rx(alpha) Tx(a) Tz(d): origin (a, 0, 0) + Rx(alpha) (0, 0, d); rotation Rx(alpha). A
+  // generic joint: its origin (quaternion w x y z).
   const double ca = std::cos(j.alpha_rad), sa = std::sin(j.alpha_rad);
-  const std::string pos = vec(j.a_m, -sa * j.d_m, ca * j.d_m);
-  const std::string quat =
+  std::string pos = vec(j.a_m, -sa * j.d_m, ca * j.d_m);
+  std::string quat =
       num(std::cos(0.5 * j.alpha_rad)) + " " + num(std::sin(0.5 * j.alpha_rad)) + " 0 0";
+  if (j.origin) {
+    const Vec3& p = j.origin->translation();
+    const Eigen::Quaterniond q(j.origin->linear());
+    pos = vec(p.x(), p.y(), p.z());
+    quat = num(q.w()) + " " + vec(q.x(), q.y(), q.z());
+  }
   return "<body name=\"link" + std::to_string(i + 1) + "\" pos=\"" + pos + "\" quat=\"" + quat +
          "\">\n<inertial pos=\"" + vec(r.x(), r.y(), r.z()) + "\" mass=\"" + num(m) +
          "\" fullinertia=\"" + vec(ic(0, 0), ic(1, 1), ic(2, 2)) + " " +

@@ -39,7 +39,16 @@ SimTK::MassProperties linkMassProperties(const LinkDescription& link, int i) {
 // Modified DH: ^{i-1}T_i = Rx(alpha) Tx(a) Rz(q) Tz(d). The pin's fixed frame F on the parent is
 // Rx(alpha) Tx(a) (= rotation Rx(alpha), origin (a,0,0)); the pin turns Rz(q) about z_F; the
 // mobilized frame M sits at Tz(d) from F, so in the body frame {i} it is X_BM = Tz(-d).
+// A generic joint (origin set, d = 0): F is the origin itself.
 SimTK::Transform jointFrameOnParent(const JointDescription& j) {
+  if (j.origin) {
+    const Mat3& R = j.origin->linear();
+    const Vec3& p = j.origin->translation();
+    SimTK::Mat33 r;
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) r(a, b) = R(a, b);
+    return SimTK::Transform(SimTK::Rotation(r), SimTK::Vec3(p.x(), p.y(), p.z()));
+  }
   return SimTK::Transform(SimTK::Rotation(j.alpha_rad, SimTK::XAxis), SimTK::Vec3(j.a_m, 0, 0));
 }
 

@@ -134,8 +134,9 @@ Sizes sizesOf(const RobotDescription& d) {
   z.s = 0.0;
   z.reach = 0.0;
   for (const auto& j : d.joints) {
-    z.s = std::max({z.s, std::abs(j.a_m), std::abs(j.d_m)});
-    z.reach += std::abs(j.a_m) + std::abs(j.d_m);
+    const double len = j.origin ? j.origin->translation().norm() : 0.0;  // a generic joint
+    z.s = std::max({z.s, std::abs(j.a_m), std::abs(j.d_m), len});
+    z.reach += std::abs(j.a_m) + std::abs(j.d_m) + len;
   }
   if (!(z.s > 1e-6)) z.s = 0.4;  // a description without lengths: anything visible
   if (!(z.reach > 1e-6)) z.reach = z.s;
@@ -143,7 +144,7 @@ Sizes sizesOf(const RobotDescription& d) {
   bool at_centre = true;
   for (int i = 0; i < kDof; ++i) {
     const auto& j = d.joints[static_cast<std::size_t>(i)];
-    if (i > 3) at_centre = at_centre && std::abs(j.a_m) < 1e-9 && std::abs(j.d_m) < 1e-9;
+    if (i > 3) at_centre = at_centre && j.placementAtZero().translation().norm() < 1e-9;
     z.wrist[static_cast<std::size_t>(i)] = i >= 3 && at_centre;
   }
   const double wrist_r[] = {0.085, 0.075, 0.06};
@@ -438,6 +439,14 @@ void Viewer::Impl::addBodyGeometry() {
       v.addDecoration(
           b, SimTK::Transform(),
           cylinder(SimTK::Vec3(0, 0, -j.d_m), SimTK::Vec3(0, 0, 0), w).setColor(kLinkColor));
+    // A generic next joint: the segment from the origin of {i} to the next joint's frame.
+    if (i + 1 < kDof && description.joints[k + 1].origin) {
+      const Vec3 p = description.joints[k + 1].origin->translation();
+      if (p.norm() > 1e-9)
+        v.addDecoration(
+            b, SimTK::Transform(),
+            cylinder(SimTK::Vec3(0), SimTK::Vec3(p.x(), p.y(), p.z()), w).setColor(kLinkColor));
+    }
     // Length a_i along x_i to the next joint.
     if (i + 1 < kDof) {
       const double a = description.joints[k + 1].a_m;

@@ -10,7 +10,8 @@ namespace opspace {
 
 class YamlNode;
 
-/// Loads and validates a description. Throws ConfigError naming the file, the line and the key
+/// Loads and validates a description: YAML, or a URDF (".urdf", with its sidecar:
+/// opspace/config/urdf_file.hpp). Throws ConfigError naming the file, the line and the key
 /// ("puma560.yaml:12: key 'links[2].mass_kg': expected a number > 0, got -1").
 RobotDescription loadRobotDescription(const std::string& path);
 /// The same from an already parsed file (the fuzz target parses from memory). Errors name the

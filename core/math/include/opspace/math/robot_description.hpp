@@ -7,6 +7,7 @@
 
 #include <array>
 #include <functional>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -33,12 +34,16 @@ constexpr double kMaxGravity_mps2 = 1e3;
 }  // namespace description_limits
 
 /// One joint i (1..6). Link transform (Craig's modified DH):
-///   ^{i-1}T_i = Rx(alpha_{i-1}) Tx(a_{i-1}) Rz(q_i) Tz(d_i).
+///   ^{i-1}T_i = Rx(alpha_{i-1}) Tx(a_{i-1}) Rz(q_i) Tz(d_i),
+/// or, for a joint modified DH cannot describe (a URDF joint, opspace/config/urdf_file.hpp),
+///   ^{i-1}T_i = origin Rz(q_i)   (alpha_rad = a_m = d_m = 0).
 struct JointDescription {
   std::string name;
   double alpha_rad = 0.0;  ///< alpha_{i-1}, twist about x_{i-1}.
   double a_m = 0.0;        ///< a_{i-1}, length along x_{i-1}.
   double d_m = 0.0;        ///< d_i, offset along z_i.
+  /// Frame {i} at q_i = 0 in frame {i-1}, when set (then the three DH numbers are 0).
+  std::optional<Iso3> origin;
   double q_min_rad = 0.0;  ///< Joint range in the description's joint zeros.
   double q_max_rad = 0.0;
   double torque_limit_Nm = 0.0;      ///< Saturation of the applied joint torque (> 0).
@@ -50,6 +55,8 @@ struct JointDescription {
 
   /// Reflected motor inertia G^2 Jm (kg m^2).
   double reflectedInertia() const { return gear_ratio * gear_ratio * motor_inertia_kgm2; }
+  /// ^{i-1}T_i at q_i = 0: origin, or Rx(alpha_{i-1}) Tx(a_{i-1}) Tz(d_i).
+  Iso3 placementAtZero() const;
 };
 
 /// Rigid body of link i, expressed in frame {i}.
@@ -75,6 +82,7 @@ struct NamedPose {
 struct RobotDescription {
   std::string name;
   std::string file;  ///< Where it was loaded from ("" when built in code); used in messages.
+  std::string sidecar_file;  ///< A URDF's sidecar YAML, when it has one (hashed with the file).
   std::array<JointDescription, kDof> joints;
   std::array<LinkDescription, kDof> links;
   Vec3 gravity_mps2 = Vec3(0.0, 0.0, -9.81);  ///< Gravity in frame {0}.

@@ -14,9 +14,10 @@
 namespace opspace {
 
 /// Joint i and the link it moves (i = 1..6), at index i - 1 of Model::joints like the
-/// description's joints and links. Craig's modified DH: ^{i-1}T_i = placement Rz(q_i) Tz(d_i).
+/// description's joints and links: ^{i-1}T_i = placement Rz(q_i) Tz(d_i).
 struct ModelJoint {
-  Iso3 placement = Iso3::Identity();     ///< Rx(alpha_{i-1}) Tx(a_{i-1}), fixed.
+  /// Modified DH: Rx(alpha_{i-1}) Tx(a_{i-1}); a generic joint: its origin (then d_m = 0).
+  Iso3 placement = Iso3::Identity();
   double d_m = 0.0;                      ///< d_i, offset along z_i (m).
   double mass_kg = 0.0;                  ///< Link i.
   Vec3 com_m = Vec3::Zero();             ///< Centre of mass of link i in {i} (m).
