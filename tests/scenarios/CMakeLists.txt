@@ -4,3 +4,4 @@ opspace_add_test(test_scenarios SOURCES test_scenarios.cpp LIBS opspace_runner o
 add_dependencies(test_scenarios opspace_osc_plain opspace_row_collapse opspace_wrist_escape
                  opspace_head_escape opspace_elbow_escape)
 opspace_add_test(test_scenario_keys SOURCES test_scenario_keys.cpp LIBS opspace_config)
+opspace_add_test(test_ur5e_scenarios SOURCES test_ur5e_scenarios.cpp LIBS opspace_config)
