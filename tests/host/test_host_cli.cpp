@@ -12,6 +12,7 @@
 #include <Eigen/SVD>
 
 #include "../validation/process.hpp"
+#include "opspace/config/yaml_node.hpp"
 #include "opspace/math/robot_model.hpp"
 #include "puma_fixture.hpp"
 
@@ -223,6 +224,46 @@ TEST_F(Cli, ModelPrintsSigmaMinOfTheScaledJacobian) {
                                 std::regex("sigma_min of diag\\(I/L, I\\) J, L = 1 m: (\\S+)\n")))
       << lock.out;
   EXPECT_LT(std::abs(std::stod(m[1])), 1e-6);
+}
+
+// `opspace model` on the UR5e's URDF: its frames (the last is T), J, the singular values of
+// diag(I/L, I) J (against a full SVD of the printed J) and det J against UR's closed form
+// a2 a3 s3 s5 (a2 c2 + a3 c23 + d5 s234) with UR's DH lengths; no eq. 6 measures there, which
+// the PUMA's output has.
+TEST_F(Cli, ModelPrintsAnyArmsQuantitiesAndThePumaMeasuresOnlyOnAPuma) {
+  const double q_deg[6] = {10, -60, 70, -100, 40, 20};
+  std::string q_text;
+  for (double v : q_deg) q_text += std::to_string(v) + " ";
+  const ProcessResult r = opspace({"model", "--robot", OPSPACE_SOURCE_DIR "/robots/ur5e/ur5e.urdf",
+                                   "--q", q_text, "--deg", "--json", "--length-m", "0.5"});
+  ASSERT_EQ(r.exitCode(), 0) << r.err;
+  const YamlNode j = YamlNode::loadString(r.out, "model.json");
+  EXPECT_EQ(j.at("robot").asString(), "ur5e");
+  Mat6 J;
+  for (int i = 0; i < 6; ++i) {
+    const std::vector<double> row = j.at("J").at(static_cast<std::size_t>(i)).asDoubles(6);
+    for (int k = 0; k < 6; ++k) J(i, k) = row[static_cast<std::size_t>(k)];
+  }
+  ASSERT_EQ(j.at("frames").size(), 6u);
+  for (std::size_t i = 0; i < 4; ++i)
+    EXPECT_EQ(j.at("frames").at(5).at(i).asDoubles(4), j.at("T").at(i).asDoubles(4));
+  const double a2 = -0.425, a3 = -0.3922, d5 = 0.0997, deg = M_PI / 180.0;
+  const double h = a2 * std::cos(q_deg[1] * deg) + a3 * std::cos((q_deg[1] + q_deg[2]) * deg) +
+                   d5 * std::sin((q_deg[1] + q_deg[2] + q_deg[3]) * deg);
+  EXPECT_NEAR(J.determinant(), a2 * a3 * std::sin(q_deg[2] * deg) * std::sin(q_deg[4] * deg) * h,
+              1e-9);
+  Mat6 Jh = J;
+  Jh.topRows<3>() /= 0.5;
+  const Eigen::JacobiSVD<Mat6> svd(Jh);
+  const std::vector<double> sv = j.at("singularity").at("singular_values").asDoubles(6);
+  for (int i = 0; i < 6; ++i)
+    EXPECT_NEAR(sv[static_cast<std::size_t>(i)], svd.singularValues()[i], 1e-9) << i;
+  EXPECT_HAS(r.out, "\"puma_geometry\"");
+  EXPECT_EQ(r.out.find("\"head\""), std::string::npos) << r.out;
+  const ProcessResult puma = opspace({"model", "--q", "0.3 -0.8 1.2 0.4 0.9 -0.2", "--json"});
+  ASSERT_EQ(puma.exitCode(), 0) << puma.err;
+  EXPECT_HAS(puma.out, "\"head\"");
+  EXPECT_EQ(puma.out.find("\"puma_geometry\""), std::string::npos) << puma.out;
 }
 
 }  // namespace
