@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "opspace/math/error.hpp"
+#include "opspace/puma/puma_geometry.hpp"
 
 namespace opspace::strategies {
 
@@ -39,6 +41,15 @@ const ParamTable<SvdCollapse::Config>& SvdCollapse::params() {
                 &C::restart_on_entry)
           .include(&C::fallback, oscFallbackParams())
           .include(&C::detector, singularityDetectorParams())
+          .choice<C::Report>("detector", "auto",
+                             {{"auto", C::Report::kAuto},
+                              {"measures", C::Report::kMeasures},
+                              {"sigma_min", C::Report::kSigma}},
+                             "What out.singular reports (the control is the same): measures = "
+                             "the PUMA's eq. 6 detector (needs puma_geometry); sigma_min = no "
+                             "PUMA flag, the singular values alone; auto = measures where the "
+                             "arm has the PUMA geometry, else sigma_min",
+                             &C::report)
           .check([](const C& c) {
             if (!(c.th.enter > 0.0) || !(c.th.exit > c.th.enter))
               throw ConfigError("svd_collapse: need 0 < sigma_enter < sigma_exit");
@@ -46,8 +57,17 @@ const ParamTable<SvdCollapse::Config>& SvdCollapse::params() {
   return t;
 }
 
-void SvdCollapse::configure(const Params& p, const Model& /*model*/) {
+void SvdCollapse::configure(const Params& p, const Model& model) {
   c_ = params().read(p);
+  const std::string not_puma = pumaGeometryMismatch(model);
+  if (!not_puma.empty() && c_.report == Config::Report::kMeasures)
+    throw ConfigError(
+        "svd_collapse: detector 'measures' (the PUMA's eq. 6 measures) needs puma_geometry, "
+        "which robot '" +
+        model.description.name + "' does not meet (" + not_puma +
+        "); expected detector: sigma_min or auto");
+  measures_ = c_.report == Config::Report::kMeasures ||
+              (c_.report == Config::Report::kAuto && not_puma.empty());
   detector_ = SingularityDetector(c_.detector);
   H_.setIdentity();
   H_.topLeftCorner<3, 3>() /= c_.length_m;
@@ -79,7 +99,7 @@ void SvdCollapse::decompose(const Data& data) {
 }
 
 void SvdCollapse::decide(const DecisionInput& in, StrategyDecision& decision) {
-  detector_.update(in.model, in.data, singular_);
+  if (measures_) detector_.update(in.model, in.data, singular_);  // else nothing is flagged
   decompose(in.data);
   // Hysteresis on the count of removed (smallest) directions: at least those below enter, at
   // most those not above exit.

@@ -8,6 +8,10 @@
 // Gamma = (TJ)^T (T M T^T)^-1 T f = J^T M^-1 f for any invertible T: exactly osc_plain.
 // decomposition = inertia uses the eigenvectors of J_h A^-1 J_h^T instead (the directions of
 // small task-space mobility), with "singular values" sqrt(lambda_i trace(A) / 6).
+// out.singular: detector = measures reports the PUMA's eq. 6 detector (reporting only; the
+// potentials read it); on an arm without the PUMA geometry those measures mean nothing, so
+// detector = sigma_min (auto's choice there; measures is refused by name) reports no PUMA flag:
+// the singular state is then rows_removed, sigma_min and mode, from the singular values alone.
 // Section 8: decide() asks the host to re-anchor the reference on every change of the count of
 // removed directions (rise: entry, fall: exit) and, blended, when the count of weight-1
 // directions first falls after a rise of the removed count.
@@ -34,6 +38,7 @@ class SvdCollapse final : public Strategy {
     bool restart_on_exit = true, restart_on_entry = true;
     OscFallback fallback;
     SingularityDetectorConfig detector;  ///< reporting only: out.singular for the potentials.
+    enum class Report { kAuto, kMeasures, kSigma } report = Report::kAuto;  ///< key detector.
   };
   static const ParamTable<Config>& params();
   static ParamSchema schema() { return params().schema(); }
@@ -50,6 +55,7 @@ class SvdCollapse final : public Strategy {
   void decompose(const Data& data);
 
   SingularityDetector detector_;  // reporting only: out.singular for the potentials
+  bool measures_ = true;          // report the eq. 6 detector's flags (else none)
   SingularitySet singular_;       // decide's detector state, used by compute
   Eigen::JacobiSVD<Mat6> svd_;
   Eigen::SelfAdjointEigenSolver<Mat6> eig_;

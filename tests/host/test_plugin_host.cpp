@@ -261,8 +261,8 @@ TEST_F(Host, ShippedPluginsDeclareThePumaGeometryTheyAssume) {
   const PluginHost host;
   for (const char* name : {"row_collapse", "head_escape", "wrist_escape", "elbow_escape"})
     EXPECT_EQ(host.find(name).requirements, std::vector<std::string>{"puma_geometry"}) << name;
-  for (const char* name :
-       {"osc_plain", "dls", "svd_collapse", "joint_fallback", "posture", "joint_limits"})
+  for (const char* name : {"osc_plain", "dls", "svd_collapse", "joint_fallback", "posture",
+                           "joint_limits", "singular_escape"})
     EXPECT_TRUE(host.find(name).requirements.empty()) << name;
 }
 

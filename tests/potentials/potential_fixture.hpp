@@ -49,6 +49,8 @@ inline Params resolveFor(const std::string& name, const std::string& yaml) {
 
 /// A state, a desired motion and an F*, computeAll and the degenerate directions done.
 struct PotScene {
+  PotScene() = default;
+  explicit PotScene(const Model& m) : model(m) {}  ///< Another arm than the PUMA.
   const Model& model = pumaModel();
   Data data{model};
   TaskTarget desired;

@@ -1,0 +1,355 @@
+// singular_escape against independent truth: its derivatives against central differences of the
+// model's Jacobian; the same torque for any signs and basis of the singular vectors; on the PUMA
+// the null motion in the sense of the built-in wrist_escape and elbow_escape when the path needs
+// the lost direction, none when it does not or when it points past the boundary; a tie broken
+// by the bias; loads and drives on an arm without the PUMA geometry; N^T Gamma0 inside
+// svd_collapse leaves the kept task rows unaccelerated; compute allocates nothing.
+#include <cstdio>
+#include <random>
+
+#include "baseline_fixture.hpp"
+#include "opspace/puma/puma_geometry.hpp"
+#include "potential_fixture.hpp"
+#include "singular_escape.hpp"
+
+namespace opspace {
+namespace {
+
+using potentials::SingularEscape;
+using test::PotScene;
+
+const Model& offsetArm() {  // no spherical wrist: a_4 = 5 cm (as test_joint_fallback.cpp)
+  static const Model m([] {
+    RobotDescription d = test::puma();
+    d.joints[4].a_m = 0.05;
+    return d;
+  }());
+  return m;
+}
+
+Mat6 homogeneous(double L) {
+  Mat6 H = Mat6::Identity();
+  H.topLeftCorner<3, 3>() /= L;
+  return H;
+}
+
+Mat6 jacobianAt(const Model& m, const Vec6& q) {
+  Data d(m);
+  computeForwardKinematics(m, d, q);
+  computeJacobian(m, d);
+  return d.J_0;
+}
+
+std::unique_ptr<SingularEscape> makeEscape(const Model& m, const std::string& yaml = "") {
+  auto p = std::make_unique<SingularEscape>();
+  p->configure(yaml.empty() ? defaultParams(SingularEscape::schema())
+                            : test::resolveFor("singular_escape", yaml),
+               m);
+  return p;
+}
+
+Vec6 wristQ(double q5) {
+  return (Vec6() << 0.3, -0.5, 1.2, 0.4, q5, -0.6).finished();
+}
+double elbowQ3() {
+  const PumaLengths l = pumaLengths(test::pumaModel());
+  return std::atan2(l.d4, l.a3);
+}
+Vec6 elbowQ(double bend) {
+  return (Vec6() << 0.4, -0.6, elbowQ3() + bend, 0.5, 0.8, -0.3).finished();
+}
+
+// F* and the path's acceleration both n (6-vector [v'; w'] in {0}).
+void need(PotScene& s, const Vec6& n) {
+  s.accel = n;
+  s.desired.accel = n;
+}
+Vec6 rotation(const Vec3& w) {
+  return (Vec6() << Vec3::Zero(), w).finished();
+}
+Vec6 translation(const Vec3& v) {
+  return (Vec6() << v, Vec3::Zero()).finished();
+}
+
+// The null vector of H J_0 (smallest singular value) at the scene's state.
+Vec6 nullVector(const PotScene& s) {
+  const Eigen::JacobiSVD<Mat6> svd(homogeneous(0.5) * s.data.J_0, Eigen::ComputeFullV);
+  return svd.matrixV().col(5);
+}
+
+TEST(SingularEscape, JacobianDerivativeMatchesCentralDifferences) {
+  std::mt19937 rng(3);
+  const double h = 1e-6;
+  for (const Model* m : {&test::pumaModel(), &offsetArm()}) {
+    for (int n = 0; n < 10; ++n) {
+      const Vec6 q = test::randomVec6(rng, M_PI);
+      const Mat6 J = jacobianAt(*m, q);
+      for (int k = 0; k < kDof; ++k) {
+        const Vec6 dq = h * Vec6::Unit(k);
+        const Mat6 fd = (jacobianAt(*m, q + dq) - jacobianAt(*m, q - dq)) / (2.0 * h);
+        Mat6 dJ;
+        potentials::jacobianDerivative(J, k, dJ);
+        EXPECT_LT((dJ - fd).cwiseAbs().maxCoeff(), 1e-8) << "k " << k;
+      }
+    }
+  }
+}
+
+// grad h and the null motion's task acceleration c against central differences of h and of
+// J_0 d computed from the model's Jacobian at perturbed q.
+TEST(SingularEscape, GradientAndNullAccelerationMatchCentralDifferences) {
+  std::mt19937 rng(5);
+  const Mat6 H = homogeneous(0.5);
+  const double h = 1e-6, eps = 0.01;
+  for (const Model* m : {&test::pumaModel(), &offsetArm()}) {
+    for (int n = 0; n < 20; ++n) {
+      const Vec6 q = test::randomVec6(rng, M_PI);
+      const Vec6 e = test::randomVec6(rng, 1.0).normalized();
+      const Vec6 d = test::randomVec6(rng, 1.0).normalized();
+      const Mat6 J = jacobianAt(*m, q);
+      const Vec6 g = potentials::alignmentGradient(J, H, e, eps);
+      for (int k = 0; k < kDof; ++k) {
+        const Vec6 dq = h * Vec6::Unit(k);
+        const double fd = (potentials::alignment(jacobianAt(*m, q + dq), H, e, eps) -
+                           potentials::alignment(jacobianAt(*m, q - dq), H, e, eps)) /
+                          (2.0 * h);
+        EXPECT_NEAR(g[k], fd, 1e-7) << "k " << k;
+      }
+      const Vec6 fd_c = H * (jacobianAt(*m, q + h * d) - jacobianAt(*m, q - h * d)) * d / (2.0 * h);
+      EXPECT_LT((potentials::nullAcceleration(J, H, d) - fd_c).cwiseAbs().maxCoeff(), 1e-7);
+    }
+  }
+}
+
+// Flipped singular vectors (u_i, v_i -> -u_i, -v_i) and, at the double zero of head + elbow
+// lock (J11 of rank 1), any rotation of the pair: the same torque.
+TEST(SingularEscape, SameTorqueForAnySignsAndBasisOfTheSingularVectors) {
+  const Model& m = test::pumaModel();
+  auto p = makeEscape(m);
+  PotScene s;
+  const Vec6 q_double = (Vec6() << 0.4, -M_PI / 2, elbowQ3(), 0.5, 0.8, -0.3).finished();
+  for (const Vec6& q : {wristQ(0.0), wristQ(0.02), elbowQ(0.01), q_double}) {
+    s.setState(q, Vec6::Constant(0.1));
+    need(s, (Vec6() << -1.0, 0.5, 0.3, 1.5, -0.4, 0.8).finished());
+    const Eigen::JacobiSVD<Mat6> svd(homogeneous(0.5) * s.data.J_0,
+                                     Eigen::ComputeFullU | Eigen::ComputeFullV);
+    Vec6 g0, g1;
+    p->reset();
+    p->computeFrom(s.input(), svd.singularValues(), svd.matrixU(), svd.matrixV(), g0);
+    Mat6 U = svd.matrixU(), V = svd.matrixV();
+    for (int i : {0, 3, 5}) {
+      U.col(i) *= -1.0;
+      V.col(i) *= -1.0;
+    }
+    p->reset();
+    p->computeFrom(s.input(), svd.singularValues(), U, V, g1);
+    EXPECT_GT(g0.norm(), 1.0) << q.transpose();
+    EXPECT_LT((g1 - g0).norm(), 1e-9 * g0.norm()) << q.transpose();
+    if (q != q_double) continue;
+    ASSERT_LT(svd.singularValues()[4], 1e-9);  // a repeated zero
+    const double c = std::cos(0.7), sn = std::sin(0.7);
+    const Mat6 U2 = U, V2 = V;
+    U.col(4) = c * U2.col(4) + sn * U2.col(5);
+    U.col(5) = -sn * U2.col(4) + c * U2.col(5);
+    V.col(4) = c * V2.col(4) + sn * V2.col(5);
+    V.col(5) = -sn * V2.col(4) + c * V2.col(5);
+    p->reset();
+    p->computeFrom(s.input(), svd.singularValues(), U, V, g1);
+    EXPECT_LT((g1 - g0).norm(), 1e-9 * g0.norm());
+  }
+}
+
+// PUMA wrist lock, need about x4 at phi from it (outside both tie bands): the null motion along
+// v (q4 - q6) in the sense wrist_escape turns q4; x4 turns away from the need.
+TEST(SingularEscape, WristLockSameSenseAsWristEscape) {
+  auto generic = makeEscape(test::pumaModel());
+  auto builtin = test::loadPotential("wrist_escape");
+  PotScene s, probe;
+  s.setState(wristQ(0.0));
+  const Vec3 x4 = s.data.T_0[4].linear().col(0), y4 = s.data.T_0[4].linear().col(1);
+  const Vec6 v = nullVector(s);
+  for (double phi_deg : {-60.0, -30.0, -15.0, 15.0, 30.0, 60.0}) {
+    const double phi = phi_deg * M_PI / 180.0;
+    const Vec3 w = 2.0 * (std::cos(phi) * x4 + std::sin(phi) * y4);
+    need(s, rotation(w));
+    generic->reset();
+    builtin->reset();
+    const Vec6 g = s.run(*generic), b = s.run(*builtin);
+    std::printf(
+        "  phi %+5.0f deg: generic v.G %+.3f N m (G4 %+.3f, G6 %+.3f), wrist_escape G4 %+.3f\n",
+        phi_deg, v.dot(g), g[3], g[5], b[3]);
+    EXPECT_GT(v.dot(g) * v.dot(b), 0.0) << phi_deg;
+    EXPECT_GT(std::abs(v.dot(g)), 2.0) << phi_deg;
+    probe.setState(wristQ(0.0) + 1e-3 * g.normalized());
+    EXPECT_LT(std::abs(w.dot(probe.data.T_0[4].linear().col(0))), std::abs(w.dot(x4)));
+  }
+}
+
+// PUMA elbow, 2 deg either side of the stretch: an inward need bends the elbow the way
+// elbow_escape does (away from the stretch); an outward one (past the workspace boundary) gets
+// nothing from either.
+TEST(SingularEscape, ElbowStretchSameSenseAsElbowEscapeAndNothingOutward) {
+  auto generic = makeEscape(test::pumaModel());
+  auto builtin = test::loadPotential("elbow_escape");
+  PotScene s;
+  for (double bend : {-0.035, 0.035}) {
+    s.setState(elbowQ(bend));
+    const Vec6 v = nullVector(s);
+    const Vec3 p_hat = s.data.T_0[4].translation().normalized();
+    need(s, translation(-0.5 * p_hat));
+    generic->reset();
+    builtin->reset();
+    const Vec6 g = s.run(*generic), b = s.run(*builtin);
+    std::printf(
+        "  bend %+.3f rad, inward: generic v.G %+.3f N m (G2 %+.2f, G3 %+.2f), "
+        "elbow_escape G3 %+.2f\n",
+        bend, v.dot(g), g[1], g[2], b[2]);
+    EXPECT_GT(v.dot(g) * v.dot(b), 0.0) << bend;
+    EXPECT_GT(std::abs(v.dot(g)), 2.0) << bend;
+    need(s, translation(0.5 * p_hat));
+    generic->reset();
+    builtin->reset();
+    EXPECT_LT(s.run(*generic).norm(), 1e-9) << bend;
+    EXPECT_EQ(s.run(*builtin), Vec6::Zero()) << bend;
+  }
+}
+
+// A need the arm can meet (about y4 or z4 at the wrist lock; across the radial direction at the
+// stretch) or no need: no drive; off the singularities nothing at all. (A translation of the
+// wrist centre at the wrist lock does have a lost part in homogeneous coordinates: q1..q3 then
+// turn the forearm about x4, which the locked wrist cannot undo.)
+TEST(SingularEscape, NothingWhenTheNeedIsNotLost) {
+  auto p = makeEscape(test::pumaModel());
+  PotScene s;
+  s.setState(wristQ(0.0));
+  const Mat3 R4 = s.data.T_0[4].linear();
+  for (const Vec6& n :
+       {Vec6::Zero().eval(), rotation(2.0 * R4.col(1)), rotation(2.0 * R4.col(2))}) {
+    need(s, n);
+    p->reset();
+    EXPECT_LT(s.run(*p).norm(), 1e-9) << n.transpose();
+  }
+  s.setState(elbowQ(0.035));
+  const Vec3 p_hat = s.data.T_0[4].translation().normalized();
+  need(s, translation(0.5 * p_hat.cross(Vec3::UnitZ()).normalized()));
+  p->reset();
+  EXPECT_LT(s.run(*p).norm(), 1e-9);
+  s.setState(wristQ(0.5), Vec6::Constant(0.2));
+  need(s, rotation(2.0 * R4.col(0)));
+  EXPECT_EQ(s.run(*p), Vec6::Zero());
+}
+
+// The exact tie: at q5 = 0 with the need along x4, h is even along the null motion and its
+// gradient vanishes; the bias takes the sense toward the joint-range centres.
+TEST(SingularEscape, ExactTieTakesTheBiasTowardTheRangeCentres) {
+  const Model& m = test::pumaModel();
+  PotScene s;
+  s.setState(wristQ(0.0));
+  need(s, rotation(2.0 * s.data.T_0[4].linear().col(0)));
+  auto unbiased = makeEscape(m, "tie_bias: 0");
+  EXPECT_LT(s.run(*unbiased).norm(), 1e-6);
+  auto biased = makeEscape(m);
+  const Vec6 g = s.run(*biased);
+  const Vec6 v = nullVector(s);
+  double centre = 0.0;  // (q_mid - q) / half-range along v
+  for (int i = 0; i < kDof; ++i) {
+    const auto& j = m.description.joints[static_cast<std::size_t>(i)];
+    centre += v[i] * (0.5 * (j.q_min_rad + j.q_max_rad) - s.data.q[i]) /
+              (0.5 * (j.q_max_rad - j.q_min_rad));
+  }
+  std::printf("  tie: v.G %+.3f N m toward the centres (v.r %+.3f)\n", v.dot(g), centre);
+  EXPECT_GT(v.dot(g) * centre, 0.0);
+  // Sized above the model's Coulomb friction along v: 2 (|v4| c4 + |v6| c6).
+  EXPECT_GT(std::abs(v.dot(g)), 1.0);
+}
+
+// The offset wrist (no PUMA geometry): the host loads it (no requirement), and at the elbow
+// stretch, still singular there, an inward need gives a finite drive within the torque limits.
+TEST(SingularEscape, LoadsAndDrivesOnAnArmWithoutThePumaGeometry) {
+  const Model& m = offsetArm();
+  ASSERT_NE(pumaGeometryMismatch(m), "");
+  auto p = test::potentialHost().createPotential("singular_escape", nullptr, m);
+  EXPECT_TRUE(p.record.requirements.empty());
+  PotScene s{m};
+  s.setState((Vec6() << 0.3, -0.5, elbowQ3() + 0.01, 0.4, 0.6, -0.6).finished());
+  ASSERT_LT(computeJacobianSigmaMin(s.data, 0.5), 0.04);
+  need(s, translation(-0.5 * s.data.T_0c.translation().normalized()));
+  const Vec6 g = s.run(*p);
+  std::printf("  offset arm, stretch: |G| %.3f N m, v.G %+.3f\n", g.norm(), nullVector(s).dot(g));
+  EXPECT_TRUE(g.allFinite());
+  EXPECT_GT(std::abs(nullVector(s).dot(g)), 1.0);
+  EXPECT_TRUE((g.cwiseAbs().array() <= m.torque_limits.array()).all());
+}
+
+// Inside svd_collapse, on the PUMA at the wrist lock and on the offset arm at the stretch:
+// N^T Gamma0 (the torque with the potential less the torque without) accelerates none of the
+// kept rows (U_k^T H J A^-1 N^T Gamma0 = 0) and moves the arm along v in Gamma0's sense.
+TEST(SingularEscape, ProjectedBySvdCollapseItLeavesTheKeptRowsStill) {
+  PotScene pw, po{offsetArm()};
+  pw.setState(wristQ(0.0));
+  po.setState((Vec6() << 0.3, -0.5, elbowQ3() + 0.01, 0.4, 0.6, -0.6).finished());
+  const Vec3 x4 = pw.data.T_0[4].linear().col(0), y4 = pw.data.T_0[4].linear().col(1);
+  for (const auto& [scene, n] :
+       {std::pair<PotScene*, Vec6>{&pw, rotation(2.0 * (0.8 * x4 + 0.6 * y4))},
+        std::pair<PotScene*, Vec6>{&po,
+                                   translation(-0.5 * po.data.T_0c.translation().normalized())}}) {
+    const Model& m = scene->model;
+    auto svd = test::loadStrategy(m, "svd_collapse");
+    auto esc = makeEscape(m);
+    NullSpacePotential* pots[1] = {esc.get()};
+    TaskTarget target;
+    target.pose = scene->data.T_0c;
+    target.accel = n;
+    const TaskGains gains;
+    const StrategyInput with{m,    scene->data, target, gains, NullSpaceCompensation::kFull,
+                             pots, 1,           0.0,    1e-3,  20.0};
+    const StrategyInput without{m,    scene->data, target, gains, NullSpaceCompensation::kFull,
+                                pots, 0,           0.0,    1e-3,  20.0};
+    StrategyOutput a, b;
+    decideAndCompute(*svd, with, a);
+    decideAndCompute(*svd, without, b);
+    ASSERT_EQ(a.rows_removed, 1);
+    const Vec6 d = a.tau - b.tau;
+    const Eigen::JacobiSVD<Mat6> dec(homogeneous(0.5) * scene->data.J_0,
+                                     Eigen::ComputeFullU | Eigen::ComputeFullV);
+    const Vec6 qdd = scene->data.A_llt.solve(d);
+    const Eigen::Matrix<double, 5, 1> kept =
+        dec.matrixU().leftCols<5>().transpose() * homogeneous(0.5) * scene->data.J_0 * qdd;
+    Vec6 g0;
+    esc->reset();
+    PotScene probe{m};
+    probe.setState(scene->data.q);
+    need(probe, n);
+    esc->compute(probe.input(), g0);
+    const Vec6 v = dec.matrixV().col(5);
+    std::printf("  |N^T G0| %.3f N m, |kept rows of J A^-1 N^T G0| %.2e, v.qdd %+.3f\n", d.norm(),
+                kept.norm(), v.dot(qdd));
+    EXPECT_GT(d.norm(), 1.0);
+    EXPECT_LT(kept.norm(), 1e-9 * qdd.norm());
+    EXPECT_GT(v.dot(qdd) * v.dot(g0), 0.0);
+  }
+}
+
+TEST(SingularEscape, SchemaRejectsBadParams) {
+  EXPECT_NO_THROW(test::resolveFor("singular_escape", "kp: 3.0\ntie_bias: 0"));
+  for (const std::string bad :
+       {"kp: -1", "kv: -0.5", "no_such_key: 1", "sigma_full: -1", "smoothing: 0", "need_min: 0",
+        "friction_factor: 11", "tie_bias: [1, 2]"})
+    EXPECT_THROW(test::resolveFor("singular_escape", bad), ConfigError) << bad;
+  EXPECT_THROW(test::loadPotential("singular_escape", "sigma_full: 0.1\nsigma_off: 0.05"),
+               ConfigError);
+  EXPECT_THROW(test::loadPotential("singular_escape", "need_min: 1.0\nneed_full: 0.5"),
+               ConfigError);
+}
+
+TEST(SingularEscape, ComputeDoesNotAllocate) {
+  auto p = test::loadPotential("singular_escape");
+  PotScene s;
+  s.setState(wristQ(0.01), Vec6::Constant(0.3));
+  need(s, rotation(Vec3(1.0, 2.0, -0.5)));
+  EXPECT_GT(s.run(*p).norm(), 0.0);
+  test::expectNoAllocationLatching(*p, s);
+}
+
+}  // namespace
+}  // namespace opspace
