@@ -27,6 +27,7 @@ void lostSubspace(const Vec6& sigma, const Mat6& U, const Mat6& V, double sigma_
   out.Pu.setZero();
   out.Pv.setZero();
   out.activation = 0.0;
+  out.sigma_min = sigma.minCoeff();
   for (int i = 0; i < kDof; ++i) {
     const double w = 1.0 - smoothStep(sigma[i], sigma_full, sigma_off);
     if (w == 0.0) continue;
@@ -104,9 +105,10 @@ const ParamTable<SingularEscape::Config>& SingularEscape::params() {
           .real("friction_factor", 2.0, "", 0.0, 10.0,
                 "Drive >= this x the model's Coulomb friction along it (0: kp alone)",
                 &C::friction_factor)
-          .real("boundary_tol", 0.05, "1/rad", 0.0, 10.0,
-                "Type 1 gate: off when the null motion's task acceleration along the lost need "
-                "is below -2 x this (the need points past a workspace boundary)",
+          .real("boundary_tol", 0.025, "1/rad", 1e-6, 10.0,
+                "Type 1 gate: off when the null motion's task acceleration along the lost need, "
+                "x (1 - sigma_min / sigma_off), is below -2 x this (the need points past a "
+                "workspace boundary); PUMA: wrist <= 0.027 in its region, head 0.072, elbow 0.26",
                 &C::boundary_tol)
           .check([](const C& c) {
             if (!(c.sigma_full < c.sigma_off))
@@ -169,7 +171,12 @@ Vec6 SingularEscape::drive(const PotentialInput& in, const Vec6& e, const Vec6& 
   if (bias.norm() > 1e-12) D += c_.tie_bias * bias / bias.norm();
   const double size = D.norm();
   if (!(size > 0.0)) return Vec6::Zero();
-  const double kappa = nullAcceleration(J, H_, D / size).dot(e_lost);
+  // kappa's sign marks a boundary only near the singular set: off it the first-order motion
+  // sigma u moves the task both ways along u, and even a type-2 null motion picks up a kappa
+  // that grows with sigma (the PUMA wrist: 0.05 at q5 = 0.06). Trusted in proportion to
+  // 1 - sigma_min / sigma_off.
+  const double trust = std::max(0.0, 1.0 - lost_.sigma_min / c_.sigma_off);
+  const double kappa = trust * nullAcceleration(J, H_, D / size).dot(e_lost);
   const double gate = smoothStep(kappa, -2.0 * c_.boundary_tol, -c_.boundary_tol);
   if (gate == 0.0) return Vec6::Zero();
   return gate * sized(in.model, D);

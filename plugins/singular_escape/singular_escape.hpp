@@ -36,8 +36,13 @@
 // order: kappa = c . P_u n / a. Type 2 (the null motion turns the lost direction: the wrist lock,
 // an exact self-motion, c = 0): either sense escapes. Type 1 (the null motion moves the task along
 // the lost direction: the elbow stretch moves the wrist centre inward whichever way it bends): only
-// a need with kappa > 0 can be met; a need the other way (outward at the stretch: past the
-// workspace boundary) gets gate = smoothstep(kappa; -2 boundary_tol, -boundary_tol) = 0.
+// a need with kappa > 0 can be met; a need the other way (outward at the stretch, toward z0 at
+// the head lock: past a workspace boundary) gets gate = smoothstep(kappa'; -2 boundary_tol,
+// -boundary_tol) = 0. kappa' = kappa (1 - sigma_min / sigma_off)+: off the singular set the
+// first-order motion sigma u goes both ways, and a type-2 null motion picks up a kappa growing
+// with sigma (measured on the PUMA, unit null motion, L = 0.5 m: |kappa'| <= 0.027 over the
+// wrist region, 0.072 at the head lock, 0.26 at the stretch; the default boundary_tol 0.025
+// separates them, a threshold calibrated on that arm, not derived).
 //
 // Torque. Gamma0 = s (w gate D_f - kv P_v q'), w = need weight x path hold, D_f = D sized to at
 // least friction_factor x the model's Coulomb friction along d (linear below |D| =
@@ -61,6 +66,7 @@ void jacobianDerivative(const Mat6& J, int k, Mat6& dJ);
 struct LostSubspace {
   Mat6 Pu = Mat6::Zero(), Pv = Mat6::Zero();
   double activation = 0.0;
+  double sigma_min = 0.0;
 };
 void lostSubspace(const Vec6& sigma, const Mat6& U, const Mat6& V, double sigma_full,
                   double sigma_off, LostSubspace& out);
@@ -78,7 +84,7 @@ class SingularEscape final : public NullSpacePotential {
     double sigma_full = 0.04, sigma_off = 0.06;
     EscapeConfig latch;  ///< need_min, need_full, velocity_gain (the shared latch's fields).
     double kp = 20.0, kv = 2.0, smoothing = 0.01, tie_bias = 1.0;
-    double friction_factor = 2.0, boundary_tol = 0.05;
+    double friction_factor = 2.0, boundary_tol = 0.025;
   };
   static const ParamTable<Config>& params();
   static ParamSchema schema() { return params().schema(); }

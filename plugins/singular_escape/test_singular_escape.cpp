@@ -1,8 +1,8 @@
 // singular_escape against independent truth: its derivatives against central differences of the
 // model's Jacobian; the same torque for any signs and basis of the singular vectors; on the PUMA
-// the null motion in the sense of the built-in wrist_escape and elbow_escape when the path needs
-// the lost direction, none when it does not or when it points past the boundary; a tie broken
-// by the bias; loads and drives on an arm without the PUMA geometry; N^T Gamma0 inside
+// the null motion in the sense of the built-in wrist_escape, elbow_escape and head_escape when
+// the path needs the lost direction, none when it does not or when it points past a boundary; a tie
+// broken by the bias; loads and drives on an arm without the PUMA geometry; N^T Gamma0 inside
 // svd_collapse leaves the kept task rows unaccelerated; compute allocates nothing.
 #include <cstdio>
 #include <random>
@@ -212,6 +212,64 @@ TEST(SingularEscape, ElbowStretchSameSenseAsElbowEscapeAndNothingOutward) {
     EXPECT_LT(s.run(*generic).norm(), 1e-9) << bend;
     EXPECT_EQ(s.run(*builtin), Vec6::Zero()) << bend;
   }
+}
+
+// Type 2 is not taken for a boundary: over the wrist region (|q5| up to 0.06, sigma_min 0.028)
+// and for either sign of the need, the torque is the one with the gate off (boundary_tol 10),
+// to 2 % (measured: identical up to |q5| = 0.04, 1.5 % less at q5 = 0.06 with one sign).
+TEST(SingularEscape, WristRegionNeverGated) {
+  auto p = makeEscape(test::pumaModel());
+  auto ungated = makeEscape(test::pumaModel(), "boundary_tol: 10");
+  PotScene s;
+  for (double q5 : {-0.06, -0.04, -0.02, 0.0, 0.02, 0.04, 0.06}) {
+    s.setState(wristQ(q5));
+    const Vec3 x4 = s.data.T_0[4].linear().col(0), y4 = s.data.T_0[4].linear().col(1);
+    for (double sign : {-1.0, 1.0}) {
+      need(s, rotation(2.0 * sign * (std::cos(0.5) * x4 + std::sin(0.5) * y4)));
+      p->reset();
+      ungated->reset();
+      const Vec6 g = s.run(*p);
+      EXPECT_GT(g.norm(), 1.0) << q5 << " " << sign;
+      const Vec6 free = s.run(*ungated);
+      EXPECT_LE((g - free).norm(), 0.02 * free.norm()) << q5 << " " << sign;
+      if (std::abs(q5) <= 0.04) {
+        EXPECT_EQ(g, free) << q5 << " " << sign;
+      }
+    }
+  }
+}
+
+// PUMA head lock, an inner boundary (the wrist centre is never nearer than |d2 + d3| to z0): the
+// generic gate finds it from the null motion's second-order task acceleration alone. Outward
+// along y1 the null motion goes the way head_escape turns it; inward neither drives.
+TEST(SingularEscape, HeadLockOutwardAsHeadEscapeAndNothingInward) {
+  auto generic = makeEscape(test::pumaModel());
+  auto builtin = test::loadPotential("head_escape");
+  const PumaLengths l = pumaLengths(test::pumaModel());
+  const double q2 = -0.3, R = std::hypot(l.a3, l.d4), psi = std::atan2(l.a3, l.d4);
+  const double q3 = std::asin(-l.a2 * std::cos(q2) / R) - psi - q2;  // head_m = 0 (eq. 6)
+  PotScene s;
+  s.setState((Vec6() << 0.4, q2, q3, 0.5, 0.8, -0.3).finished());
+  ASSERT_LT(std::abs(computeSingularityMeasures(s.model, s.data.q).head_m), 1e-12);
+  const Vec3 out = (l.d2 + l.d3 > 0.0 ? 1.0 : -1.0) * s.data.T_0[1].linear().col(1);
+  const Vec3 across = s.data.T_0[1].linear().col(0);
+  const Vec6 v = nullVector(s);
+  for (double phi : {-0.5, 0.5}) {  // outward, turned 29 deg across: outside the tie
+    need(s, translation(0.5 * (std::cos(phi) * out + std::sin(phi) * across)));
+    generic->reset();
+    builtin->reset();
+    const Vec6 g = s.run(*generic), b = s.run(*builtin);
+    std::printf(
+        "  head, outward %+.1f rad: generic v.G %+.3f N m (G1 %+.2f), head_escape G1 %+.2f\n", phi,
+        v.dot(g), g[0], b[0]);
+    EXPECT_GT(v.dot(g) * v.dot(b), 0.0) << phi;
+    EXPECT_GT(std::abs(v.dot(g)), 2.0) << phi;
+  }
+  need(s, translation(-0.5 * out));
+  generic->reset();
+  builtin->reset();
+  EXPECT_LT(s.run(*generic).norm(), 1e-9);
+  EXPECT_EQ(s.run(*builtin), Vec6::Zero());
 }
 
 // A need the arm can meet (about y4 or z4 at the wrist lock; across the radial direction at the
