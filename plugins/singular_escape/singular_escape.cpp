@@ -155,7 +155,10 @@ void SingularEscape::computeFrom(const PotentialInput& in, const Vec6& sigma, co
   const double a = need.norm();
   bool latched_now = false;
   const double w = updateEscapeLatch(c_.latch, latch_, s, a, path.norm(), true, latched_now);
-  if (latched_now) latch_.sign = 1.0;  // engaged; the sense comes from the gradient
+  if (latched_now) {
+    latch_.sign = 1.0;  // engaged; the sense comes from the gradient at this cycle
+    sense_.setZero();
+  }
   gamma0.noalias() = -s * c_.kv * (lost_.Pv * in.data.qd);
   if (w == 0.0) return;
   const Vec6 full = H_ * (in.task_accel + c_.latch.velocity_gain * x_d);
@@ -163,7 +166,7 @@ void SingularEscape::computeFrom(const PotentialInput& in, const Vec6& sigma, co
 }
 
 // The gated, sized drive for the unit need e and its unit lost part e_lost (file comment).
-Vec6 SingularEscape::drive(const PotentialInput& in, const Vec6& e, const Vec6& e_lost) const {
+Vec6 SingularEscape::drive(const PotentialInput& in, const Vec6& e, const Vec6& e_lost) {
   const Mat6& J = in.data.J_0;
   Vec6 D = c_.kp * (lost_.Pv * alignmentGradient(J, H_, e, c_.smoothing));
   const Vec6 r = (q_mid_ - in.data.q).cwiseQuotient(half_range_);
@@ -171,6 +174,10 @@ Vec6 SingularEscape::drive(const PotentialInput& in, const Vec6& e, const Vec6& 
   if (bias.norm() > 1e-12) D += c_.tie_bias * bias / bias.norm();
   const double size = D.norm();
   if (!(size > 0.0)) return Vec6::Zero();
+  // The sense is held while latched (as the paper's escapes hold theirs): near the tie the
+  // gradient changes sign across it, and measurement noise and friction would make it chatter.
+  if (D.dot(sense_) < 0.0) D = -D;
+  sense_ = D / size;
   // kappa's sign marks a boundary only near the singular set: off it the first-order motion
   // sigma u moves the task both ways along u, and even a type-2 null motion picks up a kappa
   // that grows with sigma (the PUMA wrist: 0.05 at q5 = 0.06). Trusted in proportion to

@@ -44,6 +44,11 @@
 // wrist region, 0.072 at the head lock, 0.26 at the stretch; the default boundary_tol 0.025
 // separates them, a threshold calibrated on that arm, not derived).
 //
+// Sense hold. While latched, D is flipped if it points against the last cycle's drive (as the
+// paper's escapes hold their sense until released): near the tie the gradient changes sign
+// across it, and noise and stiction there made the realistic head and elbow escapes chatter
+// about the lock without the hold.
+//
 // Torque. Gamma0 = s (w gate D_f - kv P_v q'), w = need weight x path hold, D_f = D sized to at
 // least friction_factor x the model's Coulomb friction along d (linear below |D| =
 // max(tie_bias, kp smoothing), so continuous through D = 0), scaled down to the joints' torque
@@ -90,14 +95,17 @@ class SingularEscape final : public NullSpacePotential {
   static ParamSchema schema() { return params().schema(); }
 
   void configure(const Params& p, const Model& model) override;
-  void reset() override { latch_ = EscapeLatch{}; }
+  void reset() override {
+    latch_ = EscapeLatch{};
+    sense_.setZero();
+  }
   void compute(const PotentialInput& in, Vec6& gamma0) override;
   /// compute() from a given SVD of H J_0 (any signs, any basis of a repeated value): for tests.
   void computeFrom(const PotentialInput& in, const Vec6& sigma, const Mat6& U, const Mat6& V,
                    Vec6& gamma0);
 
  private:
-  Vec6 drive(const PotentialInput& in, const Vec6& e, const Vec6& e_lost) const;
+  Vec6 drive(const PotentialInput& in, const Vec6& e, const Vec6& e_lost);
   Vec6 sized(const Model& model, const Vec6& D) const;
 
   Config c_;
@@ -106,6 +114,7 @@ class SingularEscape final : public NullSpacePotential {
   Eigen::JacobiSVD<Mat6> svd_;
   LostSubspace lost_;
   EscapeLatch latch_;
+  Vec6 sense_ = Vec6::Zero();  ///< Unit drive of the last cycle: the held sense (0: none yet).
 };
 
 }  // namespace opspace::potentials

@@ -214,6 +214,26 @@ TEST(SingularEscape, ElbowStretchSameSenseAsElbowEscapeAndNothingOutward) {
   }
 }
 
+// Once engaged, the sense holds while the need turns to the other side of the tie; released
+// when the need along the lost direction is gone, the next engagement takes it anew.
+TEST(SingularEscape, HoldsTheSenseUntilReleased) {
+  auto p = makeEscape(test::pumaModel());
+  PotScene s;
+  s.setState(wristQ(0.0));
+  const Vec3 x4 = s.data.T_0[4].linear().col(0), y4 = s.data.T_0[4].linear().col(1);
+  const Vec6 plus = rotation(2.0 * (std::cos(0.5) * x4 + std::sin(0.5) * y4));
+  const Vec6 minus = rotation(2.0 * (std::cos(0.5) * x4 - std::sin(0.5) * y4));
+  const Vec6 v = nullVector(s);
+  need(s, plus);
+  const double first = v.dot(s.run(*p));
+  need(s, minus);
+  EXPECT_GT(v.dot(s.run(*p)) * first, 0.0);  // held
+  need(s, Vec6::Zero());
+  EXPECT_EQ(s.run(*p), Vec6::Zero());  // released
+  need(s, minus);
+  EXPECT_LT(v.dot(s.run(*p)) * first, 0.0);  // taken anew
+}
+
 // Type 2 is not taken for a boundary: over the wrist region (|q5| up to 0.06, sigma_min 0.028)
 // and for either sign of the need, the torque is the one with the gate off (boundary_tol 10),
 // to 2 % (measured: identical up to |q5| = 0.04, 1.5 % less at q5 = 0.06 with one sign).
