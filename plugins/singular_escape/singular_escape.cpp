@@ -90,15 +90,19 @@ const ParamTable<SingularEscape::Config>& SingularEscape::params() {
           .real("velocity_gain", 10.0, "1/s", 0.0, 1e4,
                 "need = F* + velocity_gain * desired twist (in {0})",
                 [](C& c, double v) { c.latch.velocity_gain = v; })
-          .real("kp", 20.0, "N m", 0.0, 1e4,
-                "Gain on the gradient of h = sqrt(|J_h^T e|^2 + smoothing^2) (per unit of h "
-                "per rad), projected on the lost joint directions",
+          .real("kp", 5.0, "N m", 0.0, 1e4,
+                "Drive along the gradient of h = sqrt(|J_h^T e|^2 + smoothing^2) in the lost "
+                "joint directions (norm of the joint torque; raised to the friction floor)",
                 &C::kp)
+          .real("gradient_band", 0.1, "1/rad", 1e-6, 10.0,
+                "The drive is kp along the unit gradient, linear in it below this |P_v grad h| "
+                "(continuous through the tie)",
+                &C::gradient_band)
           .real("kv", 2.0, "N m s/rad", 0.0, 1e4,
                 "Damping of the lost joint directions while singular", &C::kv)
           .real("smoothing", 0.01, "", 1e-6, 1.0,
                 "eps of h: the gradient is linear within |J_h^T e| < eps of the tie", &C::smoothing)
-          .real("tie_bias", 1.0, "N m", 0.0, 1e3,
+          .real("tie_bias", 0.5, "N m", 0.0, 1e3,
                 "Drive toward the joint-range centres in the lost joint directions: breaks the "
                 "exact-singularity tie (0: no drive at an exact tie)",
                 &C::tie_bias)
@@ -168,7 +172,8 @@ void SingularEscape::computeFrom(const PotentialInput& in, const Vec6& sigma, co
 // The gated, sized drive for the unit need e and its unit lost part e_lost (file comment).
 Vec6 SingularEscape::drive(const PotentialInput& in, const Vec6& e, const Vec6& e_lost) {
   const Mat6& J = in.data.J_0;
-  Vec6 D = c_.kp * (lost_.Pv * alignmentGradient(J, H_, e, c_.smoothing));
+  const Vec6 grad = lost_.Pv * alignmentGradient(J, H_, e, c_.smoothing);
+  Vec6 D = (c_.kp / std::max(grad.norm(), c_.gradient_band)) * grad;
   const Vec6 r = (q_mid_ - in.data.q).cwiseQuotient(half_range_);
   const Vec6 bias = lost_.Pv * r;
   if (bias.norm() > 1e-12) D += c_.tie_bias * bias / bias.norm();
@@ -190,7 +195,7 @@ Vec6 SingularEscape::drive(const PotentialInput& in, const Vec6& e, const Vec6& 
 }
 
 // D raised to friction_factor x F, F = sum |d_i| c_i(sense of d_i), d = D / |D| (the work of
-// Coulomb friction per unit of motion along d), linear below |D| = max(tie_bias, kp smoothing)
+// Coulomb friction per unit of motion along d), linear below |D| = max(tie_bias, kp / 10)
 // (continuous through D = 0); then every joint within its torque limit.
 Vec6 SingularEscape::sized(const Model& model, const Vec6& D) const {
   const double size = D.norm();
@@ -201,7 +206,7 @@ Vec6 SingularEscape::sized(const Model& model, const Vec6& D) const {
     f += std::abs(d[i]) * (d[i] >= 0.0 ? j.coulomb_pos_Nm : j.coulomb_neg_Nm);
   }
   const double floor = c_.friction_factor * f;
-  const double band = std::max(c_.tie_bias, c_.kp * c_.smoothing);
+  const double band = std::max(c_.tie_bias, 0.1 * c_.kp);
   Vec6 out = D * std::max(1.0, floor / std::max(size, band));
   double cap = 1.0;
   for (int i = 0; i < kDof; ++i)

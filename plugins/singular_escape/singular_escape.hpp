@@ -22,12 +22,15 @@
 // there linearly). grad h is analytic: d J_0 / d q_k of a revolute chain from J_0's own
 // columns (jacobianDerivative).
 //
-// Drive. D = kp P_v grad h + tie_bias P_v r / |P_v r|, r_i = (q_mid,i - q_i) / half-range_i.
+// Drive. D = kp g / max(|g|, gradient_band) + tie_bias P_v r / |P_v r|, g = P_v grad h,
+// r_i = (q_mid,i - q_i) / half-range_i: kp along the gradient's direction (its ascent paths),
+// linear in it near the tie, so that a need mostly met by the kept rows (a small angle between
+// e and the kept directions, hence a small |g|) still gets the full drive.
 // At an exact singularity h is even along the null motion by symmetry and grad h = 0 (the
 // wrist at q5 = 0 with the need along x4, the elbow stretch): the bias, the gradient of a
 // posture term toward the joint-range centres scaled to tie_bias, breaks the tie
 // deterministically. It shifts the unstable equilibrium of h a little off the singular set
-// (where kp |P_v grad h| = tie_bias), so the singular state itself is never one.
+// (where kp |g| / gradient_band = tie_bias), so the singular state itself is never one.
 //
 // Type 1 against type 2 (Khatib's types, the paper's Section 4: the elbow lock is type 1, the
 // wrist lock type 2). The task acceleration of a unit null motion d = D / |D| is
@@ -51,7 +54,7 @@
 //
 // Torque. Gamma0 = s (w gate D_f - kv P_v q'), w = need weight x path hold, D_f = D sized to at
 // least friction_factor x the model's Coulomb friction along d (linear below |D| =
-// max(tie_bias, kp smoothing), so continuous through D = 0), scaled down to the joints' torque
+// max(tie_bias, kp / 10), so continuous through D = 0), scaled down to the joints' torque
 // limits. The strategy projects it
 // (N^T Gamma0); P_v keeps it in the lost joint directions first.
 #pragma once
@@ -88,7 +91,7 @@ class SingularEscape final : public NullSpacePotential {
     double length_m = 0.5;
     double sigma_full = 0.04, sigma_off = 0.06;
     EscapeConfig latch;  ///< need_min, need_full, velocity_gain (the shared latch's fields).
-    double kp = 20.0, kv = 2.0, smoothing = 0.01, tie_bias = 1.0;
+    double kp = 5.0, gradient_band = 0.1, kv = 2.0, smoothing = 0.01, tie_bias = 0.5;
     double friction_factor = 2.0, boundary_tol = 0.025;
   };
   static const ParamTable<Config>& params();

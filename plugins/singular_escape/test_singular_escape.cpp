@@ -27,6 +27,30 @@ const Model& offsetArm() {  // no spherical wrist: a_4 = 5 cm (as test_joint_fal
   return m;
 }
 
+// The UR5e's kinematics (UR's published DH: d1 0.1625, a2 -0.425, a3 -0.3922, d4 0.1333,
+// d5 0.0997, d6 0.0996 m, alpha1 = alpha4 = 90 deg, alpha5 = -90 deg) in Craig's modified DH
+// (alpha_{i-1}, a_{i-1}, d_i of joint i: the standard table shifted by one row, exact since
+// a6 = alpha6 = 0), on the PUMA's links and friction, ranges +-360 deg: an arm with a wrist that
+// is not spherical at {4} and no PUMA geometry. det J = a2 a3 s3 s5 (a2 c2 + a3 c23 + d5 s234).
+const Model& urArm() {
+  static const Model m([] {
+    RobotDescription d = test::puma();
+    const double alpha[6] = {0, M_PI / 2, 0, 0, M_PI / 2, -M_PI / 2};
+    const double a[6] = {0, 0, -0.425, -0.3922, 0, 0};
+    const double dd[6] = {0.1625, 0, 0, 0.1333, 0.0997, 0.0996};
+    for (std::size_t i = 0; i < 6; ++i) {
+      d.joints[i].alpha_rad = alpha[i];
+      d.joints[i].a_m = a[i];
+      d.joints[i].d_m = dd[i];
+      d.joints[i].q_min_rad = -2.0 * M_PI;
+      d.joints[i].q_max_rad = 2.0 * M_PI;
+    }
+    d.name = "ur5e_kinematics";
+    return d;
+  }());
+  return m;
+}
+
 Mat6 homogeneous(double L) {
   Mat6 H = Mat6::Identity();
   H.topLeftCorner<3, 3>() /= L;
@@ -143,7 +167,7 @@ TEST(SingularEscape, SameTorqueForAnySignsAndBasisOfTheSingularVectors) {
     }
     p->reset();
     p->computeFrom(s.input(), svd.singularValues(), U, V, g1);
-    EXPECT_GT(g0.norm(), 1.0) << q.transpose();
+    EXPECT_GT(g0.norm(), 0.1) << q.transpose();
     EXPECT_LT((g1 - g0).norm(), 1e-9 * g0.norm()) << q.transpose();
     if (q != q_double) continue;
     ASSERT_LT(svd.singularValues()[4], 1e-9);  // a repeated zero
@@ -357,6 +381,50 @@ TEST(SingularEscape, LoadsAndDrivesOnAnArmWithoutThePumaGeometry) {
   EXPECT_TRUE(g.allFinite());
   EXPECT_GT(std::abs(nullVector(s).dot(g)), 1.0);
   EXPECT_TRUE((g.cwiseAbs().array() <= m.torque_limits.array()).all());
+}
+
+// The UR5e's kinematics. Wrist lock (s5 = 0, type 2): a need with a lost part gets a drive for
+// either sign, and a small step along it raises h. Elbow stretch (s3 = 0, type 1): a translation
+// of the control point toward the shoulder (along the line from axis 2 to axis 4, in the plane
+// normal to z2) gets a drive that raises h; away from it (past the reach) nothing.
+TEST(SingularEscape, OnTheUr5eKinematicsWristBothSidesElbowInwardOnly) {
+  const Model& m = urArm();
+  const Mat6 H = homogeneous(0.5);
+  auto p = makeEscape(m);
+  PotScene s(m), probe(m);
+  auto raises = [&](const Vec6& n, const Vec6& g) {
+    probe.setState(s.data.q + 1e-4 * g.normalized());
+    const Vec6 e = (H * n).normalized();
+    return potentials::alignment(probe.data.J_0, H, e, 0.01) -
+           potentials::alignment(s.data.J_0, H, e, 0.01);
+  };
+  s.setState((Vec6() << 0.3, -1.0, 1.2, -0.8, 0.0, 0.5).finished());
+  ASSERT_LT(computeJacobianSigmaMin(s.data, 0.5), 1e-7);  // its accuracy: 1e-8 sigma_max
+  const Vec6 n = (Vec6() << 0.1, -0.2, 0.1, 1.5, -1.0, 0.7).finished();
+  for (double sign : {-1.0, 1.0}) {
+    need(s, sign * n);
+    p->reset();
+    const Vec6 g = s.run(*p);
+    std::printf("  UR wrist, sign %+.0f: |G| %.3f N m, h step %+.2e\n", sign, g.norm(),
+                raises(sign * n, g));
+    EXPECT_GT(g.norm(), 1.0);
+    EXPECT_GT(raises(sign * n, g), 0.0);
+  }
+  s.setState((Vec6() << 0.3, -1.0, 0.0, -0.8, 0.7, 0.5).finished());
+  ASSERT_LT(computeJacobianSigmaMin(s.data, 0.5), 1e-7);  // its accuracy: 1e-8 sigma_max
+  const Vec3 z2 = s.data.T_0[2].linear().col(2);
+  Vec3 r = s.data.T_0[4].translation() - s.data.T_0[2].translation();
+  r = (r - z2 * z2.dot(r)).normalized();
+  need(s, translation(-0.5 * r));
+  p->reset();
+  const Vec6 g = s.run(*p);
+  std::printf("  UR elbow inward: |G| %.3f N m, h step %+.2e\n", g.norm(),
+              raises(translation(-0.5 * r), g));
+  EXPECT_GT(g.norm(), 1.0);
+  EXPECT_GT(raises(translation(-0.5 * r), g), 0.0);
+  need(s, translation(0.5 * r));
+  p->reset();
+  EXPECT_LT(s.run(*p).norm(), 1e-9);
 }
 
 // Inside svd_collapse, on the PUMA at the wrist lock and on the offset arm at the stretch:
