@@ -4,7 +4,7 @@
 // Lost directions. w_i = 1 - smoothstep(sigma_i; sigma_full, sigma_off) per singular value;
 //   P_u = sum w_i u_i u_i^T (task), P_v = sum w_i v_i v_i^T (joints), activation s = max w_i.
 // Both are spectral functions of J_h J_h^T and J_h^T J_h: the same for either sign of a singular
-// vector and for any basis of a repeated singular value (a double zero at wrist + elbow lock).
+// vector and for any basis of a repeated singular value (a double zero at head + elbow lock).
 //
 // Need. n = H (F* + velocity_gain x_d'), path = H (x_d'' + velocity_gain x_d'); the lost need is
 // P_u n, its size a = |P_u n| (rad/s^2) gates the drive (need_min .. need_full), and the path's
@@ -55,8 +55,7 @@
 // Torque. Gamma0 = s (w gate D_f - kv P_v q'), w = need weight x path hold, D_f = D sized to at
 // least friction_factor x the model's Coulomb friction along d (linear below |D| =
 // max(tie_bias, kp / 10), so continuous through D = 0), scaled down to the joints' torque
-// limits. The strategy projects it
-// (N^T Gamma0); P_v keeps it in the lost joint directions first.
+// limits. The strategy projects it (N^T Gamma0); P_v keeps it in the lost joint directions.
 #pragma once
 
 #include <Eigen/SVD>
