@@ -6,6 +6,7 @@
 // svd_collapse leaves the kept task rows unaccelerated; compute allocates nothing.
 #include <cstdio>
 #include <random>
+#include <vector>
 
 #include "baseline_fixture.hpp"
 #include "opspace/puma/puma_geometry.hpp"
@@ -474,6 +475,36 @@ TEST(SingularEscape, ProjectedBySvdCollapseItLeavesTheKeptRowsStill) {
     EXPECT_LT(kept.norm(), 1e-9 * qdd.norm());
     EXPECT_GT(v.dot(qdd) * v.dot(g0), 0.0);
   }
+}
+
+// Time sequences as in test_wrist_escape.cpp: the path's need ramps up and down and q5 crosses
+// the region; 0 at both ends, and continuous: the largest change per sample halves when the
+// samples double (no jump; the activation ramps over sigma 0.06 -> 0.04, about 0.04 rad of q5).
+TEST(SingularEscape, ContinuousInTime) {
+  auto p = makeEscape(test::pumaModel());
+  PotScene s;
+  auto sweep = [&](int n) {
+    p->reset();
+    std::vector<Vec6> g;
+    const Vec6 qd = (Vec6() << 0, 0, 0, 0.2, 0, -0.2).finished();
+    for (int k = 0; k <= n; ++k) {
+      const double t = static_cast<double>(k) / n;
+      s.setState(wristQ(0.3 * (2.0 * t - 1.0)), qd);  // |S5| from 0.3 through 0 to 0.3
+      const Mat3 R4 = s.data.T_0[4].linear();
+      const Vec3 w = std::cos(0.3) * R4.col(0) + std::sin(0.3) * R4.col(1);
+      need(s, rotation(2.0 * std::sin(M_PI * t) * w));
+      g.push_back(s.run(*p));
+    }
+    return g;
+  };
+  const std::vector<Vec6> g = sweep(4000), fine = sweep(8000);
+  std::printf("  max |Gamma0| %.3f N m, max jump %.2e N m (%.2e at twice the samples)\n",
+              test::maxAbs(g), test::maxJump(g), test::maxJump(fine));
+  EXPECT_GT(test::maxAbs(g), 1.0);
+  EXPECT_LT(test::maxJump(g), 0.02 * test::maxAbs(g));
+  EXPECT_LT(test::maxJump(fine), 0.6 * test::maxJump(g));
+  EXPECT_EQ(g.front(), Vec6::Zero());
+  EXPECT_EQ(g.back(), Vec6::Zero());
 }
 
 TEST(SingularEscape, SchemaRejectsBadParams) {
