@@ -195,7 +195,7 @@ TEST(UrdfFile, ScenarioOnTheUr5eRefusesThePumaElbowFrame) {
         << e.what();
   }
   std::string ok = text;
-  ok.replace(ok.find("frame: \"B\""), 11, "frame: \"1\"");
+  ok.replace(ok.find("frame: \"B\""), 10, "frame: \"1\"");
   EXPECT_EQ(parseScenario(YamlNode::loadString(ok, "s.yaml"), kRobots).robot.name, "ur5e");
 }
 
