@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "baseline_fixture.hpp"
+#include "opspace/config/robot_file.hpp"
 #include "opspace/puma/puma_geometry.hpp"
 #include "potential_fixture.hpp"
 #include "singular_escape.hpp"
@@ -384,12 +385,13 @@ TEST(SingularEscape, LoadsAndDrivesOnAnArmWithoutThePumaGeometry) {
   EXPECT_TRUE((g.cwiseAbs().array() <= m.torque_limits.array()).all());
 }
 
-// The UR5e's kinematics. Wrist lock (s5 = 0, type 2): a need with a lost part gets a drive for
-// either sign, and a small step along it raises h. Elbow stretch (s3 = 0, type 1): a translation
-// of the control point toward the shoulder (along the line from axis 2 to axis 4, in the plane
-// normal to z2) gets a drive that raises h; away from it (past the reach) nothing.
-TEST(SingularEscape, OnTheUr5eKinematicsWristBothSidesElbowInwardOnly) {
-  const Model& m = urArm();
+// A UR-type arm. Wrist lock (s5 = 0, type 2) at q_wrist: a need n_wrist with a lost part gets a
+// drive for either sign, and a small step along it raises h. Elbow stretch (s3 = 0, type 1) at
+// q_elbow: a translation of the control point toward the shoulder (along the line from axis 2
+// to axis 4, in the plane normal to z2) gets a drive that raises h; away from it (past the
+// reach) nothing.
+void expectUrEscapes(const Model& m, const Vec6& q_wrist, const Vec6& n_wrist,
+                     const Vec6& q_elbow) {
   const Mat6 H = homogeneous(0.5);
   auto p = makeEscape(m);
   PotScene s(m), probe(m);
@@ -399,33 +401,51 @@ TEST(SingularEscape, OnTheUr5eKinematicsWristBothSidesElbowInwardOnly) {
     return potentials::alignment(probe.data.J_0, H, e, 0.01) -
            potentials::alignment(s.data.J_0, H, e, 0.01);
   };
-  s.setState((Vec6() << 0.3, -1.0, 1.2, -0.8, 0.0, 0.5).finished());
+  s.setState(q_wrist);
   ASSERT_LT(computeJacobianSigmaMin(s.data, 0.5), 1e-7);  // its accuracy: 1e-8 sigma_max
-  const Vec6 n = (Vec6() << 0.1, -0.2, 0.1, 1.5, -1.0, 0.7).finished();
   for (double sign : {-1.0, 1.0}) {
-    need(s, sign * n);
+    need(s, sign * n_wrist);
     p->reset();
     const Vec6 g = s.run(*p);
-    std::printf("  UR wrist, sign %+.0f: |G| %.3f N m, h step %+.2e\n", sign, g.norm(),
-                raises(sign * n, g));
+    std::printf("  %s wrist, sign %+.0f: |G| %.3f N m, h step %+.2e\n", m.description.name.c_str(),
+                sign, g.norm(), raises(sign * n_wrist, g));
     EXPECT_GT(g.norm(), 1.0);
-    EXPECT_GT(raises(sign * n, g), 0.0);
+    EXPECT_GT(raises(sign * n_wrist, g), 0.0);
   }
-  s.setState((Vec6() << 0.3, -1.0, 0.0, -0.8, 0.7, 0.5).finished());
-  ASSERT_LT(computeJacobianSigmaMin(s.data, 0.5), 1e-7);  // its accuracy: 1e-8 sigma_max
+  s.setState(q_elbow);
+  ASSERT_LT(computeJacobianSigmaMin(s.data, 0.5), 1e-7);
   const Vec3 z2 = s.data.T_0[2].linear().col(2);
   Vec3 r = s.data.T_0[4].translation() - s.data.T_0[2].translation();
   r = (r - z2 * z2.dot(r)).normalized();
   need(s, translation(-0.5 * r));
   p->reset();
   const Vec6 g = s.run(*p);
-  std::printf("  UR elbow inward: |G| %.3f N m, h step %+.2e\n", g.norm(),
-              raises(translation(-0.5 * r), g));
+  std::printf("  %s elbow inward: |G| %.3f N m, h step %+.2e\n", m.description.name.c_str(),
+              g.norm(), raises(translation(-0.5 * r), g));
   EXPECT_GT(g.norm(), 1.0);
   EXPECT_GT(raises(translation(-0.5 * r), g), 0.0);
   need(s, translation(0.5 * r));
   p->reset();
   EXPECT_LT(s.run(*p).norm(), 1e-9);
+}
+
+TEST(SingularEscape, OnTheUr5eKinematicsWristBothSidesElbowInwardOnly) {
+  expectUrEscapes(urArm(), (Vec6() << 0.3, -1.0, 1.2, -0.8, 0.0, 0.5).finished(),
+                  (Vec6() << 0.1, -0.2, 0.1, 1.5, -1.0, 0.7).finished(),
+                  (Vec6() << 0.3, -1.0, 0.0, -0.8, 0.7, 0.5).finished());
+}
+
+// The shipped UR5e (robots/ur5e/ur5e.urdf and its sidecar): loaded by the host with no
+// requirement; at the sidecar's wrist_singular pose the lost direction is a rotation about z0
+// (with a translation along y0), at elbow_singular the stretch. (A need about z0 alone is an
+// exact tie there, h even along the null motion by the pose's symmetry; about (0.3, 0, 1) it
+// is not: h changes by -1.7e-3 and +1.75e-3 for steps of +0.01 and -0.01 rad along v.)
+TEST(SingularEscape, OnTheUr5eUrdf) {
+  const Model m(loadRobotDescription(OPSPACE_SOURCE_DIR "/robots/ur5e/ur5e.urdf"));
+  ASSERT_NE(pumaGeometryMismatch(m), "");
+  EXPECT_NO_THROW(test::potentialHost().createPotential("singular_escape", nullptr, m));
+  expectUrEscapes(m, m.description.pose("wrist_singular"), rotation(Vec3(0.6, 0.0, 2.0)),
+                  m.description.pose("elbow_singular"));
 }
 
 // Inside svd_collapse, on the PUMA at the wrist lock and on the offset arm at the stretch:
