@@ -5,8 +5,8 @@
 # every generic controller: those that need no puma_geometry (the PUMA's spherical wrist and
 # shoulder offset), so not row_collapse nor the PUMA's escape potentials. The host measures every
 # run with the generic detector (sigma_min of diag(I/L, I) J below 0.04, L = 0.5 m;
-# docs/scenario-config.md). The generic escape potential `singular_escape` is not in this file:
-# it was not on main when the file was written (add it to svd_collapse as a second controller).
+# docs/scenario-config.md). svd_collapse runs alone and with the generic escape potential
+# singular_escape (the PUMA's escape potentials need puma_geometry).
 # Realistic conditions, stated in the scenario files (the PUMA benches' own, for comparability).
 bench: ur5e
 conditions: >-
@@ -45,6 +45,10 @@ controllers:
   - label: svd_collapse
     description: degenerate directions from the SVD of the homogeneous J removed (no potential)
     strategy: {name: svd_collapse}
+  - label: svd_collapse_escape
+    description: svd_collapse with the generic escape potential singular_escape
+    strategy: {name: svd_collapse}
+    potentials: [{name: singular_escape}]
 # The claims of configs/bench/paper.yaml asked of the UR5e, in the same kinds, metrics, floors and
 # factor (docs/benchmark-claims.md says how each is judged), written before the bench was run:
 # a feasible path through each singularity tracks no worse than its twin; an escape from each
@@ -57,7 +61,7 @@ claims:
     twin: ur5e_wrist_feasible_twin
     metrics: [{name: win_rms_pos_err_ref_mm, floor: 1.0}, {name: win_rms_ori_err_ref_deg, floor: 0.5}]
     factor: 1.5
-    controllers: [osc_plain, dls, joint_fallback, svd_collapse]
+    controllers: [osc_plain, dls, joint_fallback, svd_collapse, svd_collapse_escape]
   - id: ur5e_feasible_elbow
     label: "UR5e, feasible path through the elbow singularity s3 = 0: errors no larger than on the same path away from it"
     kind: twin
@@ -65,7 +69,7 @@ claims:
     twin: ur5e_elbow_feasible_twin
     metrics: [{name: win_rms_pos_err_ref_mm, floor: 1.0}, {name: win_rms_ori_err_ref_deg, floor: 0.5}]
     factor: 1.5
-    controllers: [osc_plain, dls, joint_fallback, svd_collapse]
+    controllers: [osc_plain, dls, joint_fallback, svd_collapse, svd_collapse_escape]
   - id: ur5e_feasible_shoulder
     label: "UR5e, feasible path through the shoulder singularity: errors no larger than on the same path away from it"
     kind: twin
@@ -73,7 +77,7 @@ claims:
     twin: ur5e_shoulder_feasible_twin
     metrics: [{name: win_rms_pos_err_ref_mm, floor: 1.0}, {name: win_rms_ori_err_ref_deg, floor: 0.5}]
     factor: 1.5
-    controllers: [osc_plain, dls, joint_fallback, svd_collapse]
+    controllers: [osc_plain, dls, joint_fallback, svd_collapse, svd_collapse_escape]
   - id: ur5e_wrist_escape
     label: "UR5e, escape from the wrist singularity along the lost rotation: the goal is reached"
     kind: goal
@@ -81,7 +85,7 @@ claims:
     twin: ur5e_wrist_escape_twin
     metrics: [{name: final_pos_err_mm, floor: 1.0}, {name: final_ori_err_deg, floor: 0.5}]
     factor: 1.5
-    controllers: [osc_plain, dls, joint_fallback, svd_collapse]
+    controllers: [osc_plain, dls, joint_fallback, svd_collapse, svd_collapse_escape]
   - id: ur5e_elbow_escape
     label: "UR5e, escape from the elbow singularity inward along the lost direction: the goal is reached"
     kind: goal
@@ -89,7 +93,7 @@ claims:
     twin: ur5e_elbow_escape_twin
     metrics: [{name: final_pos_err_mm, floor: 1.0}, {name: final_ori_err_deg, floor: 0.5}]
     factor: 1.5
-    controllers: [osc_plain, dls, joint_fallback, svd_collapse]
+    controllers: [osc_plain, dls, joint_fallback, svd_collapse, svd_collapse_escape]
   - id: ur5e_shoulder_escape
     label: "UR5e, escape from the shoulder singularity outward along the lost direction: the goal is reached"
     kind: goal
@@ -97,7 +101,7 @@ claims:
     twin: ur5e_shoulder_escape_twin
     metrics: [{name: final_pos_err_mm, floor: 1.0}, {name: final_ori_err_deg, floor: 0.5}]
     factor: 1.5
-    controllers: [osc_plain, dls, joint_fallback, svd_collapse]
+    controllers: [osc_plain, dls, joint_fallback, svd_collapse, svd_collapse_escape]
   - id: ur5e_plain_osc_fails
     label: "UR5e, plain OSC (no handling) has large errors near the wrist singularity: its window error exceeds 1.5x its twin's"
     kind: exceeds_twin
@@ -111,4 +115,4 @@ claims:
     kind: bound
     scenarios: [ur5e_wrist_feasible, ur5e_wrist_escape, ur5e_elbow_feasible, ur5e_elbow_escape, ur5e_shoulder_feasible, ur5e_shoulder_escape]
     metrics: [{name: peak_exit_torque_ratio, max: 1.0}]
-    controllers: [joint_fallback, svd_collapse]
+    controllers: [joint_fallback, svd_collapse, svd_collapse_escape]
