@@ -49,6 +49,8 @@ if [[ ! -f "$build/CMakeCache.txt" ]]; then
   cmake -S "$src" -B "$build" -DOPSPACE_FUZZ=ON -DCMAKE_CXX_COMPILER="$cxx" \
         -DCMAKE_BUILD_TYPE=RelWithDebInfo >"$build/configure.log" 2>&1 ||
     { cat "$build/configure.log"; exit 1; }
+else  # a tree from an older checkout: re-read the CMake files (a new target, a new package)
+  cmake "$build" >"$build/configure.log" 2>&1 || { cat "$build/configure.log"; exit 1; }
 fi
 start=$SECONDS
 cmake --build "$build" -j "$(nproc)" --target "${targets[@]/#/fuzz_}" >"$build/build.log" 2>&1 ||

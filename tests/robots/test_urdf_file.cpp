@@ -120,6 +120,13 @@ TEST(UrdfFile, RefusalsNameTheFileLineAndElement) {
                 .rfind("arm.urdf: expected a URDF robot, got ", 0),
             0u);
   EXPECT_EQ(failure("not xml").rfind("arm.urdf: expected a URDF robot, got ", 0), 0u);
+  // Loops, refused before urdfdom (whose shared pointers would leak them).
+  EXPECT_EQ(failure(edited("<parent link=\"link4\"/><child link=\"link5\"/>",
+                           "<parent link=\"link5\"/><child link=\"link5\"/>")),
+            "arm.urdf:15: joint 'joint5': expected a tree: this joint closes a loop");
+  EXPECT_EQ(failure(edited("<parent link=\"link4\"/><child link=\"link5\"/>",
+                           "<parent link=\"link4\"/><child link=\"link3\"/>")),
+            "arm.urdf:15: joint 'joint5': expected a tree: link 'link3' has another parent");
 }
 
 TEST(UrdfFile, RefusesATipOffJointSixsAxis) {

@@ -4,10 +4,12 @@
 
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <sstream>
 
 #include <console_bridge/console.h>
+#include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include "opspace/config/input_file.hpp"
@@ -78,7 +80,40 @@ class Builder {
     throw ConfigError(where + ": " + (*kind ? std::string(kind) + " '" + name + "': " : "") + msg);
   }
 
+  /// Refuses a joint tree with a loop or a link with two parents before urdfdom sees it: urdfdom
+  /// links a child to its parent by shared pointers, so a loop leaks its links (found by
+  /// fuzz_urdf: a joint whose parent is its child). Other faults are left to urdfdom.
+  void checkTree() const {
+    TiXmlDocument doc;
+    doc.Parse(text_.c_str());
+    const TiXmlElement* robot = doc.Error() ? nullptr : doc.FirstChildElement("robot");
+    if (!robot) return;
+    std::map<std::string, std::pair<std::string, std::string>> parent;  // child: parent, joint
+    for (const TiXmlElement* j = robot->FirstChildElement("joint"); j;
+         j = j->NextSiblingElement("joint")) {
+      const TiXmlElement* p = j->FirstChildElement("parent");
+      const TiXmlElement* c = j->FirstChildElement("child");
+      const char* name = j->Attribute("name");
+      const char* pl = p ? p->Attribute("link") : nullptr;
+      const char* cl = c ? c->Attribute("link") : nullptr;
+      if (!name || !pl || !cl) continue;
+      if (!parent.emplace(cl, std::make_pair(std::string(pl), std::string(name))).second)
+        fail("joint", name, std::string("expected a tree: link '") + cl + "' has another parent");
+    }
+    for (const auto& start : parent) {  // walk up: a loop comes back within parent.size() steps
+      std::string l = start.first;
+      for (std::size_t n = 0; n <= parent.size(); ++n) {
+        const auto up = parent.find(l);
+        if (up == parent.end()) break;
+        if (up->second.first == start.first)
+          fail("joint", up->second.second, "expected a tree: this joint closes a loop");
+        l = up->second.first;
+      }
+    }
+  }
+
   urdf::ModelInterfaceSharedPtr parse() const {
+    checkTree();
     urdf::ModelInterfaceSharedPtr model;
     {
       Capture capture;
