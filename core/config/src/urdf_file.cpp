@@ -7,6 +7,7 @@
 #include <map>
 #include <optional>
 #include <sstream>
+#include <vector>
 
 #include <console_bridge/console.h>
 #include <tinyxml.h>
@@ -100,15 +101,22 @@ class Builder {
       if (!parent.emplace(cl, std::make_pair(std::string(pl), std::string(name))).second)
         fail("joint", name, std::string("expected a tree: link '") + cl + "' has another parent");
     }
-    for (const auto& start : parent) {  // walk up: a loop comes back within parent.size() steps
-      std::string l = start.first;
-      for (std::size_t n = 0; n <= parent.size(); ++n) {
+    // Walk up from each link, each link once (0 new, 1 on this walk, 2 done): linear in joints.
+    std::map<std::string, int> state;
+    for (const auto& start : parent) {
+      std::vector<std::string> walk;
+      for (std::string l = start.first;;) {
+        int& st = state[l];
+        if (st == 2) break;
+        if (st == 1)
+          fail("joint", parent.at(l).second, "expected a tree: this joint closes a loop");
+        st = 1;
+        walk.push_back(l);
         const auto up = parent.find(l);
         if (up == parent.end()) break;
-        if (up->second.first == start.first)
-          fail("joint", up->second.second, "expected a tree: this joint closes a loop");
         l = up->second.first;
       }
+      for (const auto& l : walk) state[l] = 2;
     }
   }
 
