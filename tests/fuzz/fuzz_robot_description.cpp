@@ -7,16 +7,14 @@
 #include <cstdint>
 #include <string>
 #include <typeinfo>
-#include <vector>
 
 #include "fuzz_check.hpp"
+#include "fuzz_description.hpp"
 #include "opspace/config/robot_file.hpp"
 #include "opspace/config/yaml_node.hpp"
 #include "opspace/math/error.hpp"
-#include "opspace/math/robot_model.hpp"
 
 using namespace opspace;
-using fuzz::require;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string file = "fuzz_robot.yaml";
@@ -31,18 +29,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     fuzz::finding(std::string("loader threw ") + typeid(e).name() + ": " + e.what());
   }
 
-  fuzz::expectNoThrow("validateRobotDescription of an accepted description",
-                      [&] { validateRobotDescription(d); });
-  fuzz::expectNoThrow("the model of an accepted description", [&] {
-    const Model model(d);
-    Data m(model);
-    std::vector<Vec6> qs = {Vec6::Zero()};
-    for (const NamedPose& p : d.poses) qs.push_back(p.q_rad);
-    for (const Vec6& q : qs) {
-      computeAll(model, m, q, Vec6::Zero());
-      require(m.T_0c.matrix().allFinite() && m.J_0.allFinite(), "non-finite kinematics");
-      require(m.A.allFinite() && m.g.allFinite() && m.b.allFinite(), "non-finite dynamics");
-    }
-  });
+  fuzz::checkAcceptedDescription(d);
   return 0;
 }

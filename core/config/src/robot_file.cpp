@@ -19,12 +19,6 @@ namespace {
 constexpr double kDeg = M_PI / 180.0;
 using namespace description_limits;
 
-std::string num(double v) {
-  std::ostringstream os;
-  os << v;
-  return os.str();
-}
-
 JointDescription readJoint(const YamlNode& n) {
   n.requireOnlyKeys(
       {"name", "alpha_deg", "a_m", "d_m", "range_deg", "torque_limit_Nm", "motor", "friction"});
@@ -47,7 +41,7 @@ LinkDescription readLink(const YamlNode& n) {
   const YamlNode m = n.at("mass_kg");
   l.mass_kg = m.asDouble();
   if (l.mass_kg < 0.0) m.fail("a mass >= 0", m.describe());
-  if (l.mass_kg > kMaxMass_kg) m.fail("a mass <= " + num(kMaxMass_kg), m.describe());
+  if (l.mass_kg > kMaxMass_kg) m.fail("a mass <= " + robot_keys::number(kMaxMass_kg), m.describe());
   l.com_m = n.at("com_m").asVec3In(-kMaxLength_m, kMaxLength_m);
   const YamlNode in = n.at("inertia_kgm2");
   std::vector<double> v = in.asDoubles(6);  // Ixx Iyy Izz Ixy Iyz Ixz

@@ -11,13 +11,13 @@ namespace {
 constexpr double kDeg = M_PI / 180.0;
 using namespace description_limits;
 
-std::string num(double v) {
+}  // namespace
+
+std::string number(double v) {
   std::ostringstream os;
   os << v;
   return os.str();
 }
-
-}  // namespace
 
 void readRange(const YamlNode& range, JointDescription& j) {
   const auto r = range.asDoubles(2);
@@ -30,9 +30,9 @@ void readTorqueLimit(const YamlNode& tau, JointDescription& j) {
   j.torque_limit_Nm = tau.asDouble();
   if (!(j.torque_limit_Nm > 0.0)) tau.fail("a number > 0", tau.describe());
   if (j.torque_limit_Nm < kMinTorqueLimit_Nm || j.torque_limit_Nm > kMaxTorqueLimit_Nm)
-    tau.fail(
-        "a torque limit in [" + num(kMinTorqueLimit_Nm) + ", " + num(kMaxTorqueLimit_Nm) + "] Nm",
-        tau.describe());
+    tau.fail("a torque limit in [" + number(kMinTorqueLimit_Nm) + ", " +
+                 number(kMaxTorqueLimit_Nm) + "] Nm",
+             tau.describe());
 }
 
 void readMotor(const YamlNode& motor, JointDescription& j) {
@@ -41,7 +41,7 @@ void readMotor(const YamlNode& motor, JointDescription& j) {
   const YamlNode g = motor.at("gear_ratio");
   j.gear_ratio = g.asDoubleIn(-kMaxGearRatio, kMaxGearRatio);
   if (!(std::abs(j.gear_ratio) >= kMinGearRatio))
-    g.fail("a gear ratio of magnitude " + num(kMinGearRatio) + " to " + num(kMaxGearRatio) +
+    g.fail("a gear ratio of magnitude " + number(kMinGearRatio) + " to " + number(kMaxGearRatio) +
                " (either sign)",
            g.describe());
 }
