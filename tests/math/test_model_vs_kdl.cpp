@@ -11,14 +11,18 @@
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainjnttojacsolver.hpp>
 
+#include "kdl_convert.hpp"
 #include "opspace/math/robot_model.hpp"
 #include "puma_fixture.hpp"
 
 namespace opspace {
 namespace {
 
+using test::iso;
+using test::jnt;
 using test::puma;
 using test::randomVec6;
+using test::vec;
 
 // Joint i as two KDL segments: the fixed placement DH_Craig1989(a_{i-1}, alpha_{i-1}, 0, 0),
 // then the joint about z with the tip at Tz(d_i): the tip is frame {i}, where link i's centre
@@ -39,27 +43,6 @@ KDL::Chain kdlChain(const RobotDescription& d) {
                                   KDL::RigidBodyInertia(l.mass_kg, com, Ic)));
   }
   return chain;
-}
-
-KDL::JntArray jnt(const Vec6& v) {
-  KDL::JntArray a(6);
-  for (int i = 0; i < 6; ++i) a(static_cast<unsigned>(i)) = v[i];
-  return a;
-}
-
-Iso3 iso(const KDL::Frame& f) {
-  Iso3 t = Iso3::Identity();
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) t.linear()(r, c) = f.M(r, c);
-    t.translation()[r] = f.p(r);
-  }
-  return t;
-}
-
-Vec6 vec(const KDL::JntArray& a) {
-  Vec6 v;
-  for (int i = 0; i < 6; ++i) v[i] = a(static_cast<unsigned>(i));
-  return v;
 }
 
 struct KdlPuma {

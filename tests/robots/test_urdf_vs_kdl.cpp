@@ -14,6 +14,7 @@
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainjnttojacsolver.hpp>
 
+#include "kdl_convert.hpp"
 #include "opspace/config/input_file.hpp"
 #include "opspace/config/urdf_file.hpp"
 #include "opspace/math/robot_model.hpp"
@@ -23,7 +24,10 @@
 namespace opspace {
 namespace {
 
+using test::jnt;
 using test::randomVec6;
+using test::vec;
+using test::vec3;
 
 KDL::Frame frame(const urdf::Pose& p) {
   return KDL::Frame(
@@ -78,22 +82,6 @@ KdlArm kdlFromUrdf(const std::string& text, const std::string& tip) {
   return arm;
 }
 
-KDL::JntArray jnt(const Vec6& v) {
-  KDL::JntArray a(6);
-  for (int i = 0; i < 6; ++i) a(static_cast<unsigned>(i)) = v[i];
-  return a;
-}
-
-Vec6 vec(const KDL::JntArray& a) {
-  Vec6 v;
-  for (int i = 0; i < 6; ++i) v[i] = a(static_cast<unsigned>(i));
-  return v;
-}
-
-Vec3 vec3(const KDL::Vector& v) {
-  return Vec3(v.x(), v.y(), v.z());
-}
-
 /// Every check at 30 random states (the model's armature added to KDL's M).
 void compare(const std::string& text, const RobotDescription& d, unsigned seed) {
   KdlArm k = kdlFromUrdf(text, "tool0");
@@ -121,12 +109,7 @@ void compare(const std::string& text, const RobotDescription& d, unsigned seed) 
     }
     KDL::Frame tip;
     ASSERT_GE(fk.JntToCart(jnt(q), tip), 0);
-    Iso3 T = Iso3::Identity();
-    for (int r = 0; r < 3; ++r) {
-      for (int c = 0; c < 3; ++c) T.linear()(r, c) = tip.M(r, c);
-      T.translation()[r] = tip.p(r);
-    }
-    EXPECT_LT((T.matrix() - data.T_0c.matrix()).norm(), 1e-12) << "control frame";
+    EXPECT_LT((test::iso(tip).matrix() - data.T_0c.matrix()).norm(), 1e-12) << "control frame";
     KDL::Jacobian J(6);
     ASSERT_GE(jac.JntToJac(jnt(q), J), 0);
     EXPECT_LT((Mat6(J.data) - data.J_0).norm(), 1e-12);
