@@ -57,6 +57,7 @@ set(OPSPACE_SOURCE_DIR "${CMAKE_SOURCE_DIR}")
 
 if(OPSPACE_BUILD_TESTS)
   enable_testing()  # before plugins/: opspace_add_plugin(... TESTS ...) registers their tests
+  include(cmake/TestPch.cmake)  # the test programs' precompiled header (OPSPACE_PCH)
 endif()
 add_subdirectory(process)  # child processes: no opspace dependency, used by sim and apps
 add_subdirectory(core)

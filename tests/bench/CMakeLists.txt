@@ -5,6 +5,7 @@ include(${PROJECT_SOURCE_DIR}/cmake/OpspacePlugin.cmake)
 set(BENCHTEST_CRASH_DIR ${CMAKE_BINARY_DIR}/test_plugins/crash)
 opspace_add_plugin(test_crash SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/crash_strategy.cpp
                    OUTPUT_DIR ${BENCHTEST_CRASH_DIR} TARGET benchtest_crash)
+opspace_test_plugin_use_pch(benchtest_crash)
 
 set(BENCHTEST_SOURCE_DIR ${PROJECT_SOURCE_DIR})
 set(BENCHTEST_CRASH_PLUGIN ${BENCHTEST_CRASH_DIR}/opspace_test_crash.so)

@@ -18,6 +18,7 @@ function(host_test_plugin case name source)
   set(target hosttest_${case}_${name})
   opspace_add_plugin(${name} SOURCES ${TEST_PLUGIN_SRC}/${source}
                      OUTPUT_DIR ${TEST_PLUGIN_DIR}/${case} TARGET ${target})
+  opspace_test_plugin_use_pch(${target})
   if(ARGN)
     target_compile_definitions(${target} PRIVATE ${ARGN})
   endif()

@@ -16,3 +16,6 @@ opspace_add_test(test_urdf_file SOURCES test_urdf_file.cpp LIBS opspace_config)
 opspace_add_test(test_urdf_vs_kdl SOURCES test_urdf_vs_kdl.cpp
                  LIBS opspace_config urdfdom::urdfdom_model ${orocos_kdl_LIBRARIES})
 target_include_directories(test_urdf_vs_kdl SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+# The Python checks run no program of this build: the same under ASan, so left out of it.
+opspace_asan_skip("runs no program of this build" TESTS robot_files_Ur5eUrdf robot_files_Ur5eSidecar
+                  robot_files_PumaUrdf robot_urdf_check)

@@ -2,12 +2,16 @@
 # classes (row_collapse, svd_collapse and osc_plain, the reference) are compiled in. Each
 # strategy's own test is next to it (plugins/<name>/test_<name>.cpp) and shares this fixture.
 # Loading the plugins by name through the host is tested elsewhere.
-set(STRATEGY_TEST_SOURCES
+# The three classes are compiled once (an object library) for the three programs below.
+set(STRATEGY_TEST_INCLUDES ${PROJECT_SOURCE_DIR}/plugins/row_collapse
+  ${PROJECT_SOURCE_DIR}/plugins/svd_collapse ${PROJECT_SOURCE_DIR}/plugins/osc_plain)
+add_library(strategy_test_classes OBJECT
   ${PROJECT_SOURCE_DIR}/plugins/row_collapse/row_collapse.cpp
   ${PROJECT_SOURCE_DIR}/plugins/svd_collapse/svd_collapse.cpp
   ${PROJECT_SOURCE_DIR}/plugins/osc_plain/osc_plain.cpp)
-set(STRATEGY_TEST_INCLUDES ${PROJECT_SOURCE_DIR}/plugins/row_collapse
-  ${PROJECT_SOURCE_DIR}/plugins/svd_collapse ${PROJECT_SOURCE_DIR}/plugins/osc_plain)
+target_link_libraries(strategy_test_classes PRIVATE opspace_config opspace_warnings)
+target_include_directories(strategy_test_classes PRIVATE ${STRATEGY_TEST_INCLUDES})
+set(STRATEGY_TEST_SOURCES $<TARGET_OBJECTS:strategy_test_classes>)
 
 opspace_add_test(test_strategies
   SOURCES test_detector.cpp test_singular_rows.cpp test_equivalence.cpp ${STRATEGY_TEST_SOURCES}

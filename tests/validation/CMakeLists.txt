@@ -12,6 +12,7 @@ foreach(pair IN ITEMS test_slow:slow_strategy test_slow_potential:slow_potential
   list(GET pair 1 source)
   opspace_add_plugin(${name} SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/plugins/${source}.cpp
                      OUTPUT_DIR ${VALIDATION_PLUGIN_DIR} TARGET validationtest_${name})
+  opspace_test_plugin_use_pch(validationtest_${name})
   list(APPEND VALIDATION_PLUGINS validationtest_${name})
 endforeach()
 
