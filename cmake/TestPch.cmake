@@ -2,9 +2,11 @@
 # GoogleTest, Eigen and the standard headers most tests include (tests/pch/test_pch.hpp), parsed
 # once instead of in each of about 120 test sources of each build. opspace_test_pch (a program
 # never run, with the compile flags of every test program) builds it; each test program reuses it
-# (REUSE_FROM). GCC refuses a header precompiled with other flags with -Winvalid-pch, which
-# -Werror makes an error, so a mismatch fails the build instead of slowing it. The libraries,
-# the opspace program and the plugins are compiled as without it.
+# (REUSE_FROM). GCC refuses a header precompiled with other flags, or with a macro the user does
+# not define the same (so the hosts define none of their own: no OPSPACE_SOURCE_DIR, no
+# <target>_EXPORTS), with -Winvalid-pch, which -Werror makes an error: a mismatch fails the build
+# instead of slowing it. The libraries, the opspace program and the plugins are compiled as
+# without it.
 # Off by default when the compiler launcher is ccache: ccache does not cache a compile that uses
 # a precompiled header unless its sloppiness has pch_defines,time_macros, and a warm ccache is
 # quicker anyway. CI builds from a clean clone without ccache, with it.
@@ -35,8 +37,6 @@ endif()
 find_package(GTest REQUIRED)
 add_executable(opspace_test_pch ${PROJECT_SOURCE_DIR}/tests/pch/test_pch_main.cpp)
 target_link_libraries(opspace_test_pch PRIVATE GTest::gtest Eigen3::Eigen opspace_warnings)
-target_compile_definitions(opspace_test_pch PRIVATE OPSPACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                                    OPSPACE_BINARY_DIR="${PROJECT_BINARY_DIR}")
 target_precompile_headers(opspace_test_pch PRIVATE ${PROJECT_SOURCE_DIR}/tests/pch/test_pch.hpp)
 
 # The test plugins (tests/host, tests/validation, tests/bench: small libraries built under many
@@ -44,7 +44,7 @@ target_precompile_headers(opspace_test_pch PRIVATE ${PROJECT_SOURCE_DIR}/tests/p
 # header and Eigen, nothing of opspace (the test plugins redefine its version and ABI macros).
 add_library(opspace_test_plugin_pch MODULE ${PROJECT_SOURCE_DIR}/tests/pch/test_pch_main.cpp)
 set_target_properties(opspace_test_plugin_pch PROPERTIES CXX_VISIBILITY_PRESET hidden
-                                                         VISIBILITY_INLINES_HIDDEN ON)
+                      VISIBILITY_INLINES_HIDDEN ON DEFINE_SYMBOL "")
 target_compile_options(opspace_test_plugin_pch PRIVATE $<$<CXX_COMPILER_ID:GNU>:-fno-gnu-unique>)
 target_link_libraries(opspace_test_plugin_pch PRIVATE Boost::filesystem Eigen3::Eigen
                                                       opspace_warnings)
