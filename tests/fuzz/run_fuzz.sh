@@ -46,8 +46,11 @@ exec 9>"$build/.build.lock"
 flock 9
 if [[ ! -f "$build/CMakeCache.txt" ]]; then
   echo "== configuring $build with $cxx (the first build of core takes a few minutes)"
+  # -O2 with line tables only (-g1): a finding's stack trace keeps its functions, files and lines
+  # (inlined frames too); the full -g only added variables, and an eighth to the build's time.
   cmake -S "$src" -B "$build" -DOPSPACE_FUZZ=ON -DCMAKE_CXX_COMPILER="$cxx" \
-        -DCMAKE_BUILD_TYPE=RelWithDebInfo >"$build/configure.log" 2>&1 ||
+        -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1" \
+        >"$build/configure.log" 2>&1 ||
     { cat "$build/configure.log"; exit 1; }
 else  # a tree from an older checkout: re-read the CMake files (a new target, a new package)
   cmake "$build" >"$build/configure.log" 2>&1 || { cat "$build/configure.log"; exit 1; }
