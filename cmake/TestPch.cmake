@@ -1,6 +1,6 @@
 # OPSPACE_PCH: one precompiled header for every test program (tests/ and the plugins' own tests):
 # GoogleTest, Eigen and the standard headers most tests include (tests/pch/test_pch.hpp), parsed
-# once instead of in each of about 120 test sources of each build. opspace_test_pch (a program
+# once instead of in each of about 100 test sources of each build. opspace_test_pch (a program
 # never run, with the compile flags of every test program) builds it; each test program reuses it
 # (REUSE_FROM). GCC refuses a header precompiled with other flags, or with a macro the user does
 # not define the same (so the hosts define none of their own: no OPSPACE_SOURCE_DIR, no
