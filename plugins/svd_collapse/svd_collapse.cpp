@@ -89,7 +89,7 @@ void SvdCollapse::decompose(const Data& data) {
     U_ = svd_.matrixU();
     return;
   }
-  const Mat6 M = Jh * data.A_llt.solve(Jh.transpose());
+  const Mat6 M = Jh * data.A_inv * Jh.transpose();
   eig_.compute(M);  // ascending eigenvalues: reverse to match the SVD's order
   const double a = data.A.trace() / 6.0;
   for (int i = 0; i < 6; ++i) {
@@ -132,7 +132,7 @@ void SvdCollapse::compute(const StrategyInput& in, StrategyOutput& out) {
         c_.blend ? singularityWeight(sigma_[i], c_.th) : (i >= 6 - removed_ ? 1.0 : 0.0);
   if (c_.blend) {
     const Mat6 Jh = H_ * in.data.J_0;
-    const Mat6 M = Jh * in.data.A_llt.solve(Jh.transpose());
+    const Mat6 M = Jh * in.data.A_inv * Jh.transpose();
     spec_.mu.setConstant(c_.blend_damping * M.trace() / 6.0);
   }
   computeCollapsedControl(in, spec_, ws_, c_.fallback, out);

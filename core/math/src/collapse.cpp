@@ -54,7 +54,7 @@ double collapsedSigmaMin(const CollapseWorkspace& ws, unsigned linear_rows, doub
 }
 
 void blendDampingScale(const Data& data, double scale, double& mu_t, double& mu_r) {
-  const Mat6 Ainv_Jt = data.A_llt.solve(data.J_0.transpose());
+  const Mat6 Ainv_Jt = data.A_inv * data.J_0.transpose();
   const Vec6 diag = data.J_0.cwiseProduct(Ainv_Jt.transpose()).rowwise().sum();  // of J A^-1 J^T
   mu_t = scale * diag.head<3>().mean();
   mu_r = scale * diag.tail<3>().mean();

@@ -1,6 +1,9 @@
 #include "opspace/math/osc.hpp"
 
+#include <cassert>
+
 #include "opspace/math/so3.hpp"
+#include "opspace/math/spd_inverse.hpp"
 
 namespace opspace {
 
@@ -31,37 +34,77 @@ void OscWorkspace::resize(int k) {
 }
 
 namespace {
-// Factors Lambda^-1 (already formed in ws.Lambda_inv) and derives Lambda and Jbar.
-SolveStatus factorTaskInertia(OscWorkspace& ws, double rcond_min) {
-  const int k = ws.rows();
-  ws.llt.compute(ws.Lambda_inv);
-  ws.rcond = ws.llt.info() == Eigen::Success ? ws.llt.rcond() : 0.0;
-  if (ws.llt.info() != Eigen::Success || !(ws.rcond >= rcond_min)) {
-    ws.Lambda.setZero(k, k);
-    ws.Jbar.setZero(6, k);
+
+// Lambda^-1 = J A^-1 J^T + diag(damping), then Lambda and Jbar = A^-1 J^T Lambda, at a
+// compile-time row count K (fixed-size products, unrolled). rcond: the exact 1-norm reciprocal
+// condition 1 / (|Lambda^-1|_1 |Lambda|_1) of Lambda^-1.
+template <int K>
+SolveStatus computeTaskInertiaK(const Data& data, OscWorkspace& ws, const double* damping,
+                                double rcond_min) {
+  using MatK = Eigen::Matrix<double, K, K>;
+  ws.Ainv_Jt.resize(6, K);  // fixed maximum sizes: no allocation
+  ws.Lambda_inv.resize(K, K);
+  ws.Lambda.resize(K, K);
+  ws.Jbar.resize(6, K);
+  const Eigen::Map<const Eigen::Matrix<double, K, 6>> J(ws.J.data());
+  Eigen::Map<Eigen::Matrix<double, 6, K>> Ainv_Jt(ws.Ainv_Jt.data());
+  Ainv_Jt.noalias() = data.A_inv.lazyProduct(J.transpose());
+  MatK Lambda_inv;
+  Lambda_inv.noalias() = J.lazyProduct(Ainv_Jt);
+  for (int r = 0; r < K; ++r) Lambda_inv(r, r) += damping[r];
+  Eigen::Map<MatK>(ws.Lambda_inv.data()) = Lambda_inv;
+  MatK L, Lambda = MatK::Zero();
+  ws.rcond = 0.0;
+  if (computeCholeskyLower<K>(Lambda_inv, L)) {
+    computeInverseFromCholesky<K>(L, Lambda);
+    ws.rcond = 1.0 / (Lambda_inv.cwiseAbs().colwise().sum().maxCoeff() *
+                      Lambda.cwiseAbs().colwise().sum().maxCoeff());
+  }
+  if (!(ws.rcond >= rcond_min)) {
+    ws.Lambda.setZero(K, K);
+    ws.Jbar.setZero(6, K);
     return SolveStatus::kSingular;
   }
-  ws.Lambda.setIdentity(k, k);
-  ws.llt.solveInPlace(ws.Lambda);
-  ws.Jbar.noalias() = ws.Ainv_Jt * ws.Lambda;
+  Eigen::Map<MatK>(ws.Lambda.data()) = Lambda;
+  Eigen::Map<Eigen::Matrix<double, 6, K>>(ws.Jbar.data()).noalias() = Ainv_Jt.lazyProduct(Lambda);
   return SolveStatus::kOk;
 }
+
+SolveStatus dispatchTaskInertia(const Data& data, OscWorkspace& ws, const double* damping,
+                                double rcond_min) {
+  switch (ws.rows()) {
+    case 1:
+      return computeTaskInertiaK<1>(data, ws, damping, rcond_min);
+    case 2:
+      return computeTaskInertiaK<2>(data, ws, damping, rcond_min);
+    case 3:
+      return computeTaskInertiaK<3>(data, ws, damping, rcond_min);
+    case 4:
+      return computeTaskInertiaK<4>(data, ws, damping, rcond_min);
+    case 5:
+      return computeTaskInertiaK<5>(data, ws, damping, rcond_min);
+    case 6:
+      return computeTaskInertiaK<6>(data, ws, damping, rcond_min);
+    default:
+      break;
+  }
+  assert(false && "a task has 1 to 6 rows");
+  return SolveStatus::kSingular;
+}
+
 }  // namespace
 
 SolveStatus computeTaskInertia(const Data& data, OscWorkspace& ws, double damping_sq,
                                double rcond_min) {
-  ws.Ainv_Jt = data.A_llt.solve(ws.J.transpose());
-  ws.Lambda_inv.noalias() = ws.J * ws.Ainv_Jt;
-  ws.Lambda_inv.diagonal().array() += damping_sq;
-  return factorTaskInertia(ws, rcond_min);
+  const double damping[6] = {damping_sq, damping_sq, damping_sq,
+                             damping_sq, damping_sq, damping_sq};
+  return dispatchTaskInertia(data, ws, damping, rcond_min);
 }
 
 SolveStatus computeTaskInertia(const Data& data, OscWorkspace& ws, const TaskVector& damping,
                                double rcond_min) {
-  ws.Ainv_Jt = data.A_llt.solve(ws.J.transpose());
-  ws.Lambda_inv.noalias() = ws.J * ws.Ainv_Jt;
-  ws.Lambda_inv.diagonal() += damping;
-  return factorTaskInertia(ws, rcond_min);
+  assert(damping.size() == ws.rows());
+  return dispatchTaskInertia(data, ws, damping.data(), rcond_min);
 }
 
 Vec6 computeNullSpaceTorque(const OscWorkspace& ws, const Vec6& gamma0) {

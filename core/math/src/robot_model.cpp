@@ -1,10 +1,12 @@
 #include "opspace/math/robot_model.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include <Eigen/Eigenvalues>
 
 #include "opspace/math/singular_values.hpp"
+#include "opspace/math/spd_inverse.hpp"
 
 namespace opspace {
 
@@ -57,6 +59,39 @@ Vec6 backwardPass(const Model& model, Data& data, const Vec6& qdd) {
   return tau;
 }
 
+// S(r) = |r|^2 E - r r^T: the inertia of a unit point mass at r about the origin.
+Mat3 pointInertia(const Vec3& r) {
+  return r.squaredNorm() * Mat3::Identity() - r * r.transpose();
+}
+
+// A and g by composite rigid bodies, in frame {0}. C_i = links i..6 with mass m, centre c and
+// inertia I about c. Unit q_j'' (j <= i, zero speed) turns C_i about (p_j, z_j): its centre
+// accelerates at z_j x (c - p_j), so the moment about p_i is n = I z_j + m (c - p_i) x (z_j x
+// (c - p_j)) and A_ij = z_i . n. Gravity: g_i = z_i . ((c - p_i) x (-m g0)).
+void computeCompositeInertia(const Model& model, Data& data) {
+  double m = 0.0;
+  Vec3 c = Vec3::Zero();
+  Mat3 I = Mat3::Zero();
+  data.A = model.armature.asDiagonal();
+  for (int i = kDof - 1; i >= 0; --i) {
+    const std::size_t k = static_cast<std::size_t>(i);
+    const double m_i = model.joints[k].mass_kg, m_new = m + m_i;
+    const Vec3 c_new = m_new > 0.0 ? Vec3((m * c + m_i * data.c[k]) / m_new) : data.c[k];
+    I += m * pointInertia(c - c_new) + data.I_0[k] + m_i * pointInertia(data.c[k] - c_new);
+    m = m_new;
+    c = c_new;
+    const Vec3 r_i = c - data.p[k];
+    // z_i . n = (I z_i) . z_j + (m z_i x r_i) . (z_j x (c - p_j)), I being symmetric.
+    const Vec3 Iz = I * data.z[k], mzr = m * data.z[k].cross(r_i);
+    for (int j = 0; j <= i; ++j) {
+      const std::size_t l = static_cast<std::size_t>(j);
+      data.A(i, j) += Iz.dot(data.z[l]) + mzr.dot(data.z[l].cross(c - data.p[l]));
+      if (j < i) data.A(j, i) = data.A(i, j);
+    }
+    data.g[i] = data.z[k].dot(r_i.cross(-m * model.gravity));
+  }
+}
+
 }  // namespace
 
 Model::Model(const RobotDescription& d) : description(d) {
@@ -87,8 +122,6 @@ Data::Data(const Model& /*model*/) {
   for (std::size_t i = 0; i < static_cast<std::size_t>(kDof); ++i) {
     z[i] = p[i] = c[i] = w[i] = wd[i] = a_origin[i] = a_com[i] = f[i] = n[i] = Vec3::Zero();
     I_0[i].setZero();
-    Jv_com[i].setZero();
-    Jw[i].setZero();
   }
   A_llt.compute(Mat6::Identity());
 }
@@ -96,14 +129,25 @@ Data::Data(const Model& /*model*/) {
 void computeForwardKinematics(const Model& model, Data& data, const Vec6& q) {
   data.q = q;
   for (std::size_t i = 0; i < static_cast<std::size_t>(kDof); ++i) {
-    const int k = static_cast<int>(i);
-    data.T_0[i + 1] =
-        data.T_0[i] * model.joints[i].placement * jointMotion(q[k], model.joints[i].d_m);
-    const Mat3& R = data.T_0[i + 1].linear();
+    const ModelJoint& joint = model.joints[i];
+    const double s = std::sin(q[static_cast<int>(i)]), co = std::cos(q[static_cast<int>(i)]);
+    // ^{i-1}T_i = placement Rz(q) Tz(d): R = P Rz(q), t = t_P + d P e_z.
+    const Mat3& P = joint.placement.linear();
+    Mat3 R_local;
+    R_local.col(0) = co * P.col(0) + s * P.col(1);
+    R_local.col(1) = co * P.col(1) - s * P.col(0);
+    R_local.col(2) = P.col(2);
+    const Vec3 t_local = joint.placement.translation() + joint.d_m * P.col(2);
+    const Iso3& T_prev = data.T_0[i];
+    Iso3& T = data.T_0[i + 1];
+    T.linear().noalias() = T_prev.linear().lazyProduct(R_local);
+    T.translation().noalias() = T_prev.linear().lazyProduct(t_local);
+    T.translation() += T_prev.translation();
+    const Mat3& R = T.linear();
     data.z[i] = R.col(2);
-    data.p[i] = data.T_0[i + 1].translation();
-    data.c[i] = data.p[i] + R * model.joints[i].com_m;
-    data.I_0[i] = R * model.joints[i].inertia_com_kgm2 * R.transpose();
+    data.p[i] = T.translation();
+    data.c[i] = data.p[i] + R * joint.com_m;
+    data.I_0[i].noalias() = R.lazyProduct(joint.inertia_com_kgm2).lazyProduct(R.transpose());
   }
   data.T_0c.linear() = data.T_0[6].linear();
   data.T_0c.translation() = data.T_0[6].translation();
@@ -129,22 +173,12 @@ void computeJdotQdot(const Model& /*model*/, Data& data, const Vec6& qd) {
 
 void computeDynamics(const Model& model, Data& data, const Vec6& qd) {
   data.qd = qd;
-  // Centre-of-mass Jacobians of every link: A = sum m Jv^T Jv + Jw^T I Jw, g = -sum m Jv^T g0.
-  data.A = model.armature.asDiagonal();
-  data.g.setZero();
-  for (std::size_t i = 0; i < static_cast<std::size_t>(kDof); ++i) {
-    const int k = static_cast<int>(i);
-    for (std::size_t j = 0; j <= i; ++j) {
-      data.Jv_com[i].col(static_cast<int>(j)) = data.z[j].cross(data.c[i] - data.p[j]);
-      data.Jw[i].col(static_cast<int>(j)) = data.z[j];
-    }
-    const auto Jv = data.Jv_com[i].leftCols(k + 1);
-    const auto Jw = data.Jw[i].leftCols(k + 1);
-    data.A.topLeftCorner(k + 1, k + 1).noalias() += model.joints[i].mass_kg * Jv.transpose() * Jv;
-    data.A.topLeftCorner(k + 1, k + 1).noalias() += Jw.transpose() * data.I_0[i] * Jw;
-    data.g.head(k + 1).noalias() -= model.joints[i].mass_kg * Jv.transpose() * model.gravity;
+  computeCompositeInertia(model, data);
+  if (data.A_llt.compute(data.A).info() == Eigen::Success) {
+    computeInverseFromCholesky<kDof>(data.A_llt.matrixL(), data.A_inv);
+  } else {
+    data.A_inv.setConstant(std::numeric_limits<double>::quiet_NaN());
   }
-  data.A_llt.compute(data.A);
   forwardPass(data, qd, Vec6::Zero(), Vec3::Zero());
   data.b = backwardPass(model, data, Vec6::Zero());
 }

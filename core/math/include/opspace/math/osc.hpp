@@ -3,8 +3,6 @@
 // Fixed maximum sizes: nothing here allocates.
 #pragma once
 
-#include <Eigen/Cholesky>
-
 #include "opspace/math/robot_model.hpp"
 #include "opspace/math/task_target.hpp"
 
@@ -39,16 +37,16 @@ struct OscWorkspace {
   TaskMatrix Lambda;        ///< (J A^-1 J^T + damping I)^-1.
   JointTaskMatrix Ainv_Jt;  ///< A^-1 J^T (6 x k).
   JointTaskMatrix Jbar;     ///< A^-1 J^T Lambda (eq. 14).
-  Eigen::LLT<TaskMatrix> llt;
-  double rcond = 0.0;  ///< Reciprocal condition estimate of Lambda^-1.
+  double rcond = 0.0;       ///< 1 / (|Lambda^-1|_1 |Lambda|_1), exact; 0 if Lambda^-1 is not SPD.
 
   void resize(int k);
   int rows() const { return static_cast<int>(J.rows()); }
 };
 
 /// Solves Lambda, Jbar for ws.J at the state in data (needs computeAll): Lambda^-1 = J A^-1 J^T
-/// + damping_sq I, factored with Cholesky. Returns kSingular (and leaves Lambda = 0) when the
-/// factorization fails or its reciprocal condition estimate is below rcond_min.
+/// + damping_sq I, factored with Cholesky (opspace/math/spd_inverse.hpp). Returns kSingular (and
+/// leaves Lambda = 0) when the factorization fails or its 1-norm reciprocal condition is below
+/// rcond_min.
 SolveStatus computeTaskInertia(const Data& data, OscWorkspace& ws, double damping_sq = 0.0,
                                double rcond_min = 1e-12);
 /// The same with a damping per task row: Lambda^-1 = J A^-1 J^T + diag(damping) (k).

@@ -49,17 +49,17 @@ struct Data {
   Iso3 T_0c;
   Mat6 J_0 = Mat6::Zero();  ///< [v; w] of the control point = J_0 q' (rows vx vy vz wx wy wz).
   Vec6 Jdot_qdot_0 =
-      Vec6::Zero();             ///< J_0' q' (classical acceleration of the point, w' of link 6).
-  Vec6 twist_0 = Vec6::Zero();  ///< J_0 q'.
-  Mat6 A = Mat6::Zero();        ///< Joint-space inertia, armature on the diagonal.
-  Eigen::LLT<Mat6> A_llt;       ///< Cholesky factor of A (computeDynamics).
-  Vec6 b = Vec6::Zero();        ///< Coriolis and centrifugal torques b(q, q').
-  Vec6 g = Vec6::Zero();        ///< Gravity torques g(q): A q'' + b + g = tau.
+      Vec6::Zero();               ///< J_0' q' (classical acceleration of the point, w' of link 6).
+  Vec6 twist_0 = Vec6::Zero();    ///< J_0 q'.
+  Mat6 A = Mat6::Zero();          ///< Joint-space inertia, armature on the diagonal.
+  Eigen::LLT<Mat6> A_llt;         ///< Cholesky factor of A (computeDynamics).
+  Mat6 A_inv = Mat6::Identity();  ///< A^-1 = L^-T L^-1 from A_llt (NaN if A is not SPD).
+  Vec6 b = Vec6::Zero();          ///< Coriolis and centrifugal torques b(q, q').
+  Vec6 g = Vec6::Zero();          ///< Gravity torques g(q): A q'' + b + g = tau.
 
   // Recursion workspaces (world frame).
   std::array<Vec3, kDof> z, p, c, w, wd, a_origin, a_com, f, n;
-  std::array<Mat3, kDof> I_0;
-  std::array<Eigen::Matrix<double, 3, kDof>, kDof> Jv_com, Jw;
+  std::array<Mat3, kDof> I_0;  ///< Link i about its centre of mass, world axes.
 };
 
 /// ^0T_i (i = 1..6) and the control-point pose. q: joint angles (rad, 6).
@@ -68,7 +68,9 @@ void computeForwardKinematics(const Model& model, Data& data, const Vec6& q);
 void computeJacobian(const Model& model, Data& data);
 /// J_0' q' and the twist J_0 q' (needs computeJacobian). qd: joint speeds (rad/s, 6).
 void computeJdotQdot(const Model& model, Data& data, const Vec6& qd);
-/// A(q), its Cholesky factor, b(q, q'), g(q) (needs computeForwardKinematics).
+/// A(q) and g(q) by composite rigid bodies (Featherstone, Rigid Body Dynamics Algorithms, sec.
+/// 6.2, in frame {0}), A's Cholesky factor and A^-1, b(q, q') by Newton-Euler at q'' = 0 (needs
+/// computeForwardKinematics). qd: joint speeds (rad/s, 6).
 void computeDynamics(const Model& model, Data& data, const Vec6& qd);
 /// Everything above, in order: what a controller calls once per cycle.
 void computeAll(const Model& model, Data& data, const Vec6& q, const Vec6& qd);
