@@ -26,8 +26,8 @@ foreach(dir IN LISTS plugin_dirs)
 endforeach()
 
 opspace_add_test(test_validation SOURCES test_malformed.cpp test_shipped_configs.cpp
-                 test_command_line.cpp
-                 LIBS opspace_process)
+                 test_command_line.cpp test_yaml_tree.cpp
+                 LIBS opspace_process opspace_config)
 target_compile_definitions(test_validation PRIVATE OPSPACE_EXE="$<TARGET_FILE:opspace>"
                            OPSPACE_VALIDATION_PLUGIN_DIR="${VALIDATION_PLUGIN_DIR}")
 add_dependencies(test_validation opspace ${SHIPPED_PLUGINS} ${VALIDATION_PLUGINS})

@@ -12,6 +12,7 @@
 #include <yaml-cpp/parser.h>
 
 #include "opspace/math/error.hpp"
+#include "yaml_tree.hpp"
 
 namespace opspace::yaml_guard {
 
@@ -113,21 +114,26 @@ class BudgetBuffer final : public std::streambuf {
   bool exceeded_ = false;
 };
 
-/// The first pass over the parser's events, before the node tree is built.
+/// The checks of each parser event, made before the event is handed on to the tree builder.
 class StructureGuard final : public YAML::EventHandler {
  public:
-  StructureGuard(std::string file, BudgetBuffer& buffer)
-      : file_(std::move(file)), buffer_(buffer) {}
-  void OnDocumentStart(const YAML::Mark& m) override { buffer_.seen(m.pos); }
-  void OnDocumentEnd() override {}
+  StructureGuard(std::string file, BudgetBuffer& buffer, TreeBuilder& tree)
+      : file_(std::move(file)), buffer_(buffer), tree_(tree) {}
+  void OnDocumentStart(const YAML::Mark& m) override {
+    buffer_.seen(m.pos);
+    tree_.OnDocumentStart(m);
+  }
+  void OnDocumentEnd() override { tree_.OnDocumentEnd(); }
   void OnNull(const YAML::Mark& m, YAML::anchor_t a) override {
     node(m, nullptr);
     leaf(m, a);
+    tree_.OnNull(m, a);
   }
-  void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t a,
+  void OnScalar(const YAML::Mark& m, const std::string& tag, YAML::anchor_t a,
                 const std::string& value) override {
     node(m, &value);
     leaf(m, a);
+    tree_.OnScalar(m, tag, a, value);
   }
   void OnAlias(const YAML::Mark& m, YAML::anchor_t a) override {
     node(m, nullptr);
@@ -139,17 +145,26 @@ class StructureGuard final : public YAML::EventHandler {
     const std::size_t n = a < sizes_.size() ? sizes_[a] : 1;
     aliased_ = aliased_ || n > 1;
     add(m, n);
+    tree_.OnAlias(m, a);
   }
-  void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t a,
-                       YAML::EmitterStyle::value) override {
+  void OnSequenceStart(const YAML::Mark& m, const std::string& tag, YAML::anchor_t a,
+                       YAML::EmitterStyle::value style) override {
     start(m, a, false);
+    tree_.OnSequenceStart(m, tag, a, style);
   }
-  void OnSequenceEnd() override { end(); }
-  void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t a,
-                  YAML::EmitterStyle::value) override {
+  void OnSequenceEnd() override {
+    end();
+    tree_.OnSequenceEnd();
+  }
+  void OnMapStart(const YAML::Mark& m, const std::string& tag, YAML::anchor_t a,
+                  YAML::EmitterStyle::value style) override {
     start(m, a, true);
+    tree_.OnMapStart(m, tag, a, style);
   }
-  void OnMapEnd() override { end(); }
+  void OnMapEnd() override {
+    end();
+    tree_.OnMapEnd();
+  }
 
  private:
   struct Frame {
@@ -249,6 +264,7 @@ class StructureGuard final : public YAML::EventHandler {
 
   std::string file_;
   BudgetBuffer& buffer_;
+  TreeBuilder& tree_;
   std::vector<Frame> open_;
   std::vector<std::size_t> sizes_;
   std::size_t total_ = 0;
@@ -288,7 +304,7 @@ std::string syntaxMessage(const YAML::Exception& e, const std::string& text,
   return where + ": YAML syntax error: " + e.msg;
 }
 
-void checkEvents(const std::string& text, const std::string& file) {
+YAML::Node parse(const std::string& text, const std::string& file) {
   BudgetBuffer buffer(text);
   std::istream in(&buffer);
   auto held = [&] {
@@ -299,9 +315,10 @@ void checkEvents(const std::string& text, const std::string& file) {
                        " YAML tokens (words and indicators) in one flow collection or line, got "
                        "more");
   };
+  TreeBuilder tree;
   try {
     YAML::Parser parser(in);
-    StructureGuard guard(file, buffer);
+    StructureGuard guard(file, buffer, tree);
     parser.HandleNextDocument(guard);
   } catch (const YAML::Exception& e) {
     if (buffer.exceeded()) throw held();
@@ -311,6 +328,7 @@ void checkEvents(const std::string& text, const std::string& file) {
     throw;
   }
   if (buffer.exceeded()) throw held();
+  return tree.root();
 }
 
 }  // namespace opspace::yaml_guard

@@ -1,4 +1,5 @@
-// The checks of a YAML text before its node tree is built (yaml_util.cpp), so that any input
+// The parse of a YAML text with checks on each event as its node tree is built (yaml_util.cpp,
+// yaml_tree.hpp: one parse for checks and tree), so that any input
 // within kMaxInputBytes parses in bounded time and memory with a message that says which limit
 // it passed, and a file the tree would silently misread (a duplicate key: yaml-cpp keeps the
 // first) is refused. Each failure is one line "<file>:<line>: [key '<path>': ]<message>".
@@ -8,6 +9,7 @@
 #include <string>
 
 #include <yaml-cpp/exceptions.h>
+#include <yaml-cpp/node/node.h>
 
 namespace opspace::yaml_guard {
 
@@ -29,10 +31,11 @@ constexpr std::size_t kMaxKeyChars = 1024;
 constexpr std::size_t kMaxPendingTokens = 200000;
 constexpr const char* kIndicators = "[]{},:?-&*!|>'\"%#";
 
-/// A pass over the parser's events that refuses nesting, entries, nodes, key lengths and held
-/// tokens beyond the limits above, an alias inside the node it names (a cycle, which would make
-/// every later walk of the tree recurse forever), and a key given twice in one map.
-void checkEvents(const std::string& text, const std::string& file);
+/// The document's node tree (an invalid node when the text holds none), from one pass over the
+/// parser's events that refuses nesting, entries, nodes, key lengths and held tokens beyond the
+/// limits above, an alias inside the node it names (a cycle, which would make every later walk
+/// of the tree recurse forever), and a key given twice in one map, each before the tree grows.
+YAML::Node parse(const std::string& text, const std::string& file);
 
 /// The message of a yaml-cpp error: its line, with "nesting deeper than" for its depth limit and
 /// the key-length limit for a key too long to be one.

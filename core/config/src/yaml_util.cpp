@@ -20,13 +20,7 @@ YamlNode parse(const std::string& text, const std::string& file) {
   if (text.size() > kMaxInputBytes)
     throw ConfigError(file + ": expected an input of at most 16 MiB, got " +
                       std::to_string(text.size()) + " bytes");
-  yaml_guard::checkEvents(text, file);  // bounded, before the tree is built
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw ConfigError(yaml_guard::syntaxMessage(e, text, file));
-  }
+  const YAML::Node root = yaml_guard::parse(text, file);  // bounded, checked as it is built
   if (!root || root.IsNull()) throw ConfigError(file + ": empty document, expected a YAML map");
   if (!root.IsMap()) {
     YamlNode n(root, file, "");
