@@ -1,10 +1,11 @@
 # opspace_perf: Google Benchmark timings of the model update and of each strategy's compute,
 # at a regular and a singular (wrist lock) state, with heap allocations per iteration; the plant
 # (one 1 ms period against the bare Simbody chain) and whole runs (plant_perf.cpp); the plant
-# engines' control period and an ideal 4 s run in each (perf_engines.cpp).
+# engines' control period and an ideal 4 s run in each (perf_engines.cpp); the in-process parts of
+# a run's start-up: YAML, robot and scenario loading, plant construction (perf_startup.cpp).
 find_package(benchmark REQUIRED)
 
-add_executable(opspace_perf perf_main.cpp plant_perf.cpp perf_engines.cpp)
+add_executable(opspace_perf perf_main.cpp plant_perf.cpp perf_engines.cpp perf_startup.cpp)
 target_link_libraries(opspace_perf PRIVATE opspace_config opspace_runner opspace_plant
                       opspace_alloc_counter opspace_warnings ${Simbody_LIBRARIES})
 # plant_perf.cpp builds the bare chain from the plant's own system builder (sim/plant/src) and includes

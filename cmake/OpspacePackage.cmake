@@ -4,6 +4,8 @@
 #                                         brings opspace::puma and opspace::math)
 #   P/lib/libopspace_config.so            the YAML layer of the program (not exported)
 #   P/lib/opspace/plugins/opspace_*.so    the bundled plugins (install rule in opspace_add_plugin)
+#   P/lib/opspace/modules/opspace_*.so    the program's modules, loaded on demand: the engines, the
+#                                         viewer, the sweep merge (rule in opspace_add_module)
 #   P/include/opspace/...                 the public headers
 #   P/share/opspace/{robots,configs,scripts/report.py}, python/opspace_report (the report)
 #   P/share/doc/opspace/                  writing-plugins.md, notation.md, scenario-config.md,

@@ -1,9 +1,13 @@
-# opspace_runner: the closed loop (plant <-> controller), metrics, trace and run files.
+# opspace_runner_core: the closed loop (plant <-> controller), metrics, trace and run files, on
+# the plant's interface only. opspace_runner: with both engines linked in (tests, benchmarks);
+# the program links the core and loads the engine a run names (sim/plant, opspace_plant_modules).
 file(GLOB OPSPACE_RUNNER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-add_library(opspace_runner STATIC ${OPSPACE_RUNNER_SOURCES})
-target_include_directories(opspace_runner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(opspace_runner PUBLIC opspace_config opspace_plant opspace_process
+add_library(opspace_runner_core STATIC ${OPSPACE_RUNNER_SOURCES})
+target_include_directories(opspace_runner_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(opspace_runner_core PUBLIC opspace_config opspace_plant_api opspace_process
                       spdlog::spdlog PRIVATE opspace_warnings)
+add_library(opspace_runner INTERFACE)
+target_link_libraries(opspace_runner INTERFACE opspace_runner_core opspace_plant)
 # The source revision in provenance (opspaceRevision()), read at every build, not at configure
 # time: the target rewrites revision.cpp only when `git describe` changed, so then only that file
 # recompiles and the programs relink.
@@ -13,5 +17,5 @@ add_custom_target(opspace_revision
           -P ${CMAKE_SOURCE_DIR}/cmake/Revision.cmake
   BYPRODUCTS ${OPSPACE_REVISION_CPP}
   COMMENT "Source revision for provenance" VERBATIM)
-target_sources(opspace_runner PRIVATE ${OPSPACE_REVISION_CPP})
-add_dependencies(opspace_runner opspace_revision)
+target_sources(opspace_runner_core PRIVATE ${OPSPACE_REVISION_CPP})
+add_dependencies(opspace_runner_core opspace_revision)

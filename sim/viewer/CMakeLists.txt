@@ -1,25 +1,26 @@
 # opspace_viewer: the Simbody visualizer of a run (`opspace run --visualize`, `opspace snapshot`),
-# its pictures and the X server it may need. Draws the plant's own Simbody system (puma_system).
-add_library(opspace_viewer STATIC
-  src/viewer.cpp
-  src/window_capture.cpp
-  src/png_file.cpp
-  src/x11_tools.cpp
-)
+# its pictures and the X server it may need. The program's side (Viewer, which loads the module
+# opspace_simbody_viewer.so at its first use, and the X tools) is Simbody-free; the module draws
+# the plant's own Simbody system (puma_system).
+add_library(opspace_viewer STATIC src/viewer_proxy.cpp src/x11_tools.cpp)
 add_library(opspace::viewer ALIAS opspace_viewer)
 target_include_directories(opspace_viewer PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-target_include_directories(opspace_viewer PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../plant/src)
-target_include_directories(opspace_viewer SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})
+target_link_libraries(opspace_viewer PUBLIC opspace_plant_api opspace_puma
+                      PRIVATE opspace_modules opspace_process opspace_warnings)
 # The viewer's pictures: read from the X server (libX11, which libsimbody-dev brings) and written
 # with libpng (scripts/deps).
 find_package(X11 REQUIRED)
 find_package(PNG REQUIRED)
-target_link_libraries(opspace_viewer PUBLIC opspace_plant opspace_puma
-                      PRIVATE ${Simbody_LIBRARIES} X11::X11 PNG::PNG opspace_process spdlog::spdlog
-                              opspace_warnings)
-target_compile_options(opspace_viewer PRIVATE -UNDEBUG)
+opspace_add_module(simbody_viewer
+  SOURCES src/viewer.cpp src/window_capture.cpp src/png_file.cpp src/x11_tools.cpp
+  LIBS opspace_plant_simbody opspace_puma ${Simbody_LIBRARIES} X11::X11 PNG::PNG opspace_process
+       spdlog::spdlog)
+target_include_directories(opspace_simbody_viewer PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                                          ${CMAKE_CURRENT_SOURCE_DIR}/../plant/src)
+target_include_directories(opspace_simbody_viewer SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})
+target_compile_options(opspace_simbody_viewer PRIVATE -UNDEBUG)
 
 # The viewer's program, simbody-visualizer (Debian: libsimbody3.7, in Simbody_VIZ_DIR). Debian's
 # SimTKsimbody was built without NDEBUG, so its Visualizer looks for "simbody-visualizer_d",
@@ -31,8 +32,10 @@ find_program(OPSPACE_SIMBODY_VISUALIZER simbody-visualizer HINTS ${Simbody_VIZ_D
              /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/simbody/libexec)
 if(OPSPACE_SIMBODY_VISUALIZER)
   get_filename_component(OPSPACE_SIMBODY_VISUALIZER_REAL "${OPSPACE_SIMBODY_VISUALIZER}" REALPATH)
-  target_compile_definitions(opspace_viewer PRIVATE
-    OPSPACE_SIMBODY_VISUALIZER="${OPSPACE_SIMBODY_VISUALIZER_REAL}")
+  foreach(_t IN ITEMS opspace_viewer opspace_simbody_viewer)
+    target_compile_definitions(${_t} PRIVATE
+      OPSPACE_SIMBODY_VISUALIZER="${OPSPACE_SIMBODY_VISUALIZER_REAL}")
+  endforeach()
   add_executable(opspace_visualizer_launcher src/visualizer_launcher.cpp)
   set_target_properties(opspace_visualizer_launcher PROPERTIES OUTPUT_NAME simbody-visualizer_d
                         RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

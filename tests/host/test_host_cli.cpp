@@ -75,6 +75,28 @@ class Cli : public ::testing::Test {
   fs::path root_;
 };
 
+// The program loads an engine from <its folder>/../lib/opspace/modules at the run: a copy of it
+// elsewhere has none, and says so in one line naming the module and the folder, writing nothing.
+TEST_F(Cli, AMissingEngineModuleIsAOneLineErrorNamingItAndTheFolder) {
+  fs::create_directories(root_ / "copy" / "bin");
+  const fs::path exe = root_ / "copy" / "bin" / "opspace";
+  fs::copy_file(kExe, exe);
+  const std::string searched =
+      (fs::canonical(root_) / "copy" / "lib" / "opspace" / "modules").string();
+  for (const std::string& engine : {std::string("simbody"), std::string("mujoco")}) {
+    const std::string f = write("cfg/" + engine + ".yaml",
+                                scenario("{name: osc_plain}", "plant: {engine: " + engine + "}\n"));
+    const fs::path out = root_ / ("out_" + engine);
+    const ProcessResult r =
+        test::runProcess({exe.string(), "run", f, "--out", out.string(), "-q"}, root_.string());
+    EXPECT_EQ(r.exitCode(), 1) << r.how();
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_HAS(r.err,
+               "cannot load module opspace_" + engine + "_engine.so (searched " + searched + "): ");
+    EXPECT_FALSE(fs::exists(out)) << out;
+  }
+}
+
 // cwd is not the file's folder: the relative path resolves against the scenario file only.
 TEST_F(Cli, PluginPathIsRelativeToTheScenarioFile) {
   EXPECT_EQ(validateError("{name: lib/opspace_test_good.so}"), "");

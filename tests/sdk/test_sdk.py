@@ -103,6 +103,10 @@ class Install(SdkTest):
                     "lib/libopspace_plugin.so", "lib/libopspace_config.so",
                     "lib/opspace/plugins/opspace_osc_plain.so",
                     "lib/opspace/plugins/opspace_row_collapse.so",
+                    "lib/opspace/modules/opspace_simbody_engine.so",
+                    "lib/opspace/modules/opspace_mujoco_engine.so",
+                    "lib/opspace/modules/opspace_simbody_viewer.so",
+                    "lib/opspace/modules/opspace_sweep_merge.so",
                     "include/opspace/plugin/register.hpp", "include/opspace/math/osc.hpp",
                     "share/opspace/robots/puma560/puma560.yaml",
                     "share/opspace/configs/scenarios/nonsingular.yaml",
@@ -137,6 +141,14 @@ class Install(SdkTest):
         p = self.ok(run([os.path.join(moved, "bin", "opspace"), "plugins", "--describe",
                          "osc_plain"]), "moved describe")
         self.assertIn("file: " + os.path.join(moved_plugins, "opspace_osc_plain.so"), p.stdout)
+        # Its engine modules too (lib/opspace/modules beside the moved program): one cycle each.
+        for engine in ["simbody", "mujoco"]:
+            one = os.path.join(ROOT, f"one_{engine}.yaml")
+            with open(one, "w") as f:
+                f.write(f"base: {os.path.join(moved, 'share/opspace/configs/scenarios/nonsingular.yaml')}"
+                        f"\nduration_s: 0.001\nplant: {{engine: {engine}}}\n")
+            self.ok(run([os.path.join(moved, "bin", "opspace"), "run", one, "--out",
+                         os.path.join(ROOT, f"one_{engine}"), "-q"]), f"moved run {engine}")
         shutil.rmtree(moved)
         # Its data: share/opspace, not the source tree.
         p = self.ok(run([OPSPACE, "bench", "--help"]), "opspace bench --help")

@@ -1,3 +1,4 @@
+// The sweep merge in its module, opspace_sweep_merge.so (with SQLite, which only it uses).
 #include "opspace/sweep/merge.hpp"
 
 #include <ctime>
@@ -11,10 +12,10 @@
 #include <sqlite3.h>
 
 #include "opspace/math/error.hpp"
-#include "opspace/process/children.hpp"
 #include "opspace/runner/closed_loop.hpp"
 #include "opspace/runner/metrics.hpp"
 #include "opspace/sweep/run_config.hpp"
+#include "sweep_merge_entry.hpp"
 
 namespace opspace::sweep {
 
@@ -270,10 +271,9 @@ MergeSummary mergeSweep(const SweepMeta& m) {
   return sum;
 }
 
-void writeReport(const SweepMeta& m, const std::string& script) {
-  if (runChild({"/usr/bin/python3", script, m.dir}) != 0)
-    throw ConfigError("the sweep report failed (/usr/bin/python3 " + script + " " + m.dir +
-                      "); the database and summary.csv are in " + m.dir);
-}
-
 }  // namespace opspace::sweep
+
+extern "C" __attribute__((visibility("default"))) void opspace_merge_sweep(
+    const opspace::sweep::SweepMeta& m, opspace::sweep::MergeSummary& summary) {
+  summary = opspace::sweep::mergeSweep(m);
+}

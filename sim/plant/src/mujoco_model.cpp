@@ -6,7 +6,7 @@
 #include <memory>
 #include <stdexcept>
 
-#include "puma_system.hpp"  // kTinyMassKg: the same stand-in mass as the Simbody plant
+#include "link_mass.hpp"
 
 namespace opspace::sim {
 namespace {
@@ -90,7 +90,7 @@ mjModel* compileMujocoModel(const std::string& xml) {
   std::memcpy(vfs->filedata[k], xml.data(), xml.size());
   char error[1024] = "";
   mjModel* m = mj_loadXML(name, vfs.get(), error, sizeof error);
-  mj_deleteVFS(vfs.get());
+  mj_deleteFileVFS(vfs.get(), name);  // not mj_deleteVFS: it zeroes all 2 MB
   if (!m) throw std::invalid_argument(std::string("plant: MuJoCo refused the model: ") + error);
   return m;
 }

@@ -6,7 +6,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "joint_friction.hpp"
+#include "engines.hpp"
+#include "friction_law.hpp"
 #include "mujoco_model.hpp"
 
 namespace opspace::sim {
@@ -198,6 +199,12 @@ double MujocoPlant::potentialEnergy() const {
 
 long MujocoPlant::integratorSteps() const {
   return steps_;
+}
+
+std::unique_ptr<PlantEngine> makeMujocoPlant(const RobotDescription& description,
+                                             const PlantOptions& options,
+                                             const MujocoOptions& mujoco) {
+  return std::make_unique<MujocoPlant>(description, options, mujoco);
 }
 
 }  // namespace opspace::sim

@@ -7,14 +7,11 @@
 #include <Simbody.h>
 #include <Eigen/Core>
 
+#include "link_mass.hpp"
 #include "opspace/math/robot_description.hpp"
 #include "opspace/plant/plant.hpp"
 
 namespace opspace::sim {
-
-/// Mass given to a link described with zero mass (AKB link 1): Simbody drops the inertia of a
-/// massless body. It sits on the link's own joint axis, so on link 1 it has no dynamic effect.
-inline constexpr double kTinyMassKg = 1e-6;
 
 struct PumaSystem {
   SimTK::MultibodySystem system;

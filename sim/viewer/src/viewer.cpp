@@ -31,6 +31,7 @@
 #include "opspace/process/children.hpp"
 #include "png_file.hpp"
 #include "puma_system.hpp"
+#include "viewer_backend.hpp"
 #include "window_capture.hpp"
 
 namespace opspace::sim {
@@ -313,15 +314,24 @@ pid_t childRunning(const std::string& program) {
 
 }  // namespace
 
-std::string visualizerProgram() {
-#ifdef OPSPACE_SIMBODY_VISUALIZER
-  return OPSPACE_SIMBODY_VISUALIZER;
-#else
-  return "";
-#endif
-}
+/// Viewer's implementation, which the program reaches through the module's entry point (below).
+class SimbodyViewer final : public ViewerBackend {
+ public:
+  SimbodyViewer(const RobotDescription& description, const ViewerOptions& options);
+  ~SimbodyViewer() override;
+  void observe(const ViewFrame& frame) override;
+  void draw(const ViewFrame& frame) override;
+  void setTrail(const std::vector<Vec3>& positions) override;
+  void finish(double hold_s) override;
+  void setScene(const std::string& title, const std::vector<Vec3>& desired_path) override;
+  void saveImage(const std::string& png_path) override;
 
-struct Viewer::Impl {
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+struct SimbodyViewer::Impl {
   RobotDescription description;
   ViewerOptions options;
   Sizes sizes;
@@ -408,7 +418,7 @@ struct Viewer::Impl {
   RgbImage drawnPicture();
 };
 
-void Viewer::Impl::addBodyGeometry() {
+void SimbodyViewer::Impl::addBodyGeometry() {
   const Sizes& z = sizes;
   SimTK::Visualizer& v = *viz;
   const SimTK::MobilizedBodyIndex ground = ps->matter.Ground().getMobilizedBodyIndex();
@@ -480,7 +490,7 @@ void Viewer::Impl::addBodyGeometry() {
                       .setColor(kLinkColor));
 }
 
-Viewer::Viewer(const RobotDescription& description, const ViewerOptions& options)
+SimbodyViewer::SimbodyViewer(const RobotDescription& description, const ViewerOptions& options)
     : impl_(std::make_unique<Impl>()) {
   Impl& d = *impl_;
   const std::string problem = displayProblem();
@@ -547,7 +557,7 @@ Viewer::Viewer(const RobotDescription& description, const ViewerOptions& options
   v.addDecorationGenerator(new OverlayGenerator(&d.overlay, d.ps.get(), d.sizes));
 }
 
-Viewer::~Viewer() {
+SimbodyViewer::~SimbodyViewer() {
   if (impl_->viz) {
     try {
       impl_->viz.reset();  // asks the program to shut down
@@ -558,7 +568,7 @@ Viewer::~Viewer() {
   std::signal(SIGPIPE, impl_->old_sigpipe);
 }
 
-void Viewer::observe(const ViewFrame& frame) {
+void SimbodyViewer::observe(const ViewFrame& frame) {
   Impl& d = *impl_;
   if (!d.alive) return;
   if (!d.started) {
@@ -576,16 +586,16 @@ void Viewer::observe(const ViewFrame& frame) {
   d.drawNow(frame);
 }
 
-void Viewer::draw(const ViewFrame& frame) {
+void SimbodyViewer::draw(const ViewFrame& frame) {
   impl_->drawNow(frame);
 }
 
-void Viewer::setTrail(const std::vector<Vec3>& positions) {
+void SimbodyViewer::setTrail(const std::vector<Vec3>& positions) {
   impl_->overlay.trail = positions;
   if (!positions.empty()) impl_->overlay.trail.pop_back();  // drawNow appends the frame's own
 }
 
-void Viewer::finish(double hold_s) {
+void SimbodyViewer::finish(double hold_s) {
   Impl& d = *impl_;
   if (!d.alive || !d.overlay.have_frame) return;
   const ViewFrame last = d.overlay.frame;
@@ -594,7 +604,7 @@ void Viewer::finish(double hold_s) {
   std::this_thread::sleep_for(std::chrono::duration<double>(hold_s));
 }
 
-void Viewer::setScene(const std::string& title, const std::vector<Vec3>& desired_path) {
+void SimbodyViewer::setScene(const std::string& title, const std::vector<Vec3>& desired_path) {
   Impl& d = *impl_;
   d.overlay = Overlay{};
   d.overlay.title = title;
@@ -630,7 +640,7 @@ double since(Clock::time_point t0) {
 /// sent while it waits. So when the k-th copy of one scene has been sent, copy k-2 has been
 /// drawn and every draw before it swapped onto the window: with 5 copies, copy 2 (or a later
 /// one, the same pixels) is on the window, drawn after any resize the first one missed.
-void Viewer::Impl::sendAndWaitDrawn() {
+void SimbodyViewer::Impl::sendAndWaitDrawn() {
   constexpr int kCopies = 5;
   overlay.padding = paddingLines();
   try {
@@ -644,7 +654,7 @@ void Viewer::Impl::sendAndWaitDrawn() {
 }
 
 /// The visualizer's window, found by its title (set at its first drawn scene) and sized.
-unsigned long Viewer::Impl::pictureWindow() {
+unsigned long SimbodyViewer::Impl::pictureWindow() {
   if (window != 0) return window;
   if (!capture) capture = std::make_unique<WindowCapture>();
   const auto start = Clock::now();
@@ -667,7 +677,7 @@ unsigned long Viewer::Impl::pictureWindow() {
 /// or when no change came within kChangeWait (the same pixels again, or a slow machine). A blank
 /// window (an empty scene, its "View" menu on white) is sent again, for up to kPictureTimeout; then
 /// a one-line error says what was seen.
-RgbImage Viewer::Impl::drawnPicture() {
+RgbImage SimbodyViewer::Impl::drawnPicture() {
   const auto start = Clock::now();
   bool sure = shown.rgb.empty() || camera_moved;
   camera_moved = false;
@@ -691,7 +701,7 @@ RgbImage Viewer::Impl::drawnPicture() {
   }
 }
 
-void Viewer::saveImage(const std::string& png_path) {
+void SimbodyViewer::saveImage(const std::string& png_path) {
   Impl& d = *impl_;
   try {
     if (!d.alive) throw std::runtime_error("the visualizer is not running");
@@ -710,3 +720,8 @@ void Viewer::saveImage(const std::string& png_path) {
 }
 
 }  // namespace opspace::sim
+
+extern "C" __attribute__((visibility("default"))) opspace::sim::ViewerBackend* opspace_make_viewer(
+    const opspace::RobotDescription& description, const opspace::sim::ViewerOptions& options) {
+  return new opspace::sim::SimbodyViewer(description, options);
+}

@@ -88,6 +88,14 @@ bool xServerReachable(const std::string& display) {
 
 }  // namespace
 
+std::string visualizerProgram() {
+#ifdef OPSPACE_SIMBODY_VISUALIZER
+  return OPSPACE_SIMBODY_VISUALIZER;
+#else
+  return "";
+#endif
+}
+
 std::string displayProblem() {
   const char* d = std::getenv("DISPLAY");
   if (d == nullptr || *d == '\0') return "no display (DISPLAY is not set)";
