@@ -12,12 +12,14 @@ namespace opspace {
 
 namespace {
 
-// ^{i-1}T_i = placement * Rz(q) Tz(d).
-Iso3 jointMotion(double q, double d) {
-  Iso3 t = Iso3::Identity();
-  t.linear() = Eigen::AngleAxisd(q, Vec3::UnitZ()).toRotationMatrix();
-  t.translation() = Vec3(0.0, 0.0, d);
-  return t;
+// ^{i-1}T_i = placement Rz(q) Tz(d): R = P Rz(q) from P's columns, t = t_P + d P e_z.
+void computeJointTransform(const ModelJoint& joint, double q, Mat3& R, Vec3& t) {
+  const double s = std::sin(q), c = std::cos(q);
+  const Mat3& P = joint.placement.linear();
+  R.col(0) = c * P.col(0) + s * P.col(1);
+  R.col(1) = c * P.col(1) - s * P.col(0);
+  R.col(2) = P.col(2);
+  t = joint.placement.translation() + joint.d_m * P.col(2);
 }
 
 // Newton-Euler forward pass in frame {0}: angular velocity and acceleration of each link, the
@@ -130,14 +132,9 @@ void computeForwardKinematics(const Model& model, Data& data, const Vec6& q) {
   data.q = q;
   for (std::size_t i = 0; i < static_cast<std::size_t>(kDof); ++i) {
     const ModelJoint& joint = model.joints[i];
-    const double s = std::sin(q[static_cast<int>(i)]), co = std::cos(q[static_cast<int>(i)]);
-    // ^{i-1}T_i = placement Rz(q) Tz(d): R = P Rz(q), t = t_P + d P e_z.
-    const Mat3& P = joint.placement.linear();
     Mat3 R_local;
-    R_local.col(0) = co * P.col(0) + s * P.col(1);
-    R_local.col(1) = co * P.col(1) - s * P.col(0);
-    R_local.col(2) = P.col(2);
-    const Vec3 t_local = joint.placement.translation() + joint.d_m * P.col(2);
+    Vec3 t_local;
+    computeJointTransform(joint, q[static_cast<int>(i)], R_local, t_local);
     const Iso3& T_prev = data.T_0[i];
     Iso3& T = data.T_0[i + 1];
     T.linear().noalias() = T_prev.linear().lazyProduct(R_local);
@@ -213,10 +210,14 @@ Vec6 computeJacobianSingularValues(const Data& data, double length_m) {
 }
 
 Vec3 computeWristCentre(const Model& model, const Vec6& q) {
-  Iso3 t = Iso3::Identity();
-  for (std::size_t i = 0; i < 4; ++i)
-    t = t * model.joints[i].placement * jointMotion(q[static_cast<int>(i)], model.joints[i].d_m);
-  return t.translation();
+  Mat3 R = Mat3::Identity(), R_local;
+  Vec3 p = Vec3::Zero(), t_local;
+  for (std::size_t i = 0; i < 4; ++i) {
+    computeJointTransform(model.joints[i], q[static_cast<int>(i)], R_local, t_local);
+    p += R * t_local;
+    R = R * R_local;
+  }
+  return p;
 }
 
 }  // namespace opspace
