@@ -1,6 +1,9 @@
 // opspace_perf: per-cycle cost of the model update (computeAll) and of each strategy's compute
-// (computeAll + compute, as the closed loop times it), at a regular state and at a wrist-lock
-// singular state. Counter allocs_per_iter: operator new calls per iteration (should be 0).
+// (computeAll + compute, as the closed loop times it), near a regular state and near a wrist-lock
+// singular state. A strategy's state moves from cycle to cycle as in a run (what it carries from
+// the last cycle, e.g. SigmaMinTracker, is not handed the same state again): q = q0 + qd0 (T / 2
+// pi) sin(2 pi t / T), T = 0.2 s, within 3.2 mrad of q0. Counter allocs_per_iter: operator new
+// calls per iteration (should be 0).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -21,6 +24,7 @@ namespace {
 using namespace opspace;
 
 constexpr double kDt = 1e-3;
+constexpr double kPeriod = 0.2;  ///< Of the strategies' state's motion (s).
 
 Vec6 fromDegrees(double a, double b, double c, double d, double e, double f) {
   Vec6 q;
@@ -113,7 +117,9 @@ void BM_Strategy(benchmark::State& st, const StrategyCase* c, const State* s) {
   double t = 0.0;
   const std::uint64_t a0 = allocationCount();
   for (auto _ : st) {
-    computeAll(model, data, s->q, qd);
+    const double phase = 2.0 * M_PI * t / kPeriod;
+    computeAll(model, data, s->q + qd * (kPeriod / (2.0 * M_PI) * std::sin(phase)),
+               qd * std::cos(phase));
     const StrategyInput in{model,
                            data,
                            desired,

@@ -36,7 +36,7 @@ void Dls::configure(const Params& p, const Model& /*model*/) {
 
 void Dls::compute(const StrategyInput& in, StrategyOutput& out) {
   const Vec6 f_star = computeTaskAccel(in.gains, in.data, in.desired);
-  const double sigma = computeJacobianSigmaMin(in.data, c_.length_m);
+  const double sigma = sigma_.computeSigmaMin(in.data, c_.length_m);
   double damping_sq = c_.lambda * c_.lambda;
   if (c_.variable) {
     const double ratio = sigma / c_.epsilon;

@@ -12,6 +12,7 @@
 #pragma once
 
 #include "opspace/math/osc.hpp"
+#include "opspace/math/sigma_min_tracker.hpp"
 #include "opspace/plugin/strategy_util.hpp"
 
 namespace opspace::strategies {
@@ -27,12 +28,14 @@ class Dls final : public Strategy {
   static ParamSchema schema() { return params().schema(); }
 
   void configure(const Params& p, const Model& model) override;
+  void reset() override { sigma_.reset(); }
   // Nothing is ever removed from the task: the reference is never re-anchored.
   void decide(const DecisionInput& /*in*/, StrategyDecision& /*d*/) override {}
   void compute(const StrategyInput& in, StrategyOutput& out) override;
 
  private:
   OscWorkspace ws_;
+  SigmaMinTracker sigma_;  ///< sigma_min(J_h), followed from the last cycle.
   Config c_;
 };
 

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "opspace/math/error.hpp"
+#include "opspace/math/joint_range.hpp"
 #include "opspace/puma/puma_geometry.hpp"
 #include "opspace/puma/puma_ik.hpp"
 
@@ -59,12 +60,13 @@ void JointFallback::reset() {
   singular_ = SingularitySet{};
   joint_ = entry_ = false;
   sigma_ = 0.0;
+  sigma_tracker_.reset();
   q_target_.setZero();
 }
 
 void JointFallback::decide(const DecisionInput& in, StrategyDecision& decision) {
   if (puma_) detector_.update(in.model, in.data, singular_);  // else nothing is flagged
-  sigma_ = computeJacobianSigmaMin(in.data, c_.length_m);
+  sigma_ = sigma_tracker_.computeSigmaMin(in.data, c_.length_m);
   const bool was_joint = joint_;
   joint_ = c_.use_sigma ? sigma_ < (was_joint ? c_.sigma_exit : c_.sigma_enter)
                         : detector_.active() != kNoSingularity;
@@ -101,7 +103,7 @@ void JointFallback::jointSpace(const StrategyInput& in, StrategyOutput& out, boo
     q_target_ = q_new;
   }
   Vec6 e;  // q - q_t, each to (-pi, pi]
-  for (int i = 0; i < kDof; ++i) e[i] = std::remainder(data.q[i] - q_target_[i], 2 * M_PI);
+  for (int i = 0; i < kDof; ++i) e[i] = wrapAngle(data.q[i] - q_target_[i]);
   const Vec6 qdd = -c_.kv * (data.qd - qd_d) - c_.kp * e;  // qdd_d = 0
   out.tau = data.A * qdd + data.b + data.g;
   out.mode = "joint";

@@ -24,6 +24,7 @@
 
 #include "opspace/math/ik.hpp"
 #include "opspace/math/osc.hpp"
+#include "opspace/math/sigma_min_tracker.hpp"
 #include "opspace/plugin/detector_params.hpp"
 #include "opspace/plugin/strategy_util.hpp"
 #include "opspace/puma/singularity_detector.hpp"
@@ -58,6 +59,7 @@ class JointFallback final : public Strategy {
   SingularitySet singular_;  // decide's detector state, used by compute
   bool joint_ = false, entry_ = false;
   double sigma_ = 0.0;
+  SigmaMinTracker sigma_tracker_;  ///< sigma_, followed from the last cycle.
   Vec6 q_target_ = Vec6::Zero();
   bool puma_ = true;             // the PUMA's geometry: its closed-form IK and eq. 6 detector
   std::optional<Data> ik_work_;  // damped Newton's workspace (other arms), sized at configure

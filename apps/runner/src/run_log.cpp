@@ -80,7 +80,7 @@ HostReading RunLog::add(const LoggedCycle& c) {
   r.pos_err_ref_mm = 1e3 * cs.pos_err_ref_m;
   r.ori_err_ref_deg = cs.ori_err_ref_rad * 180.0 / M_PI;
   for (int i = 0; i < 3; ++i) r.measures[i] = host.values[i];
-  r.sigma_min = computeJacobianSigmaMin(truth_data_, 1.0);
+  r.sigma_min = trace_sigma_.computeSigmaMin(truth_data_, 1.0);
   r.host_singular = cs.host_singular;
   r.mode = c.out.mode;
   r.active = c.out.singular.active;

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "opspace/config/scenario.hpp"
+#include "opspace/math/sigma_min_tracker.hpp"
 #include "opspace/math/trajectory.hpp"
 #include "opspace/plugin/strategy.hpp"
 #include "opspace/runner/host_measure.hpp"
@@ -51,6 +52,7 @@ class RunLog {
   const Trajectory& original_;
   Model truth_;  ///< The host's measurement model (exact kinematics).
   Data truth_data_;
+  SigmaMinTracker trace_sigma_;  ///< trace.csv's sigma_min, followed from the last cycle.
   HostMeasure measure_;
   MetricsAccumulator acc_;
   TraceWriter trace_;

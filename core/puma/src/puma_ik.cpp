@@ -16,6 +16,7 @@
 
 #include <cmath>
 
+#include "opspace/math/joint_range.hpp"
 #include "opspace/math/so3.hpp"
 #include "opspace/puma/puma_geometry.hpp"
 
@@ -28,22 +29,28 @@ constexpr double kPi = 3.14159265358979323846;
 // coincide (head or elbow lock) and one is returned; the position error this causes is < 1e-12 m.
 constexpr double kCoincide = 1e-13;
 
-double wrapAngle(double x) {
-  return std::remainder(x, 2.0 * kPi);
-}
-
+// Eigen::AngleAxisd(q, z or y).toRotationMatrix() to the bit (its zeros +0, its (1 - c) + c on the
+// axis), without the products by the axis' zeros.
 Mat3 rotZ(double q) {
-  return Eigen::AngleAxisd(q, Vec3::UnitZ()).toRotationMatrix();
+  const double c = std::cos(q), s = std::sin(q);
+  Mat3 R;
+  R << c, 0.0 - s, 0.0, 0.0 + s, c, 0.0, 0.0, 0.0, (1.0 - c) + c;
+  return R;
 }
 Mat3 rotY(double q) {
-  return Eigen::AngleAxisd(q, Vec3::UnitY()).toRotationMatrix();
+  const double c = std::cos(q), s = std::sin(q);
+  Mat3 R;
+  R << c, 0.0, 0.0 + s, 0.0, (1.0 - c) + c, 0.0, 0.0 - s, 0.0, c;
+  return R;
 }
 
-// ^0R_3 from the model's placements.
-Mat3 rotation03(const Model& model, double q1, double q2, double q3) {
+// ^0R_1 and ^0R_3 from the model's placements (R_03 from R_01, shared by both elbow branches).
+Mat3 rotation01(const Model& model, double q1) {
+  return model.joints[0].placement.linear() * rotZ(q1);
+}
+Mat3 rotation03(const Model& model, const Mat3& R_01, double q2, double q3) {
   const auto& j = model.joints;
-  return j[0].placement.linear() * rotZ(q1) * j[1].placement.linear() * rotZ(q2) *
-         j[2].placement.linear() * rotZ(q3);
+  return R_01 * j[1].placement.linear() * rotZ(q2) * j[2].placement.linear() * rotZ(q3);
 }
 
 }  // namespace
@@ -67,14 +74,17 @@ Iso3 pumaControlPointPose(const Model& model, const Vec6& q) {
   return out;
 }
 
-PumaIkSolutions solvePumaIk(const Model& model, const Iso3& T_0c, double q4_ref,
-                            const PumaIkOptions& opt) {
+namespace {
+
+// The closed-form candidates of solvePumaIk, before the forward-kinematics check.
+PumaIkSolutions computeCandidates(const Model& model, const Iso3& T_0c, double q4_ref,
+                                  const PumaIkOptions& opt) {
   PumaIkSolutions out;
   const PumaLengths l = pumaLengths(model);
   const double a2 = l.a2, a3 = l.a3, d4 = l.d4, h = l.d2 + l.d3;
   const Vec3 p = T_0c.translation();
   const Mat3 R_06 = T_0c.linear();
-  const Mat3 Rx_m90 = Eigen::AngleAxisd(-kPi / 2, Vec3::UnitX()).toRotationMatrix();
+  static const Mat3 Rx_m90 = Eigen::AngleAxisd(-kPi / 2, Vec3::UnitX()).toRotationMatrix();
 
   const double r2 = p.x() * p.x() + p.y() * p.y() - h * h;
   if (r2 < -kCoincide) return out;
@@ -86,15 +96,17 @@ PumaIkSolutions solvePumaIk(const Model& model, const Iso3& T_0c, double q4_ref,
   const double acos_c = 1.0 - std::abs(c) < kCoincide ? 0.0 : std::acos(c);
   const int n_shoulder = r_abs > 0.0 ? 2 : 1, n_elbow = acos_c > 0.0 ? 2 : 1;
 
+  const double azimuth = std::atan2(p.y(), p.x());
   for (int is = 0; is < n_shoulder; ++is) {
     const double r = is == 0 ? r_abs : -r_abs;
-    const double q1 = std::atan2(p.y(), p.x()) - std::atan2(h, r);
+    const double q1 = azimuth - std::atan2(h, r);
+    const Mat3 R_01 = rotation01(model, q1);
     for (int ie = 0; ie < n_elbow; ++ie) {
       const double q3 = ie == 0 ? phi - acos_c : phi + acos_c;
       const double c3 = std::cos(q3), s3 = std::sin(q3);
       const double k1 = a2 + a3 * c3 + d4 * s3, k2 = d4 * c3 - a3 * s3;
       const double q2 = std::atan2(k2 * r - k1 * p.z(), k1 * r + k2 * p.z());
-      const Mat3 M = rotation03(model, q1, q2, q3).transpose() * R_06 * Rx_m90;
+      const Mat3 M = rotation03(model, R_01, q2, q3).transpose() * R_06 * Rx_m90;
       const double s = std::hypot(M(0, 1), M(2, 1));
       const bool locked = s < opt.wrist_eps;
       for (int iw = 0; iw < (locked ? 1 : 2); ++iw) {
@@ -110,18 +122,40 @@ PumaIkSolutions solvePumaIk(const Model& model, const Iso3& T_0c, double q4_ref,
           q4 = std::atan2(-sg * M(2, 1), -sg * M(0, 1));
           q6 = std::atan2(-sg * M(1, 2), sg * M(1, 0));
         }
-        Vec6 q;
-        q << wrapAngle(q1), wrapAngle(q2), wrapAngle(q3), wrapAngle(q4), q5, q6;
-        const Iso3 T = pumaControlPointPose(model, q);
-        const double e_p = (T.translation() - p).norm();
-        const double e_r = rotationLog(T.linear().transpose() * R_06).norm();
-        if (!(e_p <= opt.tolerance && e_r <= opt.tolerance)) continue;
         const auto i = static_cast<std::size_t>(out.count++);
-        out.q[i] = q;
+        out.q[i] << wrapAngle(q1), wrapAngle(q2), wrapAngle(q3), wrapAngle(q4), q5, q6;
         out.branch[i] = (r < 0.0 ? kIkHeadNegative : 0u) | (ie == 1 ? kIkElbowNegative : 0u) |
                         (std::sin(q5) < 0.0 ? kIkWristNegative : 0u);
       }
     }
+  }
+  return out;
+}
+
+// Forward kinematics of q reproduce T_0c to the tolerance: position (m) and |log(R^T R_d)| (rad).
+bool reproducesPose(const Model& model, const Iso3& T_0c, const Vec6& q, double tolerance) {
+  const Iso3 T = pumaControlPointPose(model, q);
+  const double e_p = (T.translation() - T_0c.translation()).norm();
+  const double e_r = rotationLog(T.linear().transpose() * T_0c.linear()).norm();
+  return e_p <= tolerance && e_r <= tolerance;
+}
+
+double weightedDistance(const Vec6& q, const Vec6& q_ref, const Vec6& weights) {
+  return (wrapToNearest(q, q_ref) - q_ref).cwiseAbs2().dot(weights);
+}
+
+}  // namespace
+
+PumaIkSolutions solvePumaIk(const Model& model, const Iso3& T_0c, double q4_ref,
+                            const PumaIkOptions& opt) {
+  const PumaIkSolutions candidates = computeCandidates(model, T_0c, q4_ref, opt);
+  PumaIkSolutions out;
+  for (int i = 0; i < candidates.count; ++i) {
+    const auto c = static_cast<std::size_t>(i);
+    if (!reproducesPose(model, T_0c, candidates.q[c], opt.tolerance)) continue;
+    const auto o = static_cast<std::size_t>(out.count++);
+    out.q[o] = candidates.q[c];
+    out.branch[o] = candidates.branch[c];
   }
   return out;
 }
@@ -136,8 +170,7 @@ int nearestPumaIk(const PumaIkSolutions& sols, const Vec6& q_ref, const Vec6& we
   int best = -1;
   double best_d = 0.0;
   for (int i = 0; i < sols.count; ++i) {
-    const Vec6 dq = wrapToNearest(sols.q[static_cast<std::size_t>(i)], q_ref) - q_ref;
-    const double d = dq.cwiseAbs2().dot(weights);
+    const double d = weightedDistance(sols.q[static_cast<std::size_t>(i)], q_ref, weights);
     if (best < 0 || d < best_d) {
       best = i;
       best_d = d;
@@ -148,11 +181,23 @@ int nearestPumaIk(const PumaIkSolutions& sols, const Vec6& q_ref, const Vec6& we
 
 bool solvePumaIkNearest(const Model& model, const Iso3& T_0c, const Vec6& q_ref,
                         const Vec6& weights, Vec6& q_out, const PumaIkOptions& options) {
-  const PumaIkSolutions sols = solvePumaIk(model, T_0c, q_ref[3], options);
-  const int i = nearestPumaIk(sols, q_ref, weights);
-  if (i < 0) return false;
-  q_out = wrapToNearest(sols.q[static_cast<std::size_t>(i)], q_ref);
-  return true;
+  // nearestPumaIk's choice over solvePumaIk's list, with one forward kinematics instead of up to
+  // eight: the candidates in order of distance (ties by index), the first that reproduces the pose.
+  const PumaIkSolutions c = computeCandidates(model, T_0c, q_ref[3], options);
+  std::array<double, 8> d{};
+  std::array<std::size_t, 8> order{};
+  for (std::size_t i = 0; i < static_cast<std::size_t>(c.count); ++i) {
+    d[i] = weightedDistance(c.q[i], q_ref, weights);
+    std::size_t k = i;  // insertion: stable, so equal distances keep the index order
+    for (; k > 0 && d[i] < d[order[k - 1]]; --k) order[k] = order[k - 1];
+    order[k] = i;
+  }
+  for (std::size_t k = 0; k < static_cast<std::size_t>(c.count); ++k) {
+    if (!reproducesPose(model, T_0c, c.q[order[k]], options.tolerance)) continue;
+    q_out = wrapToNearest(c.q[order[k]], q_ref);
+    return true;
+  }
+  return false;
 }
 
 }  // namespace opspace

@@ -8,6 +8,14 @@
 
 namespace opspace {
 
+/// remainder(x, 2 pi): x less the nearest multiple of 2 pi, in [-pi, pi] (IEEE remainder, exact).
+/// For |x| <= pi (most calls: atan2's results, differences of nearby angles) that is x itself,
+/// returned without libm's call (about 60 instructions with its error handling).
+inline double wrapAngle(double x) {
+  constexpr double kHalfTurn = 3.14159265358979323846;
+  return std::abs(x) <= kHalfTurn ? x : std::remainder(x, 2.0 * kHalfTurn);
+}
+
 /// The equivalent q + 2 pi k nearest to the range [lo, hi] (rad): q itself when the range spans
 /// 2 pi or more, or when q is inside it. For hi - lo < 2 pi the equivalent nearest to the range's
 /// centre c is also the one nearest to the range: c + remainder(q - c, 2 pi), in [c - pi, c + pi].
@@ -17,7 +25,7 @@ inline double wrapIntoRange(double q, double lo, double hi) {
   constexpr double kTurn = 2.0 * 3.14159265358979323846;
   if (hi - lo >= kTurn || (q >= lo && q <= hi)) return q;
   const double c = 0.5 * (lo + hi);
-  return c + std::remainder(q - c, kTurn);
+  return c + wrapAngle(q - c);
 }
 
 /// True when q (any number of turns for a joint of less than one turn) lies in [lo, hi].
