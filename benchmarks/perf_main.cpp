@@ -16,6 +16,7 @@
 #include "opspace/config/robot_file.hpp"
 #include "opspace/math/alloc_counter.hpp"
 #include "opspace/math/robot_model.hpp"
+#include "opspace/math/sigma_min_tracker.hpp"
 #include "opspace/plugin/host.hpp"
 #include "opspace/plugin/strategy.hpp"
 
@@ -78,6 +79,33 @@ void BM_ComputeAll(benchmark::State& st, const State* s) {
     benchmark::ClobberMemory();
   }
   reportAllocs(st, a0);
+}
+
+/// sigma_min of diag(I/L, I) J_0 (L = 0.5 m) by the eigensolver (computeJacobianSigmaMin) or by
+/// SigmaMinTracker, on a closed 1 kHz path of 1000 states round the given one (each joint +-0.1
+/// rad, 0.63 rad/s at most; from the singular state q5 crosses the wrist lock twice). Counter
+/// eigensolver_share: the tracker's calls that fell back to the eigensolver.
+void BM_SigmaMin(benchmark::State& st, bool tracked, const State* s) {
+  const Model& model = benchModel();
+  Data data(model);
+  std::vector<Mat6> path(1000);
+  for (std::size_t k = 0; k < path.size(); ++k) {
+    const double phase = 2.0 * M_PI * static_cast<double>(k) / static_cast<double>(path.size());
+    computeForwardKinematics(model, data, s->q + Vec6::Constant(0.1 * std::sin(phase)));
+    computeJacobian(model, data);
+    path[k] = data.J_0;
+  }
+  SigmaMinTracker tracker;
+  std::size_t k = 0;
+  for (auto _ : st) {
+    data.J_0 = path[k];
+    k = (k + 1) % path.size();
+    benchmark::DoNotOptimize(tracked ? tracker.computeSigmaMin(data, 0.5)
+                                     : computeJacobianSigmaMin(data, 0.5));
+  }
+  if (tracked)
+    st.counters["eigensolver_share"] = benchmark::Counter(
+        static_cast<double>(tracker.getFallbackCount()), benchmark::Counter::kAvgIterations);
 }
 
 struct StrategyCase {
@@ -152,6 +180,11 @@ int registerAll() {
   for (const State* s : {&regularState(), &singularState()})
     benchmark::RegisterBenchmark((std::string("BM_ComputeAll/") + s->name).c_str(), BM_ComputeAll,
                                  s);
+  for (const bool tracked : {false, true})
+    for (const State* s : {&regularState(), &singularState()})
+      benchmark::RegisterBenchmark(
+          (std::string("BM_SigmaMin/") + (tracked ? "tracker/" : "eigensolver/") + s->name).c_str(),
+          BM_SigmaMin, tracked, s);
   for (const StrategyCase& c : kCases)
     for (const State* s : {&regularState(), &singularState()})
       benchmark::RegisterBenchmark((std::string("BM_Strategy/") + c.label + "/" + s->name).c_str(),
