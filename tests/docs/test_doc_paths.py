@@ -7,6 +7,7 @@ A path is a word that starts with a top-level folder of the repository followed 
 (`configs/scenarios/x.yaml:14: key ...`). Prints each missing one as FILE:LINE: PATH and exits
 1 if there is one.  test_doc_paths.py [ROOT]"""
 
+import fnmatch
 import os
 import re
 import sys
@@ -15,10 +16,22 @@ import tempfile
 PLACEHOLDER = re.compile(r"[<>*{}$%\[\]|]|\.\.\.")
 
 
+def ignored_top_folders(root):
+    """Patterns of the top-level folders .gitignore names ("/results/", "/build*/"): outputs
+    (results/ after `./scripts/bench`), whose paths in the docs are examples, not files."""
+    path = os.path.join(root, ".gitignore")
+    if not os.path.isfile(path):
+        return []
+    with open(path, encoding="utf-8") as f:
+        lines = [ln.strip() for ln in f]
+    return [ln.strip("/") for ln in lines if ln.startswith("/") and ln.endswith("/")]
+
+
 def top_folders(root):
+    ignored = ignored_top_folders(root) + [".git", "build*"]
     return sorted(n for n in os.listdir(root)
-                  if os.path.isdir(os.path.join(root, n)) and n not in (".git", "build")
-                  and not n.startswith("build"))
+                  if os.path.isdir(os.path.join(root, n))
+                  and not any(fnmatch.fnmatch(n, pat) for pat in ignored))
 
 
 def named_paths(text, tops):
@@ -49,10 +62,13 @@ def self_check():
     with tempfile.TemporaryDirectory() as root:
         os.makedirs(os.path.join(root, "docs"))
         os.makedirs(os.path.join(root, "scripts"))
+        os.makedirs(os.path.join(root, "results"))  # an output folder, ignored by git
+        with open(os.path.join(root, ".gitignore"), "w") as f:
+            f.write("/results/\n")
         open(os.path.join(root, "scripts", "here.py"), "w").close()
         with open(os.path.join(root, "README.md"), "w") as f:
             f.write("Run `scripts/here.py`, see docs/gone.md, scripts/<name>.py and\n"
-                    "    scripts/x.yaml:3: key 'a': expected a number\n")
+                    "    scripts/x.yaml:3: key 'a': expected a number; out: results/mine\n")
         open(os.path.join(root, "docs", "a.md"), "w").close()
         got = list(missing(root))
     return got == ["README.md:1: docs/gone.md"], got
