@@ -1,7 +1,9 @@
 """The figures of each scenario (errors, torque) against time, from the runs' traces."""
 
 import math
+import multiprocessing
 import os
+import signal
 import textwrap
 
 from .canvas import finish, setup_matplotlib
@@ -200,6 +202,53 @@ def first_traces(d, x, s):
     return traces
 
 
+# What the scenario workers read (set before the pool forks, inherited, never pickled).
+_JOB = {}
+
+
+def _draw_scenario(s):
+    """(figure files, shading reference, controllers without a trace) of scenario s."""
+    d, x, styles = _JOB["d"], _JOB["x"], _JOB["styles"]
+    traces = first_traces(d, x, s)
+    notes = [c for c in x["ctrls"] if (s, c) in x["cells"] and c not in traces]
+    t = x["twins"].get(s)
+    twin = (t, first_traces(d, x, t)) if t in x["scenarios"] else None
+    p = ScenarioPlot(s, x["scen_info"].get(s, {}), traces, styles, twin)
+    figs, ref = scenario_figures(_JOB["plt"], _JOB["fig_dir"], p, x["limits"])
+    return figs, ref, notes
+
+
+_STOP_SIGNALS = (signal.SIGTERM, signal.SIGHUP)
+
+
+def _worker_init():
+    """A worker leaves stopping to the report: Ctrl-C reaches the whole group, and the report
+    then terminates the pool; a terminated worker dies at once."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    for sig in _STOP_SIGNALS:
+        signal.signal(sig, signal.SIG_DFL)
+
+
+def _exit_on_signal(sig, _frame):
+    raise SystemExit(128 + sig)   # unwinds through the pool, which terminates its workers
+
+
+def _map_scenarios(scenarios):
+    """_draw_scenario over scenarios, in forked workers (one per core, at most one per
+    scenario): each figure is drawn alone, so the files do not depend on the worker count. A
+    SIGTERM or SIGHUP to the report (what `opspace bench` forwards) stops the workers with it."""
+    workers = min(len(scenarios), len(os.sched_getaffinity(0)))
+    if workers < 2 or "fork" not in multiprocessing.get_all_start_methods():
+        return [_draw_scenario(s) for s in scenarios]
+    previous = {sig: signal.signal(sig, _exit_on_signal) for sig in _STOP_SIGNALS}
+    try:
+        with multiprocessing.get_context("fork").Pool(workers, _worker_init) as pool:
+            return pool.map(_draw_scenario, scenarios, chunksize=1)
+    finally:
+        for sig, handler in previous.items():
+            signal.signal(sig, handler)
+
+
 def make_figures(d, x):
     """figures/ of bench folder d; sets x's scen_figs, shade_ref, trace_notes, overview, fig_dir."""
     fig_dir = os.path.join(d, "figures")
@@ -207,16 +256,15 @@ def make_figures(d, x):
     plt = setup_matplotlib()
     styles = line_styles(plt, x["ctrls"])
     twin_names = set(x["twins"].values())
+    scenarios = [s for s in x["scenarios"] if not (s in twin_names and s not in x["twins"])]
+    _JOB.update(d=d, x=x, styles=styles, plt=plt, fig_dir=fig_dir)  # twins: beside their scenario
+    try:
+        drawn = _map_scenarios(scenarios)
+    finally:
+        _JOB.clear()
     x["scen_figs"], x["shade_ref"], x["trace_notes"] = {}, {}, {}
-    for s in x["scenarios"]:
-        if s in twin_names and s not in x["twins"]:
-            continue   # drawn beside its singular scenario
-        traces = first_traces(d, x, s)
-        x["trace_notes"][s] = [c for c in x["ctrls"] if (s, c) in x["cells"] and c not in traces]
-        t = x["twins"].get(s)
-        twin = (t, first_traces(d, x, t)) if t in x["scenarios"] else None
-        p = ScenarioPlot(s, x["scen_info"].get(s, {}), traces, styles, twin)
-        x["scen_figs"][s], x["shade_ref"][s] = scenario_figures(plt, fig_dir, p, x["limits"])
+    for s, (figs, ref, notes) in zip(scenarios, drawn):
+        x["scen_figs"][s], x["shade_ref"][s], x["trace_notes"][s] = figs, ref, notes
     x["overview"] = overview_figure(plt, fig_dir, x["scenarios"], x["cells"], x["timing_cells"],
                                     {c: st["color"] for c, st in styles.items()})
     x["fig_dir"] = fig_dir

@@ -1,5 +1,6 @@
 // sigma_min of the homogeneous Jacobian, followed from cycle to cycle: the per-cycle form of
-// computeJacobianSigmaMin (robot_model.hpp), about 10x cheaper, to the same accuracy.
+// computeJacobianSigmaMin (robot_model.hpp) in a quarter of its instructions (opspace_perf
+// BM_SigmaMin: 2.5 k against 10.1 k), its result certified (below).
 //
 // S = J_h J_h^T, J_h = diag(I/L, I) J_0 (6 x 6), sigma_min = sqrt(lambda_min(S)). Weyl's
 // inequality bounds how far lambda_min can have moved since the last cycle's S':
