@@ -133,6 +133,30 @@ TEST(PumaIk, RoundTripAt200RandomPoses) {
               worst_q);
 }
 
+// solvePumaIkNearest verifies the candidates in order of distance and stops at the first that
+// reproduces the pose: the same result, to the bit, as nearestPumaIk over all of solvePumaIk's
+// solutions, at random poses, weights and references, and at the locks where branches coincide.
+TEST(PumaIk, NearestIsTheNearestOfAllSolutionsToTheBit) {
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> w(0.0, 3.0);
+  for (int k = 0; k < 400; ++k) {
+    Vec6 q = randomVec6(rng, M_PI);
+    if (k % 4 == 1) q[4] = 0.0;  // wrist lock
+    if (k % 4 == 2) q[2] = std::atan2(pumaLengths(model()).d4, pumaLengths(model()).a3);  // elbow
+    const Iso3 T = poseOf(q);
+    const Vec6 ref = q + randomVec6(rng, k % 2 ? 0.3 : 3.0);
+    Vec6 weights;
+    for (int i = 0; i < 6; ++i) weights[i] = w(rng);
+    const PumaIkSolutions all = solvePumaIk(model(), T, ref[3]);
+    const int best = nearestPumaIk(all, ref, weights);
+    Vec6 out = Vec6::Constant(7.0);
+    ASSERT_EQ(solvePumaIkNearest(model(), T, ref, weights, out), best >= 0) << "pose " << k;
+    if (best >= 0) {
+      EXPECT_EQ(out, wrapToNearest(all.q[static_cast<std::size_t>(best)], ref)) << "pose " << k;
+    }
+  }
+}
+
 TEST(PumaIk, NamedPoses) {
   for (const char* name : {"qz", "qr", "qstretch"}) checkPose(puma().pose(name), name);
 }

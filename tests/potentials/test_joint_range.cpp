@@ -1,6 +1,12 @@
 // wrapIntoRange (core/joint_range.hpp): the nearest equivalent for a range of less than one
-// turn, never for a multi-turn joint (range >= 360 deg).
+// turn, never for a multi-turn joint (range >= 360 deg). wrapAngle: std::remainder(x, 2 pi) to
+// the bit.
+#include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <limits>
+#include <random>
+#include <vector>
 
 #include "opspace/math/joint_range.hpp"
 #include "potential_fixture.hpp"
@@ -35,6 +41,34 @@ TEST(WrapIntoRange, NearestEquivalentForLessThanOneTurnNeverForMultiTurn) {
   EXPECT_EQ(wrapIntoRange(-300 * kDeg, -266 * kDeg, 266 * kDeg), -300 * kDeg);
   EXPECT_FALSE(insideRange(300 * kDeg, -266 * kDeg, 266 * kDeg));
   EXPECT_EQ(wrapIntoRange(-1.0, 0.0, kTurn), -1.0);
+}
+
+// The shortcut (x itself for |x| <= pi) must change no bit of std::remainder's result: at and next
+// to +-pi, at +-0, far out, at random and at inf and NaN.
+TEST(WrapAngle, IsStdRemainderToTheBit) {
+  const auto same = [](double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; };
+  const double pi = M_PI, inf = std::numeric_limits<double>::infinity();
+  std::vector<double> xs = {0.0,
+                            -0.0,
+                            pi,
+                            -pi,
+                            std::nextafter(pi, 4.0),
+                            std::nextafter(-pi, -4.0),
+                            std::nextafter(pi, 0.0),
+                            std::nextafter(-pi, 0.0),
+                            kTurn,
+                            -kTurn,
+                            3 * pi,
+                            -3 * pi,
+                            1e6,
+                            -1e300,
+                            inf,
+                            -inf};
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-20.0, 20.0);
+  for (int k = 0; k < 100000; ++k) xs.push_back(u(rng));
+  for (const double x : xs) EXPECT_TRUE(same(wrapAngle(x), std::remainder(x, kTurn))) << x;
+  EXPECT_TRUE(std::isnan(wrapAngle(std::nan(""))));
 }
 
 }  // namespace
