@@ -11,7 +11,7 @@ opspace_add_test(test_metrics SOURCES test_metrics.cpp LIBS opspace_runner opspa
 opspace_add_test(test_run_status SOURCES test_run_status.cpp
                  LIBS opspace_runner)
 add_dependencies(test_run_status opspace_osc_plain opspace_row_collapse)
-opspace_add_test(test_trace SOURCES test_trace.cpp LIBS opspace_runner)
+opspace_add_test(test_trace SOURCES test_trace.cpp test_format_g7.cpp LIBS opspace_runner)
 opspace_add_test(test_actuator SOURCES test_actuator.cpp LIBS opspace_runner)
 target_include_directories(test_actuator PRIVATE ${PROJECT_SOURCE_DIR}/apps/runner/src)
 opspace_add_test(test_generic_arm SOURCES test_generic_arm.cpp LIBS opspace_runner)

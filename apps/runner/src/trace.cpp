@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "opspace/plugin/task.hpp"
+#include "opspace/runner/format_g7.hpp"
 
 namespace opspace {
 
@@ -16,11 +17,14 @@ namespace {
 constexpr std::size_t kMaxRow = 1536;
 
 /// Appends ",v" to [p, end): the shortest text that reads back to the same double (exact, 0 for
-/// -0) or, with digits > 0, "%.<digits>g" (std::to_chars with a precision prints as printf).
+/// -0) or, with digits = 7, "%.7g" (formatG7, else std::to_chars with the precision, which prints
+/// as printf).
 char* putNumber(char* p, char* end, double v, int digits) {
   if (p + 1 >= end) return p;
   *p++ = ',';
   if (v == 0.0) v = 0.0;  // no "-0"
+  if (digits == 7)
+    if (char* q = formatG7(p, end, v)) return q;
   const std::to_chars_result r = digits > 0
                                      ? std::to_chars(p, end, v, std::chars_format::general, digits)
                                      : std::to_chars(p, end, v);
