@@ -237,7 +237,8 @@ def _map_scenarios(scenarios):
     """_draw_scenario over scenarios, in forked workers (one per core, at most one per
     scenario): each figure is drawn alone, so the files do not depend on the worker count. A
     SIGTERM or SIGHUP to the report (what `opspace bench` forwards) stops the workers with it."""
-    workers = min(len(scenarios), len(os.sched_getaffinity(0)))
+    cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
+    workers = min(len(scenarios), cores or 1)
     if workers < 2 or "fork" not in multiprocessing.get_all_start_methods():
         return [_draw_scenario(s) for s in scenarios]
     previous = {sig: signal.signal(sig, _exit_on_signal) for sig in _STOP_SIGNALS}
@@ -256,8 +257,9 @@ def make_figures(d, x):
     plt = setup_matplotlib()
     styles = line_styles(plt, x["ctrls"])
     twin_names = set(x["twins"].values())
+    # A twin is drawn beside its singular scenario, not on its own.
     scenarios = [s for s in x["scenarios"] if not (s in twin_names and s not in x["twins"])]
-    _JOB.update(d=d, x=x, styles=styles, plt=plt, fig_dir=fig_dir)  # twins: beside their scenario
+    _JOB.update(d=d, x=x, styles=styles, plt=plt, fig_dir=fig_dir)
     try:
         drawn = _map_scenarios(scenarios)
     finally:
