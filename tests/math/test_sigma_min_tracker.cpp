@@ -1,7 +1,8 @@
 // SigmaMinTracker (opspace/math/sigma_min_tracker.hpp) against independent truth: Jacobians built
 // from known singular values, rotated and crossing each other from cycle to cycle; the PUMA's
 // Jacobian along a path through the wrist lock, against a one-sided Jacobi SVD and the
-// eigensolver; states that jump; NaN; reset; no allocation.
+// eigensolver, and out of its wrist-and-elbow double singularity; states that jump; NaN; reset;
+// no allocation.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -43,8 +44,8 @@ Mat6 rotation6(const Eigen::Matrix<double, 15, 1>& w) {
   return R;
 }
 
-// J = U diag(s) V^T with U, V turning at constant rates and s5, s6 crossing at t = 0.25 s: the
-// tracker must follow the smaller one through the crossing, to round-off.
+// J = U diag(s) V^T with U, V turning at constant rates and s5, s6 crossing at t = 0.256 s: the
+// tracker must follow the smaller one through the crossing, within kBound.
 TEST(SigmaMinTracker, FollowsKnownSingularValuesThroughACrossing) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
