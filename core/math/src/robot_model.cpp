@@ -199,11 +199,15 @@ double computeJacobianSigmaMin(const Data& data, double length_m) {
   return computeJacobianSingularValues(data, length_m)[5];
 }
 
-Vec6 computeJacobianSingularValues(const Data& data, double length_m) {
+Mat6 computeHomogeneousGram(const Data& data, double length_m) {
   Mat6 J = data.J_0;
   J.topRows<3>() /= length_m;
-  const Mat6 JJt = J * J.transpose();
-  Eigen::SelfAdjointEigenSolver<Mat6> eig(JJt, Eigen::EigenvaluesOnly);
+  return J * J.transpose();
+}
+
+Vec6 computeJacobianSingularValues(const Data& data, double length_m) {
+  Eigen::SelfAdjointEigenSolver<Mat6> eig(computeHomogeneousGram(data, length_m),
+                                          Eigen::EigenvaluesOnly);
   Vec6 sigma;
   for (int i = 0; i < 6; ++i) sigma[i] = std::sqrt(std::max(0.0, eig.eigenvalues()[5 - i]));
   return sigma;

@@ -6,6 +6,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "opspace/math/singular_values.hpp"
 #include "opspace/math/spd_inverse.hpp"
 
 namespace opspace {
@@ -43,16 +44,15 @@ Vec6 solveCholesky(const Mat6& L, const Vec6& x) {
 }  // namespace
 
 double SigmaMinTracker::computeSigmaMin(const Data& data, double length_m) {
-  Mat6 J = data.J_0;
-  J.topRows<3>() /= length_m;
-  const Mat6 S = J * J.transpose();
-  if (!valid_) return std::sqrt(std::max(0.0, computeByEigensolver(S)));
+  const Mat6 S = computeHomogeneousGram(data, length_m);
+  return std::sqrt(std::max(0.0, valid_ ? computeByIteration(S) : computeByEigensolver(S)));
+}
 
+double SigmaMinTracker::computeByIteration(const Mat6& S) {
   const double scale = S.trace();  // >= ||S||_2 (S is positive semidefinite)
   const double shift = lambda_ - (S - S_prev_).norm() - kShiftMargin * scale;
   Mat6 L;
-  if (!computeCholeskyLower<6>(S - shift * Mat6::Identity(), L))
-    return std::sqrt(std::max(0.0, computeByEigensolver(S)));
+  if (!computeCholeskyLower<6>(S - shift * Mat6::Identity(), L)) return computeByEigensolver(S);
 
   Vec6 v = v_;
   double mu = v.dot(S * v);
@@ -71,10 +71,10 @@ double SigmaMinTracker::computeSigmaMin(const Data& data, double length_m) {
       S_prev_ = S;
       v_ = v;
       lambda_ = mu;
-      return std::sqrt(std::max(0.0, mu));
+      return mu;
     }
   }
-  return std::sqrt(std::max(0.0, computeByEigensolver(S)));
+  return computeByEigensolver(S);
 }
 
 double SigmaMinTracker::computeByEigensolver(const Mat6& S) {

@@ -34,6 +34,9 @@ class SigmaMinTracker {
   long getFallbackCount() const { return fallbacks_; }
 
  private:
+  /// lambda_min(S) from the last cycle's (valid_), or by the eigensolver when not certified.
+  double computeByIteration(const Mat6& S);
+  /// lambda_min(S) by the eigensolver; keeps its vector for the next cycle.
   double computeByEigensolver(const Mat6& S);
 
   Mat6 S_prev_ = Mat6::Zero();  ///< Last cycle's J_h J_h^T.

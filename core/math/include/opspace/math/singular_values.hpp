@@ -11,4 +11,8 @@ namespace opspace {
 /// computed the same way (eigenvalues of J J^T). Fixed size, no allocation.
 Vec6 computeJacobianSingularValues(const Data& data, double length_m);
 
+/// S = J_h J_h^T, J_h = diag(I/L, I) J_0 (6 x 6; needs computeJacobian): the matrix whose
+/// eigenvalues are the squares of those singular values (also SigmaMinTracker's).
+Mat6 computeHomogeneousGram(const Data& data, double length_m);
+
 }  // namespace opspace
