@@ -8,7 +8,7 @@ if(TARGET hosttest_good_test_nan)
                              OPSPACE_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/test_plugins/good")
 endif()
 opspace_add_test(test_metrics SOURCES test_metrics.cpp LIBS opspace_runner opspace_alloc_counter)
-opspace_add_test(test_run_status SOURCES test_run_status.cpp
+opspace_add_test(test_run_status SOURCES test_run_status.cpp test_window_cache.cpp
                  LIBS opspace_runner)
 add_dependencies(test_run_status opspace_osc_plain opspace_row_collapse)
 opspace_add_test(test_trace SOURCES test_trace.cpp test_format_g7.cpp LIBS opspace_runner)

@@ -171,7 +171,8 @@ ClosedLoop::ClosedLoop(const Scenario& s, const RunOptions& o, RunResult& result
       actuator_(s.robot.torqueLimits(), s.imperfections.control_delay_cycles),
       window_sibling_(s.metrics.window_from.empty() ? std::nullopt
                                                     : std::optional(loadWindowSibling(s))),
-      log_(s, window_sibling_ ? &*window_sibling_ : nullptr, original_, o.write_trace) {
+      log_(s, window_sibling_ ? &*window_sibling_ : nullptr, original_, o.write_trace,
+           o.window_cache) {
   const auto& strategy = plugins_.strategy.record;
   result_.plugins.push_back({"strategy", strategy.name, strategy.version, strategy.file});
   for (auto& p : plugins_.potentials)

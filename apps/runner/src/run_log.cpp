@@ -11,14 +11,15 @@ namespace opspace {
 
 namespace {
 
-MetricSettings settingsOf(const Scenario& s, const Scenario* window_sibling) {
+MetricSettings settingsOf(const Scenario& s, const Scenario* window_sibling,
+                          SingularWindowCache* cache) {
   MetricSettings m;
   m.tau_limit = s.robot.torqueLimits();
   m.dt = s.dt();
   m.expected_cycles = s.cycles();
   m.goal = s.goal;
   m.settle_s = goalSettleTime(s.goal, s.gains);
-  const std::optional<TimeWindow> w = runSingularWindow(s, window_sibling);
+  const std::optional<TimeWindow> w = runSingularWindow(s, window_sibling, cache);
   m.has_window = w.has_value();
   if (w) m.window = *w;
   m.exit_cycles = exitWindowCycles(s.gains, s.dt());
@@ -28,12 +29,12 @@ MetricSettings settingsOf(const Scenario& s, const Scenario* window_sibling) {
 }  // namespace
 
 RunLog::RunLog(const Scenario& s, const Scenario* window_sibling, const Trajectory& original,
-               bool write_trace)
+               bool write_trace, SingularWindowCache* cache)
     : original_(original),
       truth_(s.robot),
       truth_data_(truth_),
       measure_(hostMeasureOf(truth_)),
-      acc_(settingsOf(s, window_sibling)),
+      acc_(settingsOf(s, window_sibling, cache)),
       trace_(write_trace ? s.cycles() : 0, measure_),
       write_trace_(write_trace) {}
 

@@ -11,6 +11,7 @@
 #include "opspace/plugin/strategy.hpp"
 #include "opspace/runner/host_measure.hpp"
 #include "opspace/runner/metrics.hpp"
+#include "opspace/runner/singular_window.hpp"
 #include "opspace/runner/trace.hpp"
 
 namespace opspace {
@@ -30,9 +31,10 @@ struct LoggedCycle {
 class RunLog {
  public:
   /// Computes the singular window (runSingularWindow, over `window_sibling` when set: may throw
-  /// ConfigError) and the goal settings of `s`. `original` must outlive the log.
+  /// ConfigError; from `cache` when given) and the goal settings of `s`. `original` must outlive
+  /// the log.
   RunLog(const Scenario& s, const Scenario* window_sibling, const Trajectory& original,
-         bool write_trace);
+         bool write_trace, SingularWindowCache* cache = nullptr);
   RunLog(const RunLog&) = delete;
   RunLog& operator=(const RunLog&) = delete;
 

@@ -10,6 +10,7 @@
 #include "opspace/math/error.hpp"
 #include "opspace/runner/closed_loop.hpp"
 #include "opspace/runner/metrics.hpp"
+#include "opspace/runner/singular_window.hpp"
 
 namespace opspace::sweep {
 
@@ -96,7 +97,8 @@ class Appender {
   std::FILE* f_;
 };
 
-std::string runOne(const SweepMeta& m, const Json& run, long line, bool traces) {
+std::string runOne(const SweepMeta& m, const Json& run, long line, bool traces,
+                   SingularWindowCache& windows) {
   const auto t0 = std::chrono::steady_clock::now();
   const std::string id = run.str("run_id");
   const std::string trace = traces ? "traces/" + id + "/trace.csv" : "";
@@ -109,6 +111,7 @@ std::string runOne(const SweepMeta& m, const Json& run, long line, bool traces) 
         m.bench_dir);
     RunOptions o;
     o.write_trace = traces;
+    o.window_cache = &windows;  // a shard's runs share their scenarios' paths
     if (traces) {
       o.out_dir = m.dir + "/traces/" + id;
       fs::create_directories(o.out_dir);
@@ -132,6 +135,7 @@ void runShardWorker(const SweepMeta& m, const SweepRunOptions& o) {
   fs::create_directories(m.dir + "/results");
   Appender results(shardFile(m.dir, o.shard, o.of, ".jsonl"));
   Appender attempts(shardFile(m.dir, o.shard, o.of, ".attempts"));
+  SingularWindowCache windows;
   forEachRun(m, [&](const Json& run, long line) {
     const std::string id = run.str("run_id");
     if (shardOf(id, o.of) != o.shard || done.status.count(id)) return true;
@@ -141,7 +145,7 @@ void runShardWorker(const SweepMeta& m, const SweepRunOptions& o) {
       return true;
     }
     attempts.put(id + "\n");
-    results.put(runOne(m, run, line, o.traces));
+    results.put(runOne(m, run, line, o.traces, windows));
     return true;
   });
 }

@@ -18,6 +18,7 @@
 
 #include "opspace/config/scenario.hpp"
 #include "opspace/runner/metrics.hpp"
+#include "opspace/runner/singular_window.hpp"
 
 namespace opspace {
 
@@ -43,6 +44,9 @@ struct RunOptions {
   /// Called once per cycle when set (e.g. the visualizer); runs without it are unchanged. It runs
   /// outside the timed section; what it throws ends the run.
   std::function<void(const CycleView&)> on_cycle;
+  /// Where paths already followed for the singular window are kept, across the runs of one
+  /// process (nullptr: followed for this run). Results are the same either way.
+  SingularWindowCache* window_cache = nullptr;
 };
 
 struct RunTiming {
