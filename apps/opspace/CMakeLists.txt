@@ -5,6 +5,8 @@ add_executable(opspace
   cmd_model.cpp
   cmd_plugins.cpp
   cmd_run.cpp
+  cmd_run_batch.cpp
+  error_exit.cpp
   cmd_bench.cpp
   cmd_validate.cpp
   cmd_new_plugin.cpp

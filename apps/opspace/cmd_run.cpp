@@ -15,22 +15,13 @@
 #include "opspace/runner/closed_loop.hpp"
 #include "opspace/viewer/viewer.hpp"
 #include "option_checks.hpp"
+#include "run_command.hpp"
 #include "snapshot_frames.hpp"
 #include "view_frames.hpp"
 
 namespace opspace::cli {
 
 namespace {
-struct RunCmdOptions {
-  std::string config;
-  std::string out;
-  bool no_trace = false;
-  bool quiet = false;
-  bool visualize = false;
-  bool snapshot_frames = false;
-  double rate = 1.0;
-};
-
 /// OUT/snapshot_frames.json, written whole under a temporary name and renamed.
 void writeSnapshotFrames(const SnapshotRecorder& rec, const std::string& out_dir) {
   const std::string path = out_dir + "/snapshot_frames.json", tmp = path + ".tmp";
@@ -43,11 +34,14 @@ void writeSnapshotFrames(const SnapshotRecorder& rec, const std::string& out_dir
   }
 }
 
-void runRun(const RunCmdOptions& o) {
+}  // namespace
+
+void runRun(const RunCmdOptions& o, SingularWindowCache* windows) {
   const Scenario s = loadScenario(o.config);
   RunOptions ro;
   ro.out_dir = o.out.empty() ? "results/run/" + s.name : o.out;
   ro.write_trace = !o.no_trace;
+  ro.window_cache = windows;
   std::unique_ptr<sim::Viewer> viewer;
   if (o.visualize) {
     sim::ViewerOptions vo;
@@ -88,7 +82,6 @@ void runRun(const RunCmdOptions& o) {
   std::printf("  wrote %s/{summary.json,timing.json%s%s}\n", ro.out_dir.c_str(),
               ro.write_trace ? ",trace.csv" : "", frames ? ",snapshot_frames.json" : "");
 }
-}  // namespace
 
 void registerRunCommand(CLI::App& app) {
   auto o = std::make_shared<RunCmdOptions>();

@@ -10,6 +10,7 @@ namespace opspace::cli {
 void registerModelCommand(CLI::App& app);
 void registerPluginsCommand(CLI::App& app);
 void registerRunCommand(CLI::App& app);
+void registerRunBatchCommand(CLI::App& app);
 void registerBenchCommand(CLI::App& app);
 void registerNewPluginCommand(CLI::App& app);
 void registerValidateCommand(CLI::App& app);

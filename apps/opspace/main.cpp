@@ -5,9 +5,8 @@
 #include <CLI/CLI.hpp>
 
 #include "commands.hpp"
+#include "error_exit.hpp"
 #include "log_options.hpp"
-#include "opspace/math/error.hpp"
-#include "opspace/process/children.hpp"
 #include "option_checks.hpp"
 
 int main(int argc, char** argv) {
@@ -17,6 +16,7 @@ int main(int argc, char** argv) {
   opspace::cli::registerModelCommand(app);
   opspace::cli::registerPluginsCommand(app);
   opspace::cli::registerRunCommand(app);
+  opspace::cli::registerRunBatchCommand(app);
   opspace::cli::registerBenchCommand(app);
   opspace::cli::registerNewPluginCommand(app);
   opspace::cli::registerValidateCommand(app);
@@ -33,18 +33,10 @@ int main(int argc, char** argv) {
     // One line, as for a bad config, and the same exit code.
     spdlog::error("opspace: error: {}", opspace::cli::parseErrorMessage(app, e));
     return 2;
-  } catch (const opspace::ConfigError& e) {
-    spdlog::error("opspace: error: {}", e.what());
-    return 2;
-  } catch (const opspace::ChildProcessError& e) {
-    spdlog::error("opspace: error: {}", e.what());
-    return 2;
-  } catch (const opspace::PluginError& e) {
-    spdlog::error("opspace: plugin error: {}", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    spdlog::error("opspace: error: {}", e.what());
-    return 1;
+  } catch (const opspace::cli::ExitCode& e) {
+    return e.code;
+  } catch (const std::exception&) {
+    return opspace::cli::logCurrentError();
   }
   return 0;
 }

@@ -112,7 +112,8 @@ class JobsDeterminism(BenchTest):
 
 
 class CrashingPlugin(BenchTest):
-    """A strategy that aborts loses its own rows only; the bench completes and exits 0."""
+    """A strategy that aborts loses its own rows only, also when it dies in the middle of a
+    worker's batch of runs; the bench completes and exits 0."""
 
     def test_crash(self):
         crash_bench = os.environ.get("BENCHTEST_CRASH_BENCH", "")
@@ -124,7 +125,7 @@ class CrashingPlugin(BenchTest):
 
         header, rows = read_csv(os.path.join(out, "summary.csv"))
         self.assertEqual(header, SUMMARY_HEADER)
-        self.assertEqual(len(rows), 2 * 2)
+        self.assertEqual(len(rows), 2 * 2 * 5)
         by_controller = {}
         for row in rows:
             self.assertEqual(len(row), len(SUMMARY_HEADER), row)
@@ -141,13 +142,13 @@ class CrashingPlugin(BenchTest):
             self.assertTrue(r["failed_plugin"].startswith("crashed ("), r)  # how it died
             self.assertEqual(r["cycles"], "", r)
             self.assertTrue(os.path.isfile(os.path.join(
-                out, "runs", r["scenario"], "crash", "0", "log.txt")))
+                out, "runs", r["scenario"], "crash", r["repeat"], "log.txt")))
 
         header, rows = read_csv(os.path.join(out, "timing.csv"))
         self.assertEqual(header, TIMING_HEADER)
-        self.assertEqual(len(rows), 4)
+        self.assertEqual(len(rows), 20)
         # cmd_bench reports the crashed runs and carries on.
-        self.assertIn("2 run(s) crashed", p.stdout)
+        self.assertIn("10 run(s) crashed", p.stdout)
 
 
 class BadEntry(BenchTest):

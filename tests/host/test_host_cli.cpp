@@ -9,6 +9,10 @@
 #include <fstream>
 #include <regex>
 
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <Eigen/SVD>
 
 #include "../validation/process.hpp"
@@ -286,6 +290,50 @@ TEST_F(Cli, ModelPrintsAnyArmsQuantitiesAndThePumaMeasuresOnlyOnAPuma) {
   ASSERT_EQ(puma.exitCode(), 0) << puma.err;
   EXPECT_HAS(puma.out, "\"head\"");
   EXPECT_EQ(puma.out.find("\"puma_geometry\""), std::string::npos) << puma.out;
+}
+
+// The bench's worker, `opspace run-batch`: each folder's files as `opspace run` writes them, its
+// output in the folder's log.txt, each finished folder on the done descriptor, and at the first
+// run that fails it stops with that run's exit code and error line, the folders after it untouched.
+TEST_F(Cli, RunBatchWritesWhatRunWritesAndStopsAtTheFirstFailure) {
+  const std::string good = scenario("{name: osc_plain}");
+  const std::string alone = write("alone/config.yaml", good);
+  ASSERT_EQ(opspace({"run", alone, "--out", (root_ / "alone").string(), "-q"}).exitCode(), 0);
+  std::vector<std::string> dirs;
+  for (const char* d : {"a", "b", "c", "d"}) dirs.push_back((root_ / "batch" / d).string());
+  write("batch/a/config.yaml", good);
+  write("batch/b/config.yaml", good);
+  write("batch/c/config.yaml", "scenario: [\n");  // not YAML: a ConfigError, exit code 2
+  write("batch/d/config.yaml", good);
+  int fds[2];
+  ASSERT_EQ(::pipe2(fds, O_CLOEXEC), 0);
+  std::vector<std::string> args = {kExe, "run-batch", "--done-fd", std::to_string(fds[1])};
+  args.insert(args.end(), dirs.begin(), dirs.end());
+  ChildIo io;
+  io.output_file = dirs[0] + "/log.txt";
+  io.keep_fds = {fds[1]};
+  const pid_t pid = spawnChild(args, io);
+  ::close(fds[1]);
+  int status = 0;
+  ASSERT_EQ(waitChild(pid, status), pid);
+  std::string done;
+  char buf[256];
+  for (ssize_t n; (n = ::read(fds[0], buf, sizeof buf)) > 0;) done.append(buf, std::size_t(n));
+  ::close(fds[0]);
+  ASSERT_TRUE(WIFEXITED(status)) << status;
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+  EXPECT_EQ(done, dirs[0] + "\n" + dirs[1] + "\n");
+  for (int i = 0; i < 2; ++i) {
+    for (const char* f : {"/summary.json", "/trace.csv"})
+      EXPECT_EQ(test::readAll(dirs[i] + f), test::readAll((root_ / "alone").string() + f)) << f;
+    EXPECT_HAS(test::readAll(dirs[i] + "/log.txt"), "cli_t: status ");
+  }
+  const std::string log = test::readAll(dirs[2] + "/log.txt");
+  EXPECT_EQ(std::count(log.begin(), log.end(), '\n'), 1) << log;
+  EXPECT_HAS(log, "opspace: error: " + dirs[2] + "/config.yaml");
+  EXPECT_FALSE(fs::exists(dirs[2] + "/summary.json"));
+  EXPECT_FALSE(fs::exists(dirs[3] + "/log.txt"));
+  EXPECT_FALSE(fs::exists(dirs[3] + "/summary.json"));
 }
 
 }  // namespace

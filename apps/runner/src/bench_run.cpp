@@ -1,15 +1,20 @@
 // The benchmark's process pool and tables.
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <deque>
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <set>
 #include <sstream>
 #include <thread>
 
+#include <fcntl.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <spdlog/spdlog.h>
 
@@ -36,7 +41,6 @@ struct RunSlot {
   const BenchController* controller;
   int repeat;
   std::string dir;
-  pid_t pid = -1;
   std::string outcome;    ///< "" until done; "ok" or what went wrong with the process.
   bool pictures = false;  ///< Records the frames of its scenario's pictures (bench_pictures.hpp).
 };
@@ -44,20 +48,92 @@ struct RunSlot {
 const char* const kTiming[] = {"cycle_us_median", "cycle_us_p99", "heap_allocs_per_cycle",
                                "wall_s"};
 
-pid_t spawnRun(const std::string& exe, const RunSlot& r) {
-  // --verbose: the run's log (debug messages, its summary line) is its folder's log.txt.
-  std::vector<std::string> args = {exe, "run", r.dir + "/config.yaml", "--out", r.dir, "--verbose"};
-  if (r.pictures) args.push_back("--snapshot-frames");
+/// A child of the pool: `opspace run` for a picture run, else `opspace run-batch` for a few runs
+/// in turn (cmd_run_batch.cpp), which writes each finished run's folder to its pipe.
+struct Worker {
+  pid_t pid = -1;
+  std::vector<std::size_t> slots;  ///< Indices into the runs, in the order it runs them.
+  int done_fd = -1;                ///< Read end of the run-batch's --done-fd pipe (-1: none).
+};
+
+/// Runs per worker: enough to spread the start-up (about 15 ms a process, and the path's
+/// singular window, about 10 % of a 4 s MuJoCo run) over several runs, few enough that the
+/// last workers end together: a quarter of each job's share of what is left, 1 to 10.
+std::size_t batchSize(std::size_t pending, int jobs) {
+  return std::clamp<std::size_t>(pending / (4 * static_cast<std::size_t>(jobs)), 1, 10);
+}
+
+Worker spawnWorker(const std::string& exe, const std::vector<RunSlot>& runs,
+                   std::vector<std::size_t> slots) {
+  Worker w;
+  w.slots = std::move(slots);
+  const RunSlot& first = runs[w.slots.front()];
   ChildIo io;
-  io.output_file = r.dir + "/log.txt";
-  spdlog::debug("opspace: bench: starting {}", r.dir);
-  return spawnChild(args, io);
+  io.output_file = first.dir + "/log.txt";
+  // --verbose: the run's log (debug messages, its summary line) is its folder's log.txt.
+  if (first.pictures) {
+    spdlog::debug("opspace: bench: starting {}", first.dir);
+    w.pid = spawnChild({exe, "run", first.dir + "/config.yaml", "--out", first.dir, "--verbose",
+                        "--snapshot-frames"},
+                       io);
+    return w;
+  }
+  int fds[2];
+  if (::pipe2(fds, O_CLOEXEC) != 0) throw ChildProcessError("bench: cannot make a pipe");
+  std::vector<std::string> args = {exe, "run-batch", "--verbose", "--done-fd",
+                                   std::to_string(fds[1])};
+  for (const std::size_t i : w.slots) {
+    args.push_back(runs[i].dir);
+    spdlog::debug("opspace: bench: starting {}", runs[i].dir);
+  }
+  io.keep_fds = {fds[1]};
+  try {
+    w.pid = spawnChild(args, io);
+  } catch (...) {
+    ::close(fds[0]);
+    ::close(fds[1]);
+    throw;
+  }
+  ::close(fds[1]);
+  w.done_fd = fds[0];
+  return w;
+}
+
+/// The folders a reaped run-batch reported done (its pipe read to the end, then closed).
+std::set<std::string> readDone(Worker& w) {
+  std::string text;
+  char buf[4096];
+  for (ssize_t n; (n = ::read(w.done_fd, buf, sizeof buf)) != 0;) {
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) break;
+    text.append(buf, static_cast<std::size_t>(n));
+  }
+  ::close(w.done_fd);
+  w.done_fd = -1;
+  std::set<std::string> done;
+  std::istringstream lines(text);
+  for (std::string line; std::getline(lines, line);) done.insert(line);
+  return done;
+}
+
+/// The next worker's runs: a picture run alone, else up to batchSize runs that are not.
+std::vector<std::size_t> takeBatch(std::deque<std::size_t>& pending,
+                                   const std::vector<RunSlot>& runs, int jobs) {
+  std::vector<std::size_t> slots = {pending.front()};
+  pending.pop_front();
+  if (runs[slots.front()].pictures) return slots;
+  const std::size_t n = batchSize(pending.size() + 1, jobs);
+  while (slots.size() < n && !pending.empty() && !runs[pending.front()].pictures) {
+    slots.push_back(pending.front());
+    pending.pop_front();
+  }
+  return slots;
 }
 
 /// The order runs start in: those the pictures need first, so that the pictures are drawn while
 /// the others run. The tables keep the order of `runs`.
-std::vector<std::size_t> startOrder(const std::vector<RunSlot>& runs) {
-  std::vector<std::size_t> order;
+std::deque<std::size_t> startOrder(const std::vector<RunSlot>& runs) {
+  std::deque<std::size_t> order;
   for (const bool first : {true, false})
     for (std::size_t i = 0; i < runs.size(); ++i)
       if (runs[i].pictures == first) order.push_back(i);
@@ -162,44 +238,83 @@ std::string benchJson(const BenchConfig& b, double wall_s) {
   return w.str();
 }
 
-/// Runs every slot, `jobs` at a time, handing the frames of each picture run to `pictures` (if
-/// any) as it ends; throws Interrupted (children reaped) after a signal.
+/// A run that has ended: its outcome checked against its files, and handed to the pictures.
+void finishSlot(RunSlot& r, BenchPictures* pictures) {
+  if (r.outcome == "ok" && !fs::exists(r.dir + "/summary.json")) r.outcome = "crashed (no summary)";
+  spdlog::debug("opspace: bench: {}: {}", r.dir, r.outcome);
+  if (pictures && r.pictures) pictures->runDone(r.scenario->name, r.dir, r.outcome == "ok");
+}
+
+/// Records how the runs of a reaped worker ended; returns how many did. A run-batch stops at the
+/// first run that fails: the first run it did not report done gets its exit status, and the runs
+/// after that go back to the front of `pending`, so that each run's outcome is its own, as if it
+/// had run alone. One that crashed after its last run gives that run its status.
+std::size_t settleWorker(Worker& w, int status, std::vector<RunSlot>& runs,
+                         std::deque<std::size_t>& pending, BenchPictures* pictures) {
+  if (w.done_fd < 0) {  // a picture run, alone
+    runs[w.slots.front()].outcome = exitText(status);
+    finishSlot(runs[w.slots.front()], pictures);
+    return 1;
+  }
+  const std::set<std::string> done = readDone(w);
+  std::vector<std::size_t> ended, again;
+  for (const std::size_t i : w.slots) {
+    RunSlot& r = runs[i];
+    if (done.count(r.dir)) {
+      r.outcome = "ok";
+    } else if (ended.size() == done.size()) {  // the first one not done: where it stopped
+      r.outcome = exitText(status);
+      if (r.outcome == "ok") r.outcome = "crashed (its worker ended before it)";
+    } else {
+      again.push_back(i);
+      continue;
+    }
+    ended.push_back(i);
+  }
+  if (again.empty() && ended.size() == done.size()) runs[ended.back()].outcome = exitText(status);
+  for (const std::size_t i : ended) finishSlot(runs[i], pictures);
+  pending.insert(pending.begin(), again.begin(), again.end());
+  return ended.size();
+}
+
+void showProgress(const BenchConfig& b, std::chrono::steady_clock::time_point t0, std::size_t done,
+                  std::size_t total) {
+  const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double eta = el / static_cast<double>(done) * static_cast<double>(total - done);
+  char line[256];
+  std::snprintf(line, sizeof line, "bench %s: %zu/%zu runs done, %.0f s elapsed, ETA %.0f s   ",
+                b.name.c_str(), done, total, el, eta);
+  progressLine(line);
+}
+
+/// Runs every slot, `jobs` workers at a time, handing the frames of each picture run to
+/// `pictures` (if any) as it ends; throws Interrupted (children reaped) after a signal.
 void runPool(std::vector<RunSlot>& runs, int jobs, const BenchConfig& b, const BenchOptions& o,
              BenchPictures* pictures) {
   const auto t0 = std::chrono::steady_clock::now();
-  const std::vector<std::size_t> order = startOrder(runs);
-  std::size_t next = 0, done = 0, running = 0;
-  while (done < runs.size()) {
-    while (running < static_cast<std::size_t>(jobs) && next < runs.size()) {
-      RunSlot& r = runs[order[next]];
-      r.pid = spawnRun(o.self_exe, r);
-      ++next;
-      ++running;
+  std::deque<std::size_t> pending = startOrder(runs);
+  std::vector<Worker> workers;
+  std::size_t done = 0;
+  try {
+    while (done < runs.size()) {
+      while (workers.size() < static_cast<std::size_t>(jobs) && !pending.empty())
+        workers.push_back(spawnWorker(o.self_exe, runs, takeBatch(pending, runs, jobs)));
+      int status = 0;
+      struct rusage usage {};
+      const pid_t pid = waitChild(-1, status, &usage);
+      if (pid < 0) throw std::logic_error("bench: no child process to wait for");
+      if (pictures && pid == pictures->pid()) pictures->reaped(status, usage);
+      const auto w = std::find_if(workers.begin(), workers.end(),
+                                  [pid](const Worker& x) { return x.pid == pid; });
+      if (w == workers.end()) continue;
+      done += settleWorker(*w, status, runs, pending, pictures);
+      workers.erase(w);
+      if (o.progress) showProgress(b, t0, done, runs.size());
     }
-    int status = 0;
-    struct rusage usage {};
-    const pid_t pid = waitChild(-1, status, &usage);
-    if (pid < 0) throw std::logic_error("bench: no child process to wait for");
-    if (pictures && pid == pictures->pid()) pictures->reaped(status, usage);
-    for (auto& r : runs)
-      if (r.pid == pid && r.outcome.empty()) {
-        r.outcome = exitText(status);
-        if (r.outcome == "ok" && !fs::exists(r.dir + "/summary.json"))
-          r.outcome = "crashed (no summary)";
-        spdlog::debug("opspace: bench: {}: {}", r.dir, r.outcome);
-        if (pictures && r.pictures) pictures->runDone(r.scenario->name, r.dir, r.outcome == "ok");
-        ++done;
-        --running;
-      }
-    if (o.progress) {
-      const double el =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      const double eta = el / static_cast<double>(done) * static_cast<double>(runs.size() - done);
-      char line[256];
-      std::snprintf(line, sizeof line, "bench %s: %zu/%zu runs done, %.0f s elapsed, ETA %.0f s   ",
-                    b.name.c_str(), done, runs.size(), el, eta);
-      progressLine(line);
-    }
+  } catch (...) {
+    for (const Worker& w : workers)
+      if (w.done_fd >= 0) ::close(w.done_fd);
+    throw;
   }
   if (o.progress) endProgressLine();
 }
@@ -252,7 +367,7 @@ int benchInto(const BenchConfig& b, const BenchOptions& o, const std::string& ou
       for (int r = 0; r < b.repeats; ++r) {
         // Names are safe path components (checked at load: opspace/config/names.hpp).
         RunSlot slot{&s, &c, r, dir + "/runs/" + s.name + "/" + c.label + "/" + std::to_string(r),
-                     -1, ""};
+                     ""};
         fs::create_directories(slot.dir);
         std::ofstream(slot.dir + "/config.yaml") << runConfigText(b, s, c, r);
         runs.push_back(slot);
