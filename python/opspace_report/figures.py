@@ -218,6 +218,15 @@ def _draw_scenario(s):
     return figs, ref, notes
 
 
+def _draw(job):
+    """Scenario job's figures (_draw_scenario), or for None the overview figure's file."""
+    if job is not None:
+        return _draw_scenario(job)
+    x, styles = _JOB["x"], _JOB["styles"]
+    return overview_figure(_JOB["plt"], _JOB["fig_dir"], x["scenarios"], x["cells"],
+                           x["timing_cells"], {c: st["color"] for c, st in styles.items()})
+
+
 _STOP_SIGNALS = (signal.SIGTERM, signal.SIGHUP)
 
 
@@ -233,18 +242,18 @@ def _exit_on_signal(sig, _frame):
     raise SystemExit(128 + sig)   # unwinds through the pool, which terminates its workers
 
 
-def _map_scenarios(scenarios):
-    """_draw_scenario over scenarios, in forked workers (one per core, at most one per
-    scenario): each figure is drawn alone, so the files do not depend on the worker count. A
-    SIGTERM or SIGHUP to the report (what `opspace bench` forwards) stops the workers with it."""
+def _map_jobs(jobs):
+    """_draw over jobs, in forked workers (one per core, at most one per job): each figure is
+    drawn alone, so the files do not depend on the worker count. A SIGTERM or SIGHUP to the
+    report (what `opspace bench` forwards) stops the workers with it."""
     cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
-    workers = min(len(scenarios), cores or 1)
+    workers = min(len(jobs), cores or 1)
     if workers < 2 or "fork" not in multiprocessing.get_all_start_methods():
-        return [_draw_scenario(s) for s in scenarios]
+        return [_draw(j) for j in jobs]
     previous = {sig: signal.signal(sig, _exit_on_signal) for sig in _STOP_SIGNALS}
     try:
         with multiprocessing.get_context("fork").Pool(workers, _worker_init) as pool:
-            return pool.map(_draw_scenario, scenarios, chunksize=1)
+            return pool.map(_draw, jobs, chunksize=1)
     finally:
         for sig, handler in previous.items():
             signal.signal(sig, handler)
@@ -260,13 +269,12 @@ def make_figures(d, x):
     # A twin is drawn beside its singular scenario, not on its own.
     scenarios = [s for s in x["scenarios"] if not (s in twin_names and s not in x["twins"])]
     _JOB.update(d=d, x=x, styles=styles, plt=plt, fig_dir=fig_dir)
-    try:
-        drawn = _map_scenarios(scenarios)
+    try:  # the overview (the longest to draw) first, beside the scenarios
+        overview, *drawn = _map_jobs([None] + scenarios)
     finally:
         _JOB.clear()
     x["scen_figs"], x["shade_ref"], x["trace_notes"] = {}, {}, {}
     for s, (figs, ref, notes) in zip(scenarios, drawn):
         x["scen_figs"][s], x["shade_ref"][s], x["trace_notes"][s] = figs, ref, notes
-    x["overview"] = overview_figure(plt, fig_dir, x["scenarios"], x["cells"], x["timing_cells"],
-                                    {c: st["color"] for c, st in styles.items()})
+    x["overview"] = overview
     x["fig_dir"] = fig_dir
