@@ -52,8 +52,9 @@ void writeAll(int fd, const std::string& text) {
 }
 
 void runBatch(const RunBatchOptions& o) {
-  if (::fcntl(o.done_fd, F_GETFD) < 0)
-    throw ConfigError("option --done-fd: expected an open file descriptor, got " +
+  // 0-2 become each run's log.txt (redirectOutputTo): the done lines would land there.
+  if (o.done_fd <= STDERR_FILENO || ::fcntl(o.done_fd, F_GETFD) < 0)
+    throw ConfigError("option --done-fd: expected an open file descriptor above 2, got " +
                       std::to_string(o.done_fd));
   SingularWindowCache windows;
   for (const std::string& dir : o.dirs) {

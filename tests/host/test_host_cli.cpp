@@ -336,5 +336,21 @@ TEST_F(Cli, RunBatchWritesWhatRunWritesAndStopsAtTheFirstFailure) {
   EXPECT_FALSE(fs::exists(dirs[3] + "/summary.json"));
 }
 
+// Standard output and error become each run's log.txt: run-batch refuses them (and a closed
+// descriptor) as --done-fd, in one line, before it runs anything.
+TEST_F(Cli, RunBatchRefusesADoneDescriptorItCannotUse) {
+  write("batch/a/config.yaml", scenario("{name: osc_plain}"));
+  const std::string dir = (root_ / "batch" / "a").string();
+  for (const char* fd : {"1", "2", "97"}) {
+    const ProcessResult r = opspace({"run-batch", "--done-fd", fd, dir});
+    EXPECT_EQ(r.exitCode(), 2) << r.how();
+    EXPECT_EQ(r.err,
+              "opspace: error: option --done-fd: expected an open file descriptor above 2, "
+              "got " +
+                  std::string(fd) + "\n");
+  }
+  EXPECT_FALSE(fs::exists(dir + "/log.txt"));
+}
+
 }  // namespace
 }  // namespace opspace
