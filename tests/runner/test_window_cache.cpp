@@ -3,6 +3,7 @@
 // changes with everything it does read; the oldest path evicted past the capacity.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <functional>
 #include <string>
