@@ -107,13 +107,18 @@ Scenario benchRunScenario(const BenchConfig& bench, const BenchScenario& s, std:
 }
 
 std::string runConfigText(const BenchConfig& bench, const BenchScenario& s,
-                          const BenchController& c, int repeat) {
+                          const BenchController& c, int repeat, const Scenario& base) {
   std::size_t ci = 0;
   while (ci < bench.controllers.size() && bench.controllers[ci].label != c.label) ++ci;
-  const Scenario run = benchRunScenario(bench, s, ci, loadScenario(s.file), repeat);
+  const Scenario run = benchRunScenario(bench, s, ci, base, repeat);
   return "# opspace bench " + bench.name + ": scenario " + s.name + ", controller " + c.label +
          ", repeat " + std::to_string(repeat) + " (the resolved scenario)\n" +
          writeScenarioYaml(run);
+}
+
+std::string runConfigText(const BenchConfig& bench, const BenchScenario& s,
+                          const BenchController& c, int repeat) {
+  return runConfigText(bench, s, c, repeat, loadScenario(s.file));
 }
 
 namespace {

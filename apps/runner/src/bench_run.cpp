@@ -362,16 +362,18 @@ int benchInto(const BenchConfig& b, const BenchOptions& o, const std::string& ou
   BenchStaging staging(out);  // removed on any exception: the old results stay as they are
   const std::string& dir = staging.dir();
   std::vector<RunSlot> runs;
-  for (const auto& s : b.scenarios)
+  for (const auto& s : b.scenarios) {
+    const Scenario base = loadScenario(s.file);  // once, not once a run (2 ms each)
     for (const auto& c : b.controllers)
       for (int r = 0; r < b.repeats; ++r) {
         // Names are safe path components (checked at load: opspace/config/names.hpp).
         RunSlot slot{&s, &c, r, dir + "/runs/" + s.name + "/" + c.label + "/" + std::to_string(r),
                      ""};
         fs::create_directories(slot.dir);
-        std::ofstream(slot.dir + "/config.yaml") << runConfigText(b, s, c, r);
+        std::ofstream(slot.dir + "/config.yaml") << runConfigText(b, s, c, r, base);
         runs.push_back(slot);
       }
+  }
   std::unique_ptr<BenchPictures> pictures;
   if (o.pictures) {
     for (const BenchScenario& s : b.scenarios) {

@@ -70,7 +70,11 @@ BenchConfig loadBench(const std::string& path, const std::string& engine = "");
 Scenario benchRunScenario(const BenchConfig& bench, const BenchScenario& s, std::size_t ci,
                           const Scenario& base, int repeat);
 /// The YAML text of one run's config.yaml: its benchRunScenario written whole
-/// (writeScenarioYaml), after a comment line naming the run.
+/// (writeScenarioYaml), after a comment line naming the run. `base`: s.file loaded
+/// (loadScenario), for a caller that writes many runs of it.
+std::string runConfigText(const BenchConfig& bench, const BenchScenario& s,
+                          const BenchController& c, int repeat, const Scenario& base);
+/// The same, s.file loaded here.
 std::string runConfigText(const BenchConfig& bench, const BenchScenario& s,
                           const BenchController& c, int repeat);
 /// The seed of (scenario, repeat): the same for every controller (common random numbers), and
