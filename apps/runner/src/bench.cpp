@@ -107,18 +107,13 @@ Scenario benchRunScenario(const BenchConfig& bench, const BenchScenario& s, std:
 }
 
 std::string runConfigText(const BenchConfig& bench, const BenchScenario& s,
-                          const BenchController& c, int repeat, const Scenario& base) {
+                          const BenchController& c, int repeat) {
   std::size_t ci = 0;
   while (ci < bench.controllers.size() && bench.controllers[ci].label != c.label) ++ci;
-  const Scenario run = benchRunScenario(bench, s, ci, base, repeat);
+  const Scenario run = benchRunScenario(bench, s, ci, s.base, repeat);
   return "# opspace bench " + bench.name + ": scenario " + s.name + ", controller " + c.label +
          ", repeat " + std::to_string(repeat) + " (the resolved scenario)\n" +
          writeScenarioYaml(run);
-}
-
-std::string runConfigText(const BenchConfig& bench, const BenchScenario& s,
-                          const BenchController& c, int repeat) {
-  return runConfigText(bench, s, c, repeat, loadScenario(s.file));
 }
 
 namespace {
@@ -143,12 +138,12 @@ void loadScenarios(const YamlNode& root, const std::string& dir, BenchConfig& b)
     const YamlNode n = scenarios.at(i);
     BenchScenario s;
     s.file = absolute(dir, n.asString());
-    Scenario sc;
     try {
-      sc = loadScenario(s.file);
+      s.base = loadScenario(s.file);
     } catch (const ConfigError& e) {
       n.failMessage(std::string("bad scenario: ") + e.what());
     }
+    const Scenario& sc = s.base;
     s.name = sc.name;
     s.description = sc.description;
     s.reproduces = reproducesOf(sc.description);
@@ -179,11 +174,11 @@ void loadControllers(const YamlNode& root, BenchConfig& b) {
 
 /// One run checked as loadBench says (the engine of the bench noted in b.engine); the errors
 /// name the scenario and the controller.
-void validateRun(BenchConfig& b, const BenchScenario& s, const Scenario& base, std::size_t ci) {
+void validateRun(BenchConfig& b, const BenchScenario& s, std::size_t ci) {
   const BenchController& c = b.controllers[ci];
   const std::string context = " (scenario '" + s.name + "', controller '" + c.label + "')";
   try {
-    const Scenario sc = benchRunScenario(b, s, ci, base, 0);
+    const Scenario sc = benchRunScenario(b, s, ci, s.base, 0);
     b.engine = b.engine.empty() || b.engine == sc.plant.engine ? sc.plant.engine : "mixed";
     validateScenario(sc);
   } catch (const PluginError& e) {
@@ -217,10 +212,8 @@ BenchConfig loadBench(const std::string& path, const std::string& engine) {
   // Validate every run before the first one starts, each key at its line in this file: the
   // scenario, then the overrides, then the controller's blocks over it (as the run's `base:`
   // does), then each plugin's parameters against its schema, through the plugin host.
-  for (const BenchScenario& s : b.scenarios) {
-    const Scenario base = loadScenario(s.file);
-    for (std::size_t ci = 0; ci < b.controllers.size(); ++ci) validateRun(b, s, base, ci);
-  }
+  for (const BenchScenario& s : b.scenarios)
+    for (std::size_t ci = 0; ci < b.controllers.size(); ++ci) validateRun(b, s, ci);
   return b;
 }
 

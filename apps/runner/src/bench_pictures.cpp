@@ -39,7 +39,7 @@ int countPictures(const std::string& dir) {
 }  // namespace
 
 const BenchController& pictureController(const BenchConfig& bench, const BenchScenario& s) {
-  const std::string own = loadScenario(s.file).strategy.name;
+  const std::string& own = s.base.strategy.name;
   for (const BenchController& c : bench.controllers)
     if (c.strategy.at("name").asString() == own) return c;
   return bench.controllers.front();

@@ -198,11 +198,11 @@ std::string benchJson(const BenchConfig& b, double wall_s) {
   w.key("file").value(b.file);
   w.key("repeats").value(b.repeats);
   w.key("conditions").value(b.conditions);
-  const RobotDescription robot = loadScenario(b.scenarios.front().file).robot;
+  const RobotDescription& robot = b.scenarios.front().base.robot;
   w.key("torque_limits_Nm").value(Eigen::VectorXd(robot.torqueLimits()));
   w.key("scenarios").beginArray();
   for (const auto& s : b.scenarios) {
-    const Scenario sc = loadScenario(s.file);
+    const Scenario& sc = s.base;
     w.beginObject();
     w.key("name").value(s.name);
     w.key("file").value(s.file);
@@ -362,18 +362,16 @@ int benchInto(const BenchConfig& b, const BenchOptions& o, const std::string& ou
   BenchStaging staging(out);  // removed on any exception: the old results stay as they are
   const std::string& dir = staging.dir();
   std::vector<RunSlot> runs;
-  for (const auto& s : b.scenarios) {
-    const Scenario base = loadScenario(s.file);  // once, not once a run (2 ms each)
+  for (const auto& s : b.scenarios)
     for (const auto& c : b.controllers)
       for (int r = 0; r < b.repeats; ++r) {
         // Names are safe path components (checked at load: opspace/config/names.hpp).
         RunSlot slot{&s, &c, r, dir + "/runs/" + s.name + "/" + c.label + "/" + std::to_string(r),
                      ""};
         fs::create_directories(slot.dir);
-        std::ofstream(slot.dir + "/config.yaml") << runConfigText(b, s, c, r, base);
+        std::ofstream(slot.dir + "/config.yaml") << runConfigText(b, s, c, r);
         runs.push_back(slot);
       }
-  }
   std::unique_ptr<BenchPictures> pictures;
   if (o.pictures) {
     for (const BenchScenario& s : b.scenarios) {

@@ -29,6 +29,7 @@ struct BenchScenario {
   std::string description;
   std::string reproduces;  ///< Paper figures, e.g. "A3/A4".
   std::string seed_name;   ///< Seeds are drawn by this name: a claim's twin uses its scenario's.
+  Scenario base;           ///< The file as loadBench loaded it: every run of it starts from this.
 };
 
 struct BenchConfig {
@@ -69,12 +70,8 @@ BenchConfig loadBench(const std::string& path, const std::string& engine = "");
 /// (controllers[ci]) and the repeat's seed; errors name the bench file's lines and keys.
 Scenario benchRunScenario(const BenchConfig& bench, const BenchScenario& s, std::size_t ci,
                           const Scenario& base, int repeat);
-/// The YAML text of one run's config.yaml: its benchRunScenario written whole
-/// (writeScenarioYaml), after a comment line naming the run. `base`: s.file loaded
-/// (loadScenario), for a caller that writes many runs of it.
-std::string runConfigText(const BenchConfig& bench, const BenchScenario& s,
-                          const BenchController& c, int repeat, const Scenario& base);
-/// The same, s.file loaded here.
+/// The YAML text of one run's config.yaml: its benchRunScenario (from s.base) written whole
+/// (writeScenarioYaml), after a comment line naming the run.
 std::string runConfigText(const BenchConfig& bench, const BenchScenario& s,
                           const BenchController& c, int repeat);
 /// The seed of (scenario, repeat): the same for every controller (common random numbers), and
