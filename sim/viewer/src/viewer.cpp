@@ -564,7 +564,10 @@ SimbodyViewer::~SimbodyViewer() {
     } catch (...) {
     }
   }
-  impl_->reapGui(0.5);  // before anything (an Xvfb of ours) goes away under it
+  // Reaped before anything (an Xvfb of ours) goes away under it. Ended at once: Debian's
+  // simbody-visualizer does not end on its own when the Visualizer goes (still there 5 s later),
+  // and every picture is taken by then; waiting 0.5 s for it cost each bench 0.5 s at its end.
+  impl_->reapGui(0.0);
   std::signal(SIGPIPE, impl_->old_sigpipe);
 }
 
