@@ -1,8 +1,6 @@
 #include "opspace/runner/trace.hpp"
 
-#include <algorithm>
 #include <charconv>
-#include <cstdio>
 #include <cstring>
 
 #include "opspace/plugin/task.hpp"
@@ -28,6 +26,21 @@ char* putNumber(char* p, char* end, double v, int digits) {
   const std::to_chars_result r = digits > 0
                                      ? std::to_chars(p, end, v, std::chars_format::general, digits)
                                      : std::to_chars(p, end, v);
+  return r.ec == std::errc() ? r.ptr : p;
+}
+
+/// Appends ",text" to [p, end), cut at end.
+char* putText(char* p, char* end, const char* text) {
+  if (p < end) *p++ = ',';
+  while (*text != '\0' && p < end) *p++ = *text++;
+  return p;
+}
+
+/// Appends ",k" to [p, end) (nothing when it does not fit).
+char* putInt(char* p, char* end, int k) {
+  if (p + 1 >= end) return p;
+  *p++ = ',';
+  const std::to_chars_result r = std::to_chars(p, end, k);
   return r.ec == std::errc() ? r.ptr : p;
 }
 }  // namespace
@@ -63,10 +76,11 @@ void TraceWriter::add(const TraceRow& r) {
   for (double v :
        {r.pos_err_mm, r.ori_err_deg, r.measures[0], r.measures[1], r.measures[2], r.sigma_min})
     p = putNumber(p, end, v, 7);
-  const int k = std::snprintf(p, static_cast<std::size_t>(end - p), ",%d,%s,%s,%d,%d",
-                              r.host_singular ? 1 : 0, r.mode, singularityName(r.active),
-                              r.rows_removed, r.restart ? 1 : 0);
-  if (k > 0) p = std::min(end - 1, p + k);  // cut: snprintf wrote up to end - 1
+  p = putText(p, end, r.host_singular ? "1" : "0");
+  p = putText(p, end, r.mode);
+  p = putText(p, end, singularityName(r.active));
+  p = putInt(p, end, r.rows_removed);
+  p = putText(p, end, r.restart ? "1" : "0");
   for (double v : {r.pos_err_ref_mm, r.ori_err_ref_deg}) p = putNumber(p, end, v, 7);
   *p++ = '\n';  // a cut row keeps its newline
   text_.append(buf, static_cast<std::size_t>(p - buf));
