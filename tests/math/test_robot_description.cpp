@@ -55,6 +55,23 @@ TEST(RobotDescription, ShippedPumaLoads) {
   EXPECT_EQ(d.torqueLimits()[0], 97.6);
 }
 
+// The loader keeps the descriptions it parsed with their text (for the bench's workers, which
+// load one file per run): a file rewritten between loads is read as it is now, and a bad one
+// fails even right after a good one.
+TEST(RobotDescription, ARewrittenFileIsReadAgain) {
+  const std::string path = ::testing::TempDir() + "/robot_rewritten.yaml";
+  std::ofstream(path) << shippedText();
+  EXPECT_EQ(loadRobotDescription(path).links[1].mass_kg, 17.4);
+  EXPECT_EQ(loadRobotDescription(path).links[1].mass_kg, 17.4);
+  std::ofstream(path) << replaced("mass_kg: 17.4", "mass_kg: 17.5");
+  EXPECT_EQ(loadRobotDescription(path).links[1].mass_kg, 17.5);
+  std::ofstream(path) << replaced("mass_kg: 17.4", "mass_kg: -1");
+  EXPECT_THROW(loadRobotDescription(path), ConfigError);
+  std::ofstream(path) << shippedText();
+  EXPECT_EQ(loadRobotDescription(path).links[1].mass_kg, 17.4);
+  std::remove(path.c_str());
+}
+
 TEST(RobotDescription, MissingKeyNamesKeyAndFile) {
   const std::string e = loadError(replaced("    d_m: 0.2435\n", ""));
   EXPECT_NE(e.find("missing key 'joints[1].d_m'"), std::string::npos) << e;

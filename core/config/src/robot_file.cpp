@@ -4,9 +4,11 @@
 
 #include <cmath>
 #include <filesystem>
+#include <mutex>
 #include <sstream>
 #include <vector>
 
+#include "opspace/config/input_file.hpp"
 #include "opspace/config/urdf_file.hpp"
 #include "opspace/config/yaml_node.hpp"
 #include "opspace/math/error.hpp"
@@ -103,9 +105,36 @@ RobotDescription parseRobotDescription(const YamlNode& root) {
   return d;
 }
 
+namespace {
+
+// The bench's workers (`opspace run-batch`) and a sweep's shards load one robot file for each
+// of their runs, and parsing it was most of a scenario's load (9 M of 13 M instructions, the
+// YAML scanner): the last descriptions parsed are kept with the exact text they came from, so
+// a file that changed is parsed again, and a file that fails (or is over 1 MiB) is never kept.
+struct ParsedRobot {
+  std::string path, text;
+  RobotDescription description;
+};
+constexpr std::size_t kParsedKept = 4, kKeptMaxBytes = std::size_t{1} << 20;
+std::mutex g_parsed_mutex;
+std::vector<ParsedRobot> g_parsed;  // the most recent last
+
+}  // namespace
+
 RobotDescription loadRobotDescription(const std::string& path) {
   if (std::filesystem::path(path).extension() == ".urdf") return loadUrdfDescription(path);
-  return parseRobotDescription(YamlNode::loadFile(path));
+  std::string text = readInputFile(path);
+  {
+    const std::lock_guard<std::mutex> lock(g_parsed_mutex);
+    for (const ParsedRobot& p : g_parsed)
+      if (p.path == path && p.text == text) return p.description;
+  }
+  RobotDescription d = parseRobotDescription(YamlNode::loadString(text, inputName(path)));
+  if (text.size() > kKeptMaxBytes) return d;
+  const std::lock_guard<std::mutex> lock(g_parsed_mutex);
+  if (g_parsed.size() == kParsedKept) g_parsed.erase(g_parsed.begin());
+  g_parsed.push_back({path, std::move(text), d});
+  return d;
 }
 
 }  // namespace opspace
