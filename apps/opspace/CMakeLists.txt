@@ -8,6 +8,7 @@ add_executable(opspace
   cmd_run_batch.cpp
   error_exit.cpp
   cmd_bench.cpp
+  report_process.cpp
   cmd_validate.cpp
   cmd_new_plugin.cpp
   new_plugin_sources.cpp

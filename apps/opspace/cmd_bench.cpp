@@ -1,6 +1,8 @@
 // `opspace bench [BENCH.yaml] [--out DIR] [--jobs N] [--engine E]`: the comparative benchmark.
 #include <cstdio>
+#include <memory>
 #include <string>
+#include <vector>
 
 #include "commands.hpp"
 #include "data_dir.hpp"
@@ -9,6 +11,7 @@
 #include "opspace/runner/bench.hpp"
 #include "opspace/runner/bench_out.hpp"
 #include "option_checks.hpp"
+#include "report_process.hpp"
 #include "view_frames.hpp"
 
 namespace opspace::cli {
@@ -42,15 +45,20 @@ void runBenchCmd(const BenchCmdOptions& o) {
     bo.pictures = [&bo](const std::string& figures) {
       return snapshotDrawCommand(bo.self_exe, figures);
     };
-  bo.finish = [&](const std::string& dir) {
+  // The report runs in the folder itself, so that the paths it prints are not the staging
+  // folder's; it starts as the runs end and reads the tables once they are written.
+  const std::string script = dataPath("scripts/report.py");
+  std::unique_ptr<ReportProcess> report;
+  if (!o.no_report)
+    bo.prepare = [&](const std::string& dir) {
+      report = std::make_unique<ReportProcess>(
+          std::vector<std::string>{"/usr/bin/python3", script, ".", "--start-on-input"}, dir);
+    };
+  bo.finish = [&](const std::string&) {
     if (want_snapshots && !snapshots_off.empty())
       std::printf("snapshots: off (%s)\n", snapshots_off.c_str());
-    if (o.no_report) return;
-    // Run in the folder itself, so that the paths it prints are not the staging folder's.
-    const std::string script = dataPath("scripts/report.py");
-    ChildIo io;
-    io.cwd = dir;
-    if (runChild({"/usr/bin/python3", script, "."}, io) != 0)
+    std::fflush(stdout);  // before the report's own lines
+    if (report && report->run() != 0)
       report_failed = "the report script failed (/usr/bin/python3 " + script + " " + shown + ")";
   };
   const std::size_t n =

@@ -1,6 +1,7 @@
 """Report for a benchmark folder written by `opspace bench`.
 
-Usage: python3 scripts/report.py DIR [--second-engine DIR2]   (or python3 -m opspace_report)
+Usage: python3 scripts/report.py DIR [--second-engine DIR2] [--start-on-input]
+       (or python3 -m opspace_report)
 
 Reads DIR/summary.csv (its columns as DIR/bench.json's "metrics" lists them), DIR/timing.csv,
 DIR/bench.json, DIR/runs/<scenario>/<controller>/<repeat>/trace.csv and config.yaml; with
@@ -13,7 +14,12 @@ inputs: scenarios and controllers are taken in bench.json order (extras found on
 summary.csv follow, sorted), floats have a fixed format, figures use the Agg backend and carry
 no varying metadata.
 
-Exit codes: 0 written, 2 unusable input (one line on stderr).
+With --start-on-input (what `opspace bench` passes), it loads its libraries first and then
+waits for a line "go" on stdin before it reads DIR: the bench starts it as its runs end, so that
+the libraries load while it writes the tables. End of input without "go" ends it, writing
+nothing.
+
+Exit codes: 0 written (or not asked to), 2 unusable input (one line on stderr).
 """
 
 import os
@@ -21,6 +27,7 @@ import sys
 
 from . import claims_text
 from .cells import collect
+from .canvas import setup_matplotlib
 from .figures import make_figures
 from .inputs import InputError
 from .markdown import TABLE_COLUMNS, report_text, stdout_text
@@ -56,20 +63,35 @@ def build(d, d2=None):
     return 0
 
 
+def wait_for_go():
+    """Loads what the figures need, then reads stdin's first line: whether it is "go". A Ctrl-C
+    meanwhile (it reaches the bench's whole group; the bench stops too) ends it quietly."""
+    try:
+        setup_matplotlib()
+        import numpy  # noqa: F401 (loaded now, used by the figures)
+        return sys.stdin.readline().strip() == "go"
+    except KeyboardInterrupt:
+        sys.exit(130)
+
+
 def main(argv):
     args = argv[1:]
+    start_on_input = "--start-on-input" in args
+    args = [a for a in args if a != "--start-on-input"]
     d2 = None
     if len(args) == 3 and args[1] == "--second-engine":
         d2 = args.pop()
         args.pop()
     if len(args) != 1 or args[0] in ("-h", "--help"):
-        sys.stderr.write("usage: report.py DIR [--second-engine DIR2]\n")
+        sys.stderr.write("usage: report.py DIR [--second-engine DIR2] [--start-on-input]\n")
         return 2
     d = args[0]
     for p in [d] + ([d2] if d2 is not None else []):
         if not os.path.isdir(p):
             sys.stderr.write("report.py: error: %s is not a directory\n" % p)
             return 2
+    if start_on_input and not wait_for_go():
+        return 0
     try:
         return build(d, d2)
     except InputError as e:

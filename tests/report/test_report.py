@@ -292,6 +292,27 @@ class ReportOnSyntheticBench(unittest.TestCase):
         after = {n: read_bytes(os.path.join(figs, n)) for n in sorted(os.listdir(figs))}
         self.assertEqual(after, before)
 
+    def test_start_on_input(self):
+        """--start-on-input (the bench's way): "go" on stdin gives the same report; end of input
+        without it writes nothing and exits 0."""
+        d = os.path.join(self.tmp, "start_on_input")
+        shutil.copytree(self.dir, d)
+        os.remove(os.path.join(d, "report.md"))
+        shutil.rmtree(os.path.join(d, "figures"))
+        quiet = subprocess.run([PYTHON, SCRIPT, d, "--start-on-input"], input="",
+                               stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                               universal_newlines=True, timeout=600)
+        self.assertEqual((quiet.returncode, quiet.stdout, quiet.stderr), (0, "", ""))
+        self.assertFalse(os.path.exists(os.path.join(d, "report.md")))
+        self.assertFalse(os.path.exists(os.path.join(d, "figures")))
+        go = subprocess.run([PYTHON, SCRIPT, d, "--start-on-input"], input="go\n",
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                            universal_newlines=True, timeout=600)
+        self.assertEqual(go.returncode, 0, go.stderr)
+        self.assertEqual(go.stdout, self.first.stdout.replace(self.dir, d))
+        with open(os.path.join(d, "report.md"), encoding="utf-8") as f:
+            self.assertEqual(f.read(), self.report)
+
     def test_missing_summary(self):
         d = os.path.join(self.tmp, "no_summary")
         shutil.copytree(self.dir, d)

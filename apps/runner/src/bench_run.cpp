@@ -43,7 +43,17 @@ struct RunSlot {
   std::string dir;
   std::string outcome;    ///< "" until done; "ok" or what went wrong with the process.
   bool pictures = false;  ///< Records the frames of its scenario's pictures (bench_pictures.hpp).
+  bool written = false;   ///< Its folder and config.yaml made (as its first worker starts).
 };
+
+/// The run's folder and config.yaml, made when the run is first handed to a worker rather than
+/// all before the first (660 of them took the bench 0.4 s on one core while the other idled).
+void writeRunConfig(const BenchConfig& b, RunSlot& r) {
+  if (r.written) return;
+  fs::create_directories(r.dir);
+  std::ofstream(r.dir + "/config.yaml") << runConfigText(b, *r.scenario, *r.controller, r.repeat);
+  r.written = true;
+}
 
 const char* const kTiming[] = {"cycle_us_median", "cycle_us_p99", "heap_allocs_per_cycle",
                                "wall_s"};
@@ -63,8 +73,9 @@ std::size_t batchSize(std::size_t pending, int jobs) {
   return std::clamp<std::size_t>(pending / (4 * static_cast<std::size_t>(jobs)), 1, 10);
 }
 
-Worker spawnWorker(const std::string& exe, const std::vector<RunSlot>& runs,
+Worker spawnWorker(const std::string& exe, const BenchConfig& b, std::vector<RunSlot>& runs,
                    std::vector<std::size_t> slots) {
+  for (const std::size_t i : slots) writeRunConfig(b, runs[i]);
   Worker w;
   w.slots = std::move(slots);
   const RunSlot& first = runs[w.slots.front()];
@@ -298,7 +309,7 @@ void runPool(std::vector<RunSlot>& runs, int jobs, const BenchConfig& b, const B
   try {
     while (done < runs.size()) {
       while (workers.size() < static_cast<std::size_t>(jobs) && !pending.empty())
-        workers.push_back(spawnWorker(o.self_exe, runs, takeBatch(pending, runs, jobs)));
+        workers.push_back(spawnWorker(o.self_exe, b, runs, takeBatch(pending, runs, jobs)));
       int status = 0;
       struct rusage usage {};
       const pid_t pid = waitChild(-1, status, &usage);
@@ -366,11 +377,8 @@ int benchInto(const BenchConfig& b, const BenchOptions& o, const std::string& ou
     for (const auto& c : b.controllers)
       for (int r = 0; r < b.repeats; ++r) {
         // Names are safe path components (checked at load: opspace/config/names.hpp).
-        RunSlot slot{&s, &c, r, dir + "/runs/" + s.name + "/" + c.label + "/" + std::to_string(r),
-                     ""};
-        fs::create_directories(slot.dir);
-        std::ofstream(slot.dir + "/config.yaml") << runConfigText(b, s, c, r);
-        runs.push_back(slot);
+        runs.push_back(
+            {&s, &c, r, dir + "/runs/" + s.name + "/" + c.label + "/" + std::to_string(r), ""});
       }
   std::unique_ptr<BenchPictures> pictures;
   if (o.pictures) {
@@ -384,6 +392,7 @@ int benchInto(const BenchConfig& b, const BenchOptions& o, const std::string& ou
   }
   const int jobs = o.jobs > 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
   runPool(runs, jobs, b, o, pictures.get());
+  if (o.prepare) o.prepare(dir);
   if (pictures) pictures->finish(std::chrono::steady_clock::now());
   const int crashed = writeTables(b, runs, dir);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -52,6 +52,9 @@ struct BenchOptions {
   bool report = true;  ///< Run scripts/report.py at the end.
   bool progress = true;
   std::string self_exe;  ///< The opspace program to run each child with.
+  /// Called with the staging folder as soon as the runs have ended, before the pictures' end and
+  /// the tables: to start what `finish` completes (the report's interpreter loads meanwhile).
+  std::function<void(const std::string& dir)> prepare;
   /// Called with the staging folder once the tables are in it, before the swap: what it writes
   /// there (figures, report) is part of the output.
   std::function<void(const std::string& dir)> finish;
