@@ -1,5 +1,6 @@
 """Matplotlib set up for reproducible PNGs (Agg, fixed rc, no varying metadata)."""
 
+import math
 import os
 
 
@@ -26,3 +27,23 @@ def finish(plt, fig, title, path):
     savefig(fig, path)
     plt.close(fig)
     return os.path.basename(path)
+
+
+_SUPERSCRIPT = str.maketrans("-0123456789", "\u207b\u2070\u00b9\u00b2\u00b3\u2074\u2075\u2076\u2077"
+                             "\u2078\u2079")
+
+
+def power_of_ten_label(v, _pos=None):
+    """"10\u00b3", "10\u207b\u00b2": a log axis's major tick label in plain text (matplotlib's own is
+    mathtext, whose parser took about a tenth of each figure's time); "" between powers."""
+    if not v > 0:
+        return ""
+    k = round(math.log10(v))
+    return "10" + str(k).translate(_SUPERSCRIPT) if math.isclose(v, 10.0 ** k) else ""
+
+
+def set_log_y(ax):
+    """A log y axis whose major labels are plain text (power_of_ten_label)."""
+    from matplotlib.ticker import FuncFormatter
+    ax.set_yscale("log")
+    ax.yaxis.set_major_formatter(FuncFormatter(power_of_ten_label))

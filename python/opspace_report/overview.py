@@ -3,7 +3,7 @@
 import math
 import os
 
-from .canvas import finish
+from .canvas import finish, set_log_y
 
 PANELS = (("rms_pos_err_mm", "rms position error (mm)"),
           ("rms_ori_err_deg", "rms orientation error (deg)"),
@@ -25,7 +25,7 @@ def overview_figure(plt, fig_dir, scenarios, cells, timing_cells, colors):
             allv += bars(ax, j, len(colors), vals, colors[c], c)
         pos = [v for v in allv if v > 0]
         if pos and max(pos) / min(pos) > 100:
-            ax.set_yscale("log")
+            set_log_y(ax)
         if metric == "peak_cmd_torque_ratio":
             ax.axhline(1.0, color="k", ls="--", lw=1.0)
         ax.set_ylabel(ylab)
