@@ -17,8 +17,7 @@ ReportProcess::ReportProcess(const std::vector<std::string>& command, const std:
   // report has ended. Close-on-exec: no other child holds its input open.
   int fds[2];
   if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, fds) != 0)
-    throw ChildProcessError(std::string("report: cannot create a socket: ") +
-                            std::strerror(errno));
+    throw ChildProcessError(std::string("report: cannot create a socket: ") + std::strerror(errno));
   try {
     ChildIo io;
     io.input_fd = fds[1];

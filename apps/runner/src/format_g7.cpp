@@ -52,9 +52,18 @@ bool computeSevenDigits(double a, std::int64_t& n, int& e) {
   return false;
 }
 
-char* putDigits(char* p, const char* digits, int count) {
-  for (int i = 0; i < count; ++i) *p++ = digits[i];
-  return p;
+constexpr char kPairs[] =
+    "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
+    "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
+    "8081828384858687888990919293949596979899";
+
+/// The seven digits of n in [10^6, 10^7) into d[0, 7), in pairs (three steps deep, not seven).
+void putSevenDigits(char* d, std::int64_t n) {
+  const auto hi = static_cast<unsigned>(n / 10000), lo = static_cast<unsigned>(n % 10000);
+  d[0] = static_cast<char>('0' + hi / 100);
+  std::memcpy(d + 1, kPairs + 2 * (hi % 100), 2);
+  std::memcpy(d + 3, kPairs + 2 * (lo / 100), 2);
+  std::memcpy(d + 5, kPairs + 2 * (lo % 100), 2);
 }
 
 }  // namespace
@@ -64,39 +73,35 @@ char* formatG7(char* first, char* last, double v) {
   std::int64_t n = 0;
   int e = 0;
   if (!computeSevenDigits(std::abs(v), n, e)) return nullptr;
-  char d[7];
-  for (int i = 6; i >= 0; --i, n /= 10) d[i] = static_cast<char>('0' + n % 10);
+  // The copies below have fixed sizes and the end steps back to the number's: what lies past
+  // it, within the 16 bytes asked for, is scratch. d is padded so that they stay inside it.
+  char d[16] = {};
+  putSevenDigits(d, n);
   int kept = 7;  // %g drops trailing zeros (and a point left with none after it)
   while (kept > 1 && d[kept - 1] == '0') --kept;
   char* p = first;
   if (v < 0.0) *p++ = '-';
   if (e >= -4 && e < 7) {  // style f, precision 6 - e
-    if (e >= 0) {
-      p = putDigits(p, d, e + 1);
-      if (kept > e + 1) {
-        *p++ = '.';
-        p = putDigits(p, d + e + 1, kept - e - 1);
-      }
-    } else {
-      *p++ = '0';
-      *p++ = '.';
-      for (int i = 0; i < -e - 1; ++i) *p++ = '0';
-      p = putDigits(p, d, kept);
+    if (e < 0) {           // "0.", -e - 1 zeros, the digits
+      std::memcpy(p, "0.000", 5);
+      std::memcpy(p + 1 - e, d, 7);
+      return p + 1 - e + kept;
     }
-    return p;
+    std::memcpy(p, d, 7);  // the integer part, then the point and the rest if any
+    p[e + 1] = '.';
+    std::memcpy(p + e + 2, d + e + 1, 6);
+    return p + (kept > e + 1 ? kept + 1 : e + 1);
   }
-  *p++ = d[0];  // style e, precision 6, an exponent of at least two digits
-  if (kept > 1) {
-    *p++ = '.';
-    p = putDigits(p, d + 1, kept - 1);
-  }
+  p[0] = d[0];  // style e, precision 6, an exponent of at least two digits
+  p[1] = '.';
+  std::memcpy(p + 2, d + 1, 6);
+  p += kept > 1 ? kept + 1 : 1;
   *p++ = 'e';
   *p++ = e < 0 ? '-' : '+';
   const int x = e < 0 ? -e : e;
   if (x >= 100) *p++ = static_cast<char>('0' + x / 100);
-  *p++ = static_cast<char>('0' + x / 10 % 10);
-  *p++ = static_cast<char>('0' + x % 10);
-  return p;
+  std::memcpy(p, kPairs + 2 * (x % 100), 2);
+  return p + 2;
 }
 
 }  // namespace opspace
