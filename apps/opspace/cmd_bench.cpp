@@ -22,6 +22,7 @@ struct BenchCmdOptions {
   std::string out = "results/latest";
   int jobs = 0;
   std::string engine;  ///< "": each scenario's plant.engine.
+  std::string traces = "all";
   bool no_report = false;
   bool snapshots = false, no_snapshots = false;
 };
@@ -38,6 +39,7 @@ void runBenchCmd(const BenchCmdOptions& o) {
   bo.out_dir = o.out;
   bo.jobs = o.jobs;
   bo.self_exe = selfExe();
+  bo.all_traces = o.traces == "all";
   std::string report_failed;
   // Pictures and report go into the staging folder, so the marker lists them and the swap
   // brings them in with the tables. The pictures are drawn while the runs go on.
@@ -88,6 +90,12 @@ void registerBenchCommand(CLI::App& app) {
   cmd->add_option("--engine", o->engine,
                   "Plant engine of every run, over plant.engine (docs/mujoco-plant.md)")
       ->check(CLI::IsMember({"simbody", "mujoco"}));
+  cmd->add_option("--traces", o->traces,
+                  "Which runs write trace.csv: all, or first (repeat 0 only, which the figures "
+                  "draw; any other is made again byte for byte by `opspace run` of its "
+                  "config.yaml; the tables are the same)")
+      ->check(CLI::IsMember({"all", "first"}))
+      ->capture_default_str();
   cmd->add_flag("--no-report", o->no_report, "Write the tables only, not report.md and figures");
   cmd->add_flag("--snapshots", o->snapshots,
                 "Render each scenario's start and singular moment into OUT/figures (default: on "

@@ -1,10 +1,10 @@
-// `opspace run-batch --done-fd N DIR...`: the bench's worker (apps/runner/src/bench_run.cpp).
-// Runs DIR/config.yaml into DIR for each DIR in turn, as `opspace run DIR/config.yaml --out DIR`
-// would, its output into DIR/log.txt, all in one process: the start-up, and the singular window
-// of each path, are paid once per batch rather than once per run. After each run that ends well
-// it writes "DIR\n" to descriptor N; the first run that fails ends the worker with that run's
-// exit code (its error line in its log.txt), so the bench records that run as before and starts
-// the ones after it again. Not in --help: the bench is its one user.
+// `opspace run-batch --done-fd N [--no-trace] DIR...`: the bench's worker
+// (apps/runner/src/bench_run.cpp). Runs DIR/config.yaml into DIR for each DIR in turn, as `opspace
+// run DIR/config.yaml --out DIR` would, its output into DIR/log.txt, all in one process: the
+// start-up, and the singular window of each path, are paid once per batch rather than once per run.
+// After each run that ends well it writes "DIR\n" to descriptor N; the first run that fails ends
+// the worker with that run's exit code (its error line in its log.txt), so the bench records that
+// run as before and starts the ones after it again. Not in --help: the bench is its one user.
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -27,6 +27,7 @@ namespace {
 
 struct RunBatchOptions {
   int done_fd = -1;
+  bool no_trace = false;
   std::vector<std::string> dirs;
 };
 
@@ -62,6 +63,7 @@ void runBatch(const RunBatchOptions& o) {
     RunCmdOptions r;
     r.config = dir + "/config.yaml";
     r.out = dir;
+    r.no_trace = o.no_trace;
     try {
       runRun(r, &windows);
     } catch (const std::exception&) {
@@ -84,6 +86,7 @@ void registerRunBatchCommand(CLI::App& app) {
   cmd->group("");  // internal: not listed in --help
   cmd->add_option("--done-fd", o->done_fd, "Descriptor that gets \"DIR\\n\" after each run")
       ->required();
+  cmd->add_flag("--no-trace", o->no_trace, "Do not write the runs' trace.csv");
   cmd->add_option("dirs", o->dirs, "Run folders, each with its config.yaml")->required();
   cmd->callback([o] { runBatch(*o); });
 }

@@ -110,6 +110,34 @@ class JobsDeterminism(BenchTest):
             left = [n for n in os.listdir(self.tmp) if ".partial-" in n or ".old-" in n]
             self.assertEqual(left, [])
 
+    def test_traces_first(self):
+        """--traces first: trace.csv in repeat 0's folders only, byte for byte the trace of a
+        bench that writes them all, and the same tables."""
+        short = os.path.join(HERE, "short.yaml")
+        d_all, d_first = os.path.join(self.tmp, "all"), os.path.join(self.tmp, "first")
+        self.run_ok(short, d_all, 2)
+        p = subprocess.run([EXE, "bench", short, "--out", d_first, "--jobs", "2", "--no-report",
+                            "--traces", "first"], capture_output=True, text=True, timeout=110)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        for name in ("summary.csv",):
+            with open(os.path.join(d_all, name), "rb") as a, \
+                    open(os.path.join(d_first, name), "rb") as b:
+                self.assertEqual(a.read(), b.read(), name)
+        for s in ("nonsingular", "wrist_feasible"):
+            for c in ("osc_plain", "row_collapse"):
+                first = os.path.join(d_first, "runs", s, c)
+                with open(os.path.join(first, "0", "trace.csv"), "rb") as a, \
+                        open(os.path.join(d_all, "runs", s, c, "0", "trace.csv"), "rb") as b:
+                    self.assertEqual(a.read(), b.read())
+                self.assertFalse(os.path.exists(os.path.join(first, "1", "trace.csv")))
+                self.assertTrue(os.path.isfile(os.path.join(first, "1", "summary.json")))
+        with open(os.path.join(d_first, "bench.json"), encoding="utf-8") as f:
+            self.assertIn('"traces": "first"', f.read())
+        p = subprocess.run([EXE, "bench", short, "--out", os.path.join(self.tmp, "x"),
+                            "--traces", "some"], capture_output=True, text=True, timeout=30)
+        self.assertNotEqual(p.returncode, 0)
+        self.assertIn("--traces", p.stderr)
+
 
 class CrashingPlugin(BenchTest):
     """A strategy that aborts loses its own rows only, also when it dies in the middle of a

@@ -44,6 +44,7 @@ struct RunSlot {
   std::string outcome;    ///< "" until done; "ok" or what went wrong with the process.
   bool pictures = false;  ///< Records the frames of its scenario's pictures (bench_pictures.hpp).
   bool written = false;   ///< Its folder and config.yaml made (as its first worker starts).
+  bool trace = true;      ///< Writes its trace.csv (BenchOptions::all_traces).
 };
 
 /// The run's folder and config.yaml, made when the run is first handed to a worker rather than
@@ -93,6 +94,7 @@ Worker spawnWorker(const std::string& exe, const BenchConfig& b, std::vector<Run
   if (::pipe2(fds, O_CLOEXEC) != 0) throw ChildProcessError("bench: cannot make a pipe");
   std::vector<std::string> args = {exe, "run-batch", "--verbose", "--done-fd",
                                    std::to_string(fds[1])};
+  if (!first.trace) args.push_back("--no-trace");  // a batch's runs agree (takeBatch)
   for (const std::size_t i : w.slots) {
     args.push_back(runs[i].dir);
     spdlog::debug("opspace: bench: starting {}", runs[i].dir);
@@ -127,14 +129,17 @@ std::set<std::string> readDone(Worker& w) {
   return done;
 }
 
-/// The next worker's runs: a picture run alone, else up to batchSize runs that are not.
+/// The next worker's runs: a picture run alone, else up to batchSize runs that are not, all
+/// writing a trace or none.
 std::vector<std::size_t> takeBatch(std::deque<std::size_t>& pending,
                                    const std::vector<RunSlot>& runs, int jobs) {
   std::vector<std::size_t> slots = {pending.front()};
   pending.pop_front();
   if (runs[slots.front()].pictures) return slots;
   const std::size_t n = batchSize(pending.size() + 1, jobs);
-  while (slots.size() < n && !pending.empty() && !runs[pending.front()].pictures) {
+  const bool trace = runs[slots.front()].trace;
+  while (slots.size() < n && !pending.empty() && !runs[pending.front()].pictures &&
+         runs[pending.front()].trace == trace) {
     slots.push_back(pending.front());
     pending.pop_front();
   }
@@ -142,12 +147,13 @@ std::vector<std::size_t> takeBatch(std::deque<std::size_t>& pending,
 }
 
 /// The order runs start in: those the pictures need first, so that the pictures are drawn while
-/// the others run. The tables keep the order of `runs`.
+/// the others run; then those that write a trace, then the rest (so that batches agree). The
+/// tables keep the order of `runs`.
 std::deque<std::size_t> startOrder(const std::vector<RunSlot>& runs) {
   std::deque<std::size_t> order;
-  for (const bool first : {true, false})
+  for (const int group : {0, 1, 2})
     for (std::size_t i = 0; i < runs.size(); ++i)
-      if (runs[i].pictures == first) order.push_back(i);
+      if ((runs[i].pictures ? 0 : runs[i].trace ? 1 : 2) == group) order.push_back(i);
   return order;
 }
 
@@ -202,12 +208,13 @@ std::string summaryField(const YAML::Node& n, const char* key) {
   return out;
 }
 
-std::string benchJson(const BenchConfig& b, double wall_s) {
+std::string benchJson(const BenchConfig& b, double wall_s, bool all_traces) {
   JsonWriter w(10);
   w.beginObject();
   w.key("bench").value(b.name);
   w.key("file").value(b.file);
   w.key("repeats").value(b.repeats);
+  w.key("traces").value(all_traces ? "all" : "first");
   w.key("conditions").value(b.conditions);
   const RobotDescription& robot = b.scenarios.front().base.robot;
   w.key("torque_limits_Nm").value(Eigen::VectorXd(robot.torqueLimits()));
@@ -379,6 +386,7 @@ int benchInto(const BenchConfig& b, const BenchOptions& o, const std::string& ou
         // Names are safe path components (checked at load: opspace/config/names.hpp).
         runs.push_back(
             {&s, &c, r, dir + "/runs/" + s.name + "/" + c.label + "/" + std::to_string(r), ""});
+        runs.back().trace = o.all_traces || r == 0;
       }
   std::unique_ptr<BenchPictures> pictures;
   if (o.pictures) {
@@ -396,7 +404,7 @@ int benchInto(const BenchConfig& b, const BenchOptions& o, const std::string& ou
   if (pictures) pictures->finish(std::chrono::steady_clock::now());
   const int crashed = writeTables(b, runs, dir);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  writeFileAtomically(dir + "/bench.json", benchJson(b, wall));
+  writeFileAtomically(dir + "/bench.json", benchJson(b, wall, o.all_traces));
   if (o.finish) o.finish(dir);
   if (const int sig = pendingSignal()) throw Interrupted{sig};  // came when no child ran
   staging.commit();

@@ -51,6 +51,10 @@ struct BenchOptions {
   int jobs = 0;        ///< 0: all cores.
   bool report = true;  ///< Run scripts/report.py at the end.
   bool progress = true;
+  /// Every run writes its trace.csv, or (false) only repeat 0's, which the figures draw: the
+  /// rest are 90 % of a bench's bytes, and each can be made again, byte for byte, by
+  /// `opspace run` of its config.yaml. The tables are the same either way.
+  bool all_traces = true;
   std::string self_exe;  ///< The opspace program to run each child with.
   /// Called with the staging folder as soon as the runs have ended, before the pictures' end and
   /// the tables: to start what `finish` completes (the report's interpreter loads meanwhile).
