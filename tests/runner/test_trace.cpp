@@ -2,6 +2,8 @@
 // (checked bit for bit with strtod, an independent parser), the derived columns at 7 digits.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -70,6 +72,33 @@ TEST(Trace, StateAndTorquesReadBackToTheBit) {
     for (std::size_t k = 0; k < values.size(); ++k) {
       const double back = std::strtod(f[k + 1].c_str(), nullptr);
       EXPECT_EQ(bits(back), bits(values[k])) << f[k + 1] << " for " << values[k];
+    }
+  }
+}
+
+// tau_applied's text is copied from tau_cmd's where the two are equal: each field is still the
+// library's shortest text of its own value.
+TEST(Trace, AppliedTorquesEqualToTheCommandOrNot) {
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> unit(-100.0, 100.0);
+  for (int round = 0; round < 100; ++round) {
+    TraceRow r;
+    r.mode = "tracking";
+    for (int i = 0; i < 6; ++i) r.tau_applied[i] = r.tau_cmd[i] = unit(rng);
+    r.tau_applied[2] = std::clamp(r.tau_cmd[2], -10.0, 10.0);  // saturated or not
+    r.tau_cmd[4] = -0.0;
+    r.tau_applied[4] = round % 2 ? 0.0 : -0.0;
+    if (round == 7) r.tau_applied[5] = r.tau_cmd[5] = 1e-300;
+    TraceWriter w(1);
+    w.add(r);
+    const std::vector<std::string> f = fields(onlyRow(w));
+    for (int i = 0; i < 6; ++i) {
+      char text[64];
+      const double v = r.tau_applied[i] == 0.0 ? 0.0 : r.tau_applied[i];
+      const std::string want(text, std::to_chars(text, text + sizeof text, v).ptr);
+      EXPECT_EQ(f[19 + static_cast<std::size_t>(i)], want) << "tau_applied" << i + 1;
+      EXPECT_EQ(bits(std::strtod(f[13 + static_cast<std::size_t>(i)].c_str(), nullptr)),
+                bits(r.tau_cmd[i] == 0.0 ? 0.0 : r.tau_cmd[i]));
     }
   }
 }

@@ -69,8 +69,25 @@ void TraceWriter::add(const TraceRow& r) {
   char* const end = buf + sizeof buf - 1;  // one byte kept for the newline
   char* p = std::to_chars(buf, end, r.t, std::chars_format::fixed, 4).ptr;
   // State and torques exact (a trace can be replayed); the derived columns at 7 digits.
-  for (const Vec6* v : {&r.q, &r.qd, &r.tau_cmd, &r.tau_applied})
+  for (const Vec6* v : {&r.q, &r.qd})
     for (int i = 0; i < 6; ++i) p = putNumber(p, end, (*v)[i], 0);
+  char* cmd[7];  // where tau_cmd's numbers start (",v"), and its end
+  for (int i = 0; i < 6; ++i) {
+    cmd[i] = p;
+    p = putNumber(p, end, r.tau_cmd[i], 0);
+  }
+  cmd[6] = p;
+  // Unsaturated, the applied torque is the command: its text copied, not formatted again (a
+  // number's text is a function of its value alone).
+  for (int i = 0; i < 6; ++i) {
+    const std::size_t n = static_cast<std::size_t>(cmd[i + 1] - cmd[i]);
+    if (r.tau_applied[i] == r.tau_cmd[i] && n > 0 && p + n < end) {
+      std::memcpy(p, cmd[i], n);
+      p += n;
+    } else {
+      p = putNumber(p, end, r.tau_applied[i], 0);
+    }
+  }
   for (const Vec3* v : {&r.pos, &r.pos_des, &r.rot, &r.rot_des})
     for (int i = 0; i < 3; ++i) p = putNumber(p, end, (*v)[i], 7);
   for (double v :
