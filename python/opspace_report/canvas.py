@@ -43,7 +43,11 @@ def power_of_ten_label(v, _pos=None):
 
 
 def set_log_y(ax):
-    """A log y axis whose major labels are plain text (power_of_ten_label)."""
-    from matplotlib.ticker import FuncFormatter
+    """A log y axis whose major labels are plain text (power_of_ten_label), with unlabelled minor
+    ticks at 2 and 5 of each decade (matplotlib's 2..9, each a tick object to make and draw, took
+    a third of the overview's time)."""
+    from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter
     ax.set_yscale("log")
     ax.yaxis.set_major_formatter(FuncFormatter(power_of_ten_label))
+    ax.yaxis.set_minor_locator(LogLocator(base=10.0, subs=(2.0, 5.0)))
+    ax.yaxis.set_minor_formatter(NullFormatter())
