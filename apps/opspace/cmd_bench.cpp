@@ -1,4 +1,5 @@
-// `opspace bench [BENCH.yaml] [--out DIR] [--jobs N] [--engine E]`: the comparative benchmark.
+// `opspace bench [BENCH.yaml] [--out DIR] [--jobs N] [--engine E] [--traces all|first]`: the
+// comparative benchmark.
 #include <cstdio>
 #include <memory>
 #include <string>
