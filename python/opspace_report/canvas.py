@@ -29,13 +29,12 @@ def finish(plt, fig, title, path):
     return os.path.basename(path)
 
 
-_SUPERSCRIPT = str.maketrans("-0123456789", "\u207b\u2070\u00b9\u00b2\u00b3\u2074\u2075\u2076\u2077"
-                             "\u2078\u2079")
+_SUPERSCRIPT = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")
 
 
 def power_of_ten_label(v, _pos=None):
-    """"10\u00b3", "10\u207b\u00b2": a log axis's major tick label in plain text (matplotlib's own is
-    mathtext, whose parser took about a tenth of each figure's time); "" between powers."""
+    """"10³", "10⁻²": a log axis's major tick label in plain text (matplotlib's own is mathtext,
+    whose parser took about a tenth of each figure's time); "" between powers."""
     if not v > 0:
         return ""
     k = round(math.log10(v))
@@ -43,11 +42,11 @@ def power_of_ten_label(v, _pos=None):
 
 
 def set_log_y(ax):
-    """A log y axis whose major labels are plain text (power_of_ten_label), with unlabelled minor
-    ticks at 2 and 5 of each decade (matplotlib's 2..9, each a tick object to make and draw, took
-    a third of the overview's time)."""
+    """A log y axis (values <= 0 clipped to its bottom) whose major labels are plain text
+    (power_of_ten_label), with unlabelled minor ticks at 2 and 5 of each decade (matplotlib's
+    2..9, each a tick object to make and draw, took a third of the overview's time)."""
     from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter
-    ax.set_yscale("log")
+    ax.set_yscale("log", nonpositive="clip")
     ax.yaxis.set_major_formatter(FuncFormatter(power_of_ten_label))
     ax.yaxis.set_minor_locator(LogLocator(base=10.0, subs=(2.0, 5.0)))
     ax.yaxis.set_minor_formatter(NullFormatter())

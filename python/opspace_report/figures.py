@@ -6,7 +6,7 @@ import os
 import signal
 import textwrap
 
-from .canvas import finish, power_of_ten_label, setup_matplotlib
+from .canvas import finish, set_log_y, setup_matplotlib
 from .overview import overview_figure
 from .text import safe_name
 from .traces import read_trace
@@ -52,11 +52,7 @@ def set_yscale(ax, arrays, decades=3.0):
         return "linear"
     lo, hi = float(np.percentile(pos, 1)), float(pos.max())
     if hi / lo > 10 ** decades:
-        from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter
-        ax.set_yscale("log", nonpositive="clip")
-        ax.yaxis.set_minor_locator(LogLocator(base=10.0, subs=(2.0, 5.0)))
-        ax.yaxis.set_minor_formatter(NullFormatter())
-        ax.yaxis.set_major_formatter(FuncFormatter(power_of_ten_label))
+        set_log_y(ax)
         ax.set_ylim(10 ** math.floor(math.log10(lo)), 10 ** math.ceil(math.log10(hi) + 1e-9))
         return "log"
     ax.set_ylim(0, hi * 1.08)
