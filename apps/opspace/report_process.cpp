@@ -1,8 +1,6 @@
 #include "report_process.hpp"
 
-#include <cerrno>
 #include <chrono>
-#include <cstring>
 
 #include <sys/socket.h>
 #include <sys/wait.h>
@@ -13,24 +11,11 @@
 namespace opspace::cli {
 
 ReportProcess::ReportProcess(const std::vector<std::string>& command, const std::string& cwd) {
-  // A socket rather than a pipe: send() with MSG_NOSIGNAL cannot raise SIGPIPE here if the
-  // report has ended. Close-on-exec: no other child holds its input open.
-  int fds[2];
-  if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, fds) != 0)
-    throw ChildProcessError(std::string("report: cannot create a socket: ") + std::strerror(errno));
-  try {
-    ChildIo io;
-    io.input_fd = fds[1];
-    io.cwd = cwd;
-    pid_ = spawnChild(command, io);
-  } catch (...) {
-    ::close(fds[0]);
-    ::close(fds[1]);
-    throw;
-  }
-  ::close(fds[1]);
-  ::shutdown(fds[0], SHUT_RD);
-  feed_ = fds[0];
+  ChildIo io;
+  io.cwd = cwd;
+  const FedChild c = spawnFedChild(command, io);
+  pid_ = c.pid;
+  feed_ = c.feed;
 }
 
 ReportProcess::~ReportProcess() {

@@ -10,6 +10,7 @@
 #include <fcntl.h>
 #include <sys/prctl.h>
 #include <sys/resource.h>
+#include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -207,6 +208,27 @@ pid_t pollChild(int& status) {
   }
   if (r > 0) removeChild(r);
   return r;
+}
+
+FedChild spawnFedChild(const std::vector<std::string>& args, ChildIo io) {
+  int fds[2];
+  if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, fds) != 0)
+    throw ChildProcessError(std::string("cannot create a socket for a child's input: ") +
+                            std::strerror(errno));
+  FedChild c;
+  try {
+    io.input_file.clear();
+    io.input_fd = fds[1];
+    c.pid = spawnChild(args, io);
+  } catch (...) {
+    ::close(fds[0]);
+    ::close(fds[1]);
+    throw;
+  }
+  ::close(fds[1]);
+  ::shutdown(fds[0], SHUT_RD);
+  c.feed = fds[0];
+  return c;
 }
 
 int waitChildFor(pid_t pid, std::chrono::milliseconds timeout, int kill_signal) noexcept {

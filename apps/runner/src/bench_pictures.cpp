@@ -1,9 +1,7 @@
 #include "opspace/runner/bench_pictures.hpp"
 
-#include <cerrno>
 #include <csignal>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <utility>
 
@@ -14,7 +12,6 @@
 #include <spdlog/spdlog.h>
 
 #include "opspace/config/scenario.hpp"
-#include "opspace/math/error.hpp"
 #include "opspace/process/children.hpp"
 
 namespace opspace {
@@ -48,23 +45,10 @@ const BenchController& pictureController(const BenchConfig& bench, const BenchSc
 BenchPictures::BenchPictures(const std::vector<std::string>& command, std::string figures,
                              std::string shown)
     : figures_(std::move(figures)), shown_(std::move(shown)), start_(Clock::now()) {
-  // A socket rather than a pipe: send() with MSG_NOSIGNAL cannot raise SIGPIPE in the bench if
-  // the process has ended. Close-on-exec, so that no run inherits the feed (and holds it open).
-  int fds[2];
-  if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, fds) != 0)
-    throw ConfigError(std::string("snapshots: cannot create a socket: ") + std::strerror(errno));
-  try {
-    ChildIo io;
-    io.input_fd = fds[1];
-    pid_ = spawnChild(command, io);
-  } catch (...) {
-    ::close(fds[0]);
-    ::close(fds[1]);
-    throw;
-  }
-  ::close(fds[1]);
-  ::shutdown(fds[0], SHUT_RD);
-  feed_ = fds[0];
+  // Fed through a socket (spawnFedChild): a send() after it ended cannot raise SIGPIPE here.
+  const FedChild c = spawnFedChild(command);
+  pid_ = c.pid;
+  feed_ = c.feed;
 }
 
 BenchPictures::~BenchPictures() {

@@ -61,6 +61,17 @@ struct ChildIo {
 /// cannot be run makes the child exit with 127.
 pid_t spawnChild(const std::vector<std::string>& args, const ChildIo& io = {});
 
+/// A child whose standard input we feed, and our end of it.
+struct FedChild {
+  pid_t pid = -1;
+  int feed = -1;  ///< Write to it with send(..., MSG_NOSIGNAL); close it to end the input.
+};
+
+/// spawnChild with stdin from a socket whose other end is returned (close-on-exec, so that no
+/// later child holds the input open; a socket, so that writing after the child ended cannot raise
+/// SIGPIPE). `io.input_*` are ignored. Throws as spawnChild, or ChildProcessError without socket.
+FedChild spawnFedChild(const std::vector<std::string>& args, ChildIo io = {});
+
 /// Reaps `pid` (or, for -1, any child) and returns its pid, or -1 if there is none; `status` as
 /// waitpid's, `usage` (if given) the child's resource use with its own reaped children's (wait4).
 /// Throws Interrupted (after reaping every child) once a signal came.
