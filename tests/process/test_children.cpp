@@ -1,9 +1,10 @@
 // opspace_process: a child gets its arguments as given (no shell), the streams and folder asked
-// for, and the descriptors kept; waitChildFor ends one that overstays; pollChild frees the slot
-// of each child it reaps.
+// for, and the descriptors kept; a fed child reads what we send; waitChildFor ends one that
+// overstays; pollChild frees the slot of each child it reaps.
 #include <gtest/gtest.h>
 
 #include <fcntl.h>
+#include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -61,6 +62,32 @@ TEST_F(Children, StreamsFolderAndExitCode) {
   ASSERT_NE(::realpath(dir_.c_str(), real), nullptr);
   EXPECT_EQ(readAll(io.output_file), "from stdin\n" + std::string(real) + "\n");
   EXPECT_EQ(readAll(io.error_file), "oops\n");
+}
+
+// spawnFedChild: what we send is the child's input, closing the feed ends it, the feed is not
+// inherited by a later child, and a send after the child ended returns an error, no SIGPIPE.
+TEST_F(Children, AFedChildReadsWhatWeSendUntilWeClose) {
+  ChildIo io;
+  io.output_file = dir_ + "/out.txt";
+  const FedChild c = spawnFedChild({sh_, "-c", "cat; echo end"}, io);
+  ASSERT_GT(c.pid, 0);
+  const std::string line = "go\n";
+  ASSERT_EQ(::send(c.feed, line.data(), line.size(), MSG_NOSIGNAL),
+            static_cast<ssize_t>(line.size()));
+  ChildIo later;  // a child started meanwhile does not hold the feed open: were it inherited,
+  later.output_file = dir_ + "/later.txt";  // cat would wait for this one, and be killed below
+  const pid_t other = spawnChild({sh_, "-c", "sleep 60"}, later);
+  ::close(c.feed);
+  const int status = waitChildFor(c.pid, std::chrono::seconds(20));
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << status;
+  EXPECT_EQ(readAll(io.output_file), "go\nend\n");
+  waitChildFor(other, std::chrono::milliseconds(0), SIGTERM);
+
+  const FedChild gone = spawnFedChild({sh_, "-c", "exit 0"});
+  int st = 0;
+  ASSERT_EQ(waitChild(gone.pid, st), gone.pid);
+  EXPECT_LT(::send(gone.feed, line.data(), line.size(), MSG_NOSIGNAL), 0);  // EPIPE, no signal
+  ::close(gone.feed);
 }
 
 TEST_F(Children, OutputAndErrorTogetherWithoutErrorFile) {
