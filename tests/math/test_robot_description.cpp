@@ -3,6 +3,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <functional>
 #include <regex>
 #include <sstream>
 #include <string>
@@ -141,6 +142,32 @@ TEST(RobotDescription, HugeValuesThatOverflowTheModelRejected) {
   for (const auto& [edit, expected] : cases) {
     const std::string e = loadError(replaced(edit.first, edit.second));
     EXPECT_NE(e.find(expected), std::string::npos) << edit.second << ": " << e;
+  }
+}
+
+// The same bounds hold for a description built in code or read from URDF, which do not pass
+// the YAML loader's reads (fuzz_urdf: an inertial origin at 1e308 m overflowed A).
+TEST(RobotDescription, HugeValuesRejectedWithoutTheYamlLoader) {
+  const std::vector<std::pair<std::function<void(RobotDescription&)>, std::string>> cases = {
+      {[](RobotDescription& d) { d.links[1].com_m.x() = 1e308; },
+       "key 'links[1].com_m': expected finite numbers within 100 m, got [1e+308, "},
+      {[](RobotDescription& d) { d.links[2].mass_kg = 1e300; },
+       "key 'links[2].mass_kg': expected a mass in [0, 1e+06] kg, got 1e+300"},
+      {[](RobotDescription& d) { d.links[3].inertia_com_kgm2(2, 2) = 1e300; },
+       "key 'links[3].inertia_kgm2': expected a finite symmetric inertia, entries within 1e+06 "
+       "kg m^2, got "},
+      {[](RobotDescription& d) { d.gravity_mps2.z() = -1e308; },
+       "key 'gravity_mps2': expected finite numbers within 1000 m/s^2, got [0, 0, -1e+308]"},
+  };
+  for (const auto& [edit, expected] : cases) {
+    RobotDescription d = test::puma();
+    edit(d);
+    try {
+      validateRobotDescription(d);
+      ADD_FAILURE() << "accepted: " << expected;
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+    }
   }
 }
 

@@ -127,6 +127,36 @@ TEST(UrdfFile, RefusalsNameTheFileLineAndElement) {
   EXPECT_EQ(failure(edited("<parent link=\"link4\"/><child link=\"link5\"/>",
                            "<parent link=\"link4\"/><child link=\"link3\"/>")),
             "arm.urdf:15: joint 'joint5': expected a tree: link 'link3' has another parent");
+  // Text TinyXML would read past (found by fuzz_urdf: a UTF-8 lead byte at the end of the text
+  // made it read 3 bytes beyond it), or stop at (a NUL), refused at its line and column.
+  const std::string xml = "<?xml version=\"1.0\"?>\n<robot name=\"r\">\n";
+  EXPECT_EQ(failure(xml + "</robot>\xf1"),
+            "arm.urdf:3: expected UTF-8 text, got byte 0xf1 at column 9");
+  EXPECT_EQ(failure(xml + std::string("<link name=\"a\0\"/>", 17)),
+            "arm.urdf:3: expected UTF-8 text, got byte 0x00 at column 14");
+  EXPECT_EQ(failure("<robot name=\"\xe2\x82\"/>"),  // cut off before its third byte
+            "arm.urdf:1: expected UTF-8 text, got byte 0xe2 at column 14");
+  EXPECT_EQ(failure("<robot name=\"\xed\xa0\x80\"/>"),  // a surrogate, not a character
+            "arm.urdf:1: expected UTF-8 text, got byte 0xed at column 14");
+  EXPECT_EQ(failure("<robot name=\"\xc0\xaf\"/>"),  // an overlong '/'
+            "arm.urdf:1: expected UTF-8 text, got byte 0xc0 at column 14");
+  // Well-formed characters of 2, 3 and 4 bytes are one column each.
+  EXPECT_EQ(failure("<robot name=\"\xc3\xa9\xe2\x82\xac\xf0\x9f\xa4\x96\xff\"/>"),
+            "arm.urdf:1: expected UTF-8 text, got byte 0xff at column 17");
+  // Finite but huge inertials, which would overflow A(q) (found by fuzz_urdf), at their link.
+  const std::string far = failure(edited("<link name=\"link3\"><inertial><origin xyz=\"",
+                                         "<link name=\"link3\"><inertial><origin xyz=\"1e308 0 0\" "
+                                         "was=\""));
+  EXPECT_EQ(far.rfind("arm.urdf:10: link 'link3': links[2].com_m: expected finite numbers within "
+                      "100 m, got [",
+                      0),
+            0u)
+      << far;
+  const std::string heavy = failure(edited(
+      "<link name=\"link2\"><inertial>", "<link name=\"link2\"><inertial><mass value=\"1e300\"/>"));
+  EXPECT_EQ(heavy,
+            "arm.urdf:8: link 'link2': links[1].mass_kg: expected a mass in [0, 1e+06] kg, got "
+            "1e+300");
 }
 
 TEST(UrdfFile, RefusesATipOffJointSixsAxis) {

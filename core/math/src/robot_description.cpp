@@ -73,13 +73,19 @@ void checkRobotDescription(const RobotDescription& d, const CheckFailure& fail) 
   for (std::size_t i = 0; i < d.links.size(); ++i) {
     const LinkDescription& l = d.links[i];
     const std::string key = "links[" + std::to_string(i) + "]";
-    if (!(l.mass_kg >= 0.0) || !std::isfinite(l.mass_kg))
-      fail(key + ".mass_kg", "expected a mass >= 0, got " + num(l.mass_kg));
-    if (!l.com_m.allFinite())
-      fail(key + ".com_m", "expected finite numbers, got " + vec3Text(l.com_m));
+    // The bounds of the YAML loader, here too for descriptions read from URDF or built in code:
+    // a centre of mass at 1e308 m is finite but overflows A(q) (fuzz_urdf).
+    if (!(l.mass_kg >= 0.0 && l.mass_kg <= kMaxMass_kg))
+      fail(key + ".mass_kg",
+           "expected a mass in [0, " + num(kMaxMass_kg) + "] kg, got " + num(l.mass_kg));
+    if (!(l.com_m.cwiseAbs().maxCoeff() <= kMaxLength_m))
+      fail(key + ".com_m",
+           "expected finite numbers within " + num(kMaxLength_m) + " m, got " + vec3Text(l.com_m));
     const Mat3& I = l.inertia_com_kgm2;
-    if (!I.allFinite() || (I - I.transpose()).norm() > 1e-12 * (1.0 + I.norm()))
-      fail(key + ".inertia_kgm2", "expected a finite symmetric inertia, got " + inertiaText(I));
+    if (!(I.cwiseAbs().maxCoeff() <= kMaxInertia_kgm2) ||
+        (I - I.transpose()).norm() > 1e-12 * (1.0 + I.norm()))
+      fail(key + ".inertia_kgm2", "expected a finite symmetric inertia, entries within " +
+                                      num(kMaxInertia_kgm2) + " kg m^2, got " + inertiaText(I));
     const Eigen::Vector3d ev = Eigen::SelfAdjointEigenSolver<Mat3>(I).eigenvalues();
     const double tol = 1e-12 * (1.0 + ev.cwiseAbs().maxCoeff());
     if (ev.minCoeff() < -tol)
@@ -114,8 +120,9 @@ void checkRobotDescription(const RobotDescription& d, const CheckFailure& fail) 
                     ", " + num(j.a_m) + ", " + num(j.d_m));
     if (j.origin) checkOrigin(*j.origin, key + ".origin", fail);
   }
-  if (!d.gravity_mps2.allFinite())
-    fail("gravity_mps2", "expected finite numbers, got " + vec3Text(d.gravity_mps2));
+  if (!(d.gravity_mps2.cwiseAbs().maxCoeff() <= kMaxGravity_mps2))
+    fail("gravity_mps2", "expected finite numbers within " + num(kMaxGravity_mps2) +
+                             " m/s^2, got " + vec3Text(d.gravity_mps2));
 }
 
 Iso3 JointDescription::placementAtZero() const {
