@@ -1,6 +1,7 @@
 // Plant engines: one 1 ms control period of the MuJoCo plant (one RK4 mj_step with the torque
 // held, the friction hook, the saturation) beside the Simbody plant's, and a whole ideal 4 s run
-// (configs/scenarios/ideal/wrist_feasible.yaml, in process, no files) in each engine.
+// (configs/scenarios/ideal/wrist_feasible.yaml, in process, no files) in each engine, and the
+// MuJoCo run with its trace's text, the log inline or on a thread of its own.
 #include <benchmark/benchmark.h>
 
 #include <string>
@@ -40,6 +41,18 @@ void BM_IdealRun(benchmark::State& st, const char* engine) {
       s.duration_s * static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
 }
 
+/// The same MuJoCo run with its trace's text made (not written), the log inline or on its own
+/// thread (RunOptions::log_thread), in wall time: what `opspace run` waits for.
+void BM_IdealRunTraced(benchmark::State& st, bool log_thread) {
+  Scenario s = loadScenario(OPSPACE_SOURCE_DIR "/configs/scenarios/ideal/wrist_feasible.yaml");
+  s.plant.engine = "mujoco";
+  RunOptions o;
+  o.log_thread = log_thread;
+  for (auto _ : st) benchmark::DoNotOptimize(runScenario(s, o).metrics.rms_pos_err_mm);
+  st.counters["x_real_time"] = benchmark::Counter(
+      s.duration_s * static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
+}
+
 int registerAll() {
   for (const auto& [name, e] :
        {std::pair{"mujoco", sim::Engine::kMujoco}, std::pair{"simbody", sim::Engine::kSimbody}})
@@ -51,6 +64,12 @@ int registerAll() {
   for (const char* e : {"mujoco", "simbody"})
     benchmark::RegisterBenchmark((std::string("BM_IdealRun4s/") + e).c_str(), BM_IdealRun, e)
         ->Unit(benchmark::kMillisecond);
+  for (const bool t : {false, true})
+    benchmark::RegisterBenchmark(
+        t ? "BM_IdealRun4sTraced/mujoco/log_thread" : "BM_IdealRun4sTraced/mujoco/inline",
+        BM_IdealRunTraced, t)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
   return 0;
 }
 

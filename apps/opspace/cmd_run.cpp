@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 #include <stdexcept>
+#include <thread>
 
 #include <spdlog/spdlog.h>
 
@@ -42,6 +43,7 @@ void runRun(const RunCmdOptions& o, SingularWindowCache* windows) {
   ro.out_dir = o.out.empty() ? "results/run/" + s.name : o.out;
   ro.write_trace = !o.no_trace;
   ro.window_cache = windows;
+  ro.log_thread = o.log_thread;
   std::unique_ptr<sim::Viewer> viewer;
   if (o.visualize) {
     sim::ViewerOptions vo;
@@ -90,6 +92,9 @@ void registerRunCommand(CLI::App& app) {
   CLI::Option* out =
       cmd->add_option("--out", o->out, "Output folder (default results/run/<scenario>)");
   cmd->add_flag("--no-trace", o->no_trace, "Do not write trace.csv");
+  cmd->add_flag("--no-log-thread", o->no_log_thread,
+                "Log each cycle (metrics, trace) in the loop's thread; by default a second core, "
+                "when there is one, logs beside the loop (the same results)");
   quietFlag(*cmd, o->quiet, "Print nothing on success (log errors only)");
   CLI::Option* vis = cmd->add_flag(
       "--visualize", o->visualize,
@@ -104,6 +109,7 @@ void registerRunCommand(CLI::App& app) {
   cmd->callback([o, out] {
     if (out->count() > 0 && o->out.empty())
       throw ConfigError("option --out: expected a folder, got an empty string");
+    o->log_thread = !o->no_log_thread && std::thread::hardware_concurrency() >= 2;
     runRun(*o);
   });
 }

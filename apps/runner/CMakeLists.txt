@@ -4,8 +4,9 @@
 file(GLOB OPSPACE_RUNNER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(opspace_runner_core STATIC ${OPSPACE_RUNNER_SOURCES})
 target_include_directories(opspace_runner_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+find_package(Threads REQUIRED)  # the run's log thread (src/run_log_thread.hpp)
 target_link_libraries(opspace_runner_core PUBLIC opspace_config opspace_plant_api opspace_process
-                      spdlog::spdlog PRIVATE opspace_warnings)
+                      spdlog::spdlog Threads::Threads PRIVATE opspace_warnings)
 add_library(opspace_runner INTERFACE)
 target_link_libraries(opspace_runner INTERFACE opspace_runner_core opspace_plant)
 # The source revision in provenance (opspaceRevision()), read at every build, not at configure

@@ -299,6 +299,14 @@ TEST_F(Cli, RunBatchWritesWhatRunWritesAndStopsAtTheFirstFailure) {
   const std::string good = scenario("{name: osc_plain}");
   const std::string alone = write("alone/config.yaml", good);
   ASSERT_EQ(opspace({"run", alone, "--out", (root_ / "alone").string(), "-q"}).exitCode(), 0);
+  // The log inline (as run-batch logs) or on a second core (`opspace run`'s default on two).
+  ASSERT_EQ(opspace({"run", alone, "--out", (root_ / "inline").string(), "-q", "--no-log-thread"})
+                .exitCode(),
+            0);
+  for (const char* f : {"/summary.json", "/trace.csv"})
+    EXPECT_EQ(test::readAll((root_ / "inline").string() + f),
+              test::readAll((root_ / "alone").string() + f))
+        << f;
   std::vector<std::string> dirs;
   for (const char* d : {"a", "b", "c", "d"}) dirs.push_back((root_ / "batch" / d).string());
   write("batch/a/config.yaml", good);

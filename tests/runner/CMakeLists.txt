@@ -1,7 +1,8 @@
 opspace_add_test(test_osc SOURCES test_osc.cpp LIBS opspace_plant opspace_config opspace_alloc_counter)
 opspace_add_test(test_closed_loop SOURCES test_closed_loop.cpp
                  LIBS opspace_runner opspace_alloc_counter)
-add_dependencies(test_closed_loop opspace_osc_plain)
+add_dependencies(test_closed_loop opspace_osc_plain opspace_row_collapse opspace_wrist_escape
+                 opspace_head_escape opspace_elbow_escape)
 if(TARGET hosttest_good_test_nan)
   add_dependencies(test_closed_loop hosttest_good_test_nan hosttest_good_test_throw)
   target_compile_definitions(test_closed_loop PRIVATE

@@ -65,6 +65,28 @@ TEST(ClosedLoop, TwoRunsGiveByteIdenticalFiles) {
   EXPECT_GT(slurp(a + "/trace.csv").size(), 1000u);
 }
 
+// The log on a thread of its own (RunOptions::log_thread) gives the files of the inline log,
+// byte for byte: a realistic run through the wrist singularity (its window followed on the
+// thread), 1003 cycles (a last chunk part-filled).
+TEST(ClosedLoop, ALogThreadGivesTheSameFiles) {
+  const Scenario s = scenarioFrom(
+      "base: wrist_escape.yaml\nduration_s: 1.003\nseed: 3\nimperfections: {plant_friction: "
+      "true, q_noise_std_rad: 2.0e-5, qd_noise_std_rad_s: 2.0e-3}\n");
+  const std::string a = tempDir("log_inline"), b = tempDir("log_thread");
+  RunOptions o;
+  o.out_dir = a;
+  const RunResult ra = runScenario(s, o);
+  o.out_dir = b;
+  o.log_thread = true;
+  const RunResult rb = runScenario(s, o);
+  EXPECT_TRUE(ra.metrics.has_window);
+  EXPECT_EQ(ra.metrics.cycles, 1003);
+  EXPECT_EQ(slurp(a + "/trace.csv"), slurp(b + "/trace.csv"));
+  EXPECT_EQ(slurp(a + "/summary.json"), slurp(b + "/summary.json"));
+  // What the log thread allocates is not the loop's (allocation counts are per thread).
+  EXPECT_EQ(rb.timing.heap_allocs_per_cycle, test::kCountsAllocations ? 0.0 : -1.0);
+}
+
 TEST(ClosedLoop, OscPlainCycleDoesNotAllocate) {
   const RunResult r = runScenario(nonsingular("{name: osc_plain}", 0.5), RunOptions{});
   EXPECT_EQ(r.timing.heap_allocs_per_cycle, test::kCountsAllocations ? 0.0 : -1.0);  // -1: off
@@ -89,6 +111,20 @@ TEST(ClosedLoop, NanStrategyGivesDivergedWithName) {
   EXPECT_EQ(r.metrics.status, RunStatus::kDiverged);
   EXPECT_EQ(r.metrics.failed_plugin, "test_nan");
   EXPECT_LT(r.metrics.peak_joint_speed_rad_s, 5.0);
+}
+
+// A run that ends early gives the inline log's metrics on a log thread too.
+TEST(ClosedLoop, ALogThreadEndsWithARunThatFailed) {
+  const Scenario s = nonsingular("{name: " OPSPACE_TEST_PLUGIN_DIR "/opspace_test_nan.so}", 0.5);
+  RunOptions o;
+  o.write_trace = false;
+  const RunResult inline_log = runScenario(s, o);
+  o.log_thread = true;
+  const RunResult threaded = runScenario(s, o);
+  EXPECT_EQ(threaded.metrics.status, RunStatus::kDiverged);
+  EXPECT_EQ(threaded.metrics.cycles, inline_log.metrics.cycles);
+  EXPECT_EQ(threaded.metrics.peak_joint_speed_rad_s, inline_log.metrics.peak_joint_speed_rad_s);
+  EXPECT_EQ(threaded.metrics.rms_pos_err_mm, inline_log.metrics.rms_pos_err_mm);
 }
 
 TEST(ClosedLoop, ThrowingStrategyGivesFailedWithName) {

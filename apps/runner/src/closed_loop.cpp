@@ -21,7 +21,7 @@
 #include "opspace/runner/validate.hpp"
 #include "run_failures.hpp"
 #include "run_files.hpp"
-#include "run_log.hpp"
+#include "run_log_thread.hpp"
 #include "sensors.hpp"
 
 namespace opspace {
@@ -127,17 +127,19 @@ class ClosedLoop {
   ScenarioPlugins plugins_;
   std::vector<CheckedPotential> checked_;
   std::vector<NullSpacePotential*> potential_ptrs_;  ///< Into checked_.
-  const std::unique_ptr<sim::PlantEngine> plant_;
   const Trajectory original_;
+  /// The metrics.window_from scenario, loaded once for the window and the config hash.
+  const std::optional<Scenario> window_sibling_;
+  /// RunLog, on a thread of its own when o.log_thread (no observer): started before the plant
+  /// is built, so that the singular window's path is followed meanwhile.
+  RunLogThread log_;
+  const std::unique_ptr<sim::PlantEngine> plant_;
   Trajectory current_;  ///< The reference in use: re-anchored by reAnchor().
   const ControlSettings control_;
   Sensors sensors_;
   const bool compensate_;
   const FrictionCompensator friction_;
   Actuator actuator_;
-  /// The metrics.window_from scenario, loaded once for the window and the config hash.
-  const std::optional<Scenario> window_sibling_;
-  RunLog log_;
   const bool counting_ = allocationCountingEnabled();
   std::vector<double> cycle_us_;
   std::uint64_t allocs_ = 0;
@@ -161,18 +163,18 @@ ClosedLoop::ClosedLoop(const Scenario& s, const RunOptions& o, RunResult& result
       plugins_(createScenarioPlugins(s, host_, model_)),
       checked_(checkedPotentials(plugins_)),
       potential_ptrs_(pointersTo(checked_)),
-      plant_(makeRunPlant(s)),
       original_(buildTrajectory(s)),
+      window_sibling_(s.metrics.window_from.empty() ? std::nullopt
+                                                    : std::optional(loadWindowSibling(s))),
+      log_(o.log_thread && !o.on_cycle, s, window_sibling_ ? &*window_sibling_ : nullptr, original_,
+           o.write_trace, o.window_cache),
+      plant_(makeRunPlant(s)),
       current_(original_),
       control_(controlSettings(s, potential_ptrs_)),
       sensors_(s.imperfections, s.seed, s.dt()),
       compensate_(s.friction_compensation == FrictionCompensation::kModel),
       friction_(model_.description.joints, FrictionCompensator::bandFor(sensors_.speedNoiseStd())),
-      actuator_(s.robot.torqueLimits(), s.imperfections.control_delay_cycles),
-      window_sibling_(s.metrics.window_from.empty() ? std::nullopt
-                                                    : std::optional(loadWindowSibling(s))),
-      log_(s, window_sibling_ ? &*window_sibling_ : nullptr, original_, o.write_trace,
-           o.window_cache) {
+      actuator_(s.robot.torqueLimits(), s.imperfections.control_delay_cycles) {
   const auto& strategy = plugins_.strategy.record;
   result_.plugins.push_back({"strategy", strategy.name, strategy.version, strategy.file});
   for (auto& p : plugins_.potentials)
@@ -255,9 +257,18 @@ void ClosedLoop::actuate() {
 /// The true state at t against the original path, the reference in use and the goal; then the
 /// per-cycle observer, if any.
 void ClosedLoop::record() {
-  const HostReading host = log_.add({t_, q_true_, qd_true_, cycle_.desired, cycle_.out,
-                                     tau_applied_, actuator_.saturated(), cycle_.reanchored});
-  if (o_.on_cycle) observe(host);
+  const LoggedCycle c{t_,
+                      q_true_,
+                      qd_true_,
+                      cycle_.desired,
+                      cycle_.out,
+                      tau_applied_,
+                      actuator_.saturated(),
+                      cycle_.reanchored};
+  if (o_.on_cycle)
+    observe(log_.addNow(c));
+  else
+    log_.add(c);
 }
 
 void ClosedLoop::observe(const HostReading& host) const {
@@ -265,13 +276,13 @@ void ClosedLoop::observe(const HostReading& host) const {
   CycleView v;
   v.t = t_;
   v.q = q_true_;
-  v.actual = log_.truthData().T_0c;
+  v.actual = log_.log().truthData().T_0c;
   v.desired = cycle_.desired.pose;
   v.mode = out.mode;
   v.strategy_active = out.singular.active;
   v.host_active = host.flags;
   v.host_singular = host.singular;
-  computeDegenerateDirections(log_.truth(), log_.truthData(), v.directions);
+  computeDegenerateDirections(log_.log().truth(), log_.log().truthData(), v.directions);
   if (out.singular.active & kHeadLock) v.directions.head_dir = out.singular.head_dir;
   if (out.singular.active & kElbowLock) v.directions.elbow_dir = out.singular.elbow_dir;
   if (out.singular.active & kWristLock) v.directions.wrist_dir = out.singular.wrist_dir;
@@ -298,7 +309,8 @@ bool ClosedLoop::step() {
 }
 
 void ClosedLoop::finish() {
-  log_.finish(m_, current_.endTime());
+  log_.finish();
+  log_.log().finish(m_, current_.endTime());
   m_.status = runStatus(m_.flags);
   RunTiming& timing = result_.timing;
   timing.cycle_us_median = percentile(cycle_us_, 0.5);
@@ -314,7 +326,7 @@ void ClosedLoop::finish() {
                 s_.name, statusText(m_.status), m_.cycles, timing.wall_s, timing.plant_steps,
                 timing.plant_rejected_steps);
   if (!o_.out_dir.empty())
-    writeRunFiles(s_, result_, o_.write_trace ? &log_.traceText() : nullptr, o_.out_dir);
+    writeRunFiles(s_, result_, o_.write_trace ? &log_.log().traceText() : nullptr, o_.out_dir);
 }
 
 }  // namespace

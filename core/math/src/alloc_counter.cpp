@@ -5,12 +5,12 @@
 namespace opspace {
 
 namespace {
-std::atomic<std::uint64_t> g_count{0};
+thread_local std::uint64_t t_count = 0;  // constant-initialised: no TLS constructor to run
 std::atomic<bool> g_enabled{false};
 }  // namespace
 
 std::uint64_t allocationCount() {
-  return g_count.load(std::memory_order_relaxed);
+  return t_count;
 }
 bool allocationCountingEnabled() {
   return g_enabled.load(std::memory_order_relaxed);
@@ -18,7 +18,7 @@ bool allocationCountingEnabled() {
 
 namespace detail {
 void noteAllocation() {
-  g_count.fetch_add(1, std::memory_order_relaxed);
+  ++t_count;
 }
 void enableAllocationCounting() {
   g_enabled.store(true, std::memory_order_relaxed);

@@ -8,7 +8,8 @@
 //                   or a cycle over the compute budget fails the run (first cause wins)
 //   holdIfFailed    once failed or diverged: the safe hold b + g - A kd q' to the end
 //   actuate         saturation and the control delay (actuator.hpp): the torque applied
-//   record          the true state into the metrics and the trace; the per-cycle observer
+//   record          the true state into the metrics and the trace (on a thread of its own with
+//                   RunOptions::log_thread); the per-cycle observer
 //   step            the plant integrates one period under the applied torque
 #pragma once
 
@@ -47,6 +48,10 @@ struct RunOptions {
   /// Where paths already followed for the singular window are kept, across the runs of one
   /// process (nullptr: followed for this run). Results are the same either way.
   SingularWindowCache* window_cache = nullptr;
+  /// The log (the true state's kinematics, the metrics, trace.csv's text, the singular window)
+  /// on a thread of its own beside the loop: the same results, sooner on an idle second core.
+  /// Ignored with on_cycle, which needs the log's reading each cycle.
+  bool log_thread = false;
 };
 
 struct RunTiming {

@@ -8,7 +8,8 @@
 
 namespace opspace {
 
-/// Calls of operator new (any form) so far in this process, all threads.
+/// Calls of operator new (any form) so far on the calling thread: a run's log thread
+/// (runner/src/run_log_thread.hpp) allocates beside the loop's counted sections, not in them.
 std::uint64_t allocationCount();
 /// True when the replacement operator new is linked in.
 bool allocationCountingEnabled();
