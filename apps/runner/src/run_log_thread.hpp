@@ -35,7 +35,6 @@ class RunLogThread {
   RunLogThread(const RunLogThread&) = delete;
   RunLogThread& operator=(const RunLogThread&) = delete;
 
-  bool threaded() const { return thread_.joinable(); }
   /// Logs one cycle: at once inline, else copied for the thread (no allocation).
   void add(const LoggedCycle& c);
   /// Inline only: logs one cycle now and returns the host detector's reading.
