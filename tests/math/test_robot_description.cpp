@@ -1,6 +1,7 @@
 // The robot-description loader: the shipped file loads; bad files give one clear error.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <functional>
@@ -156,6 +157,12 @@ TEST(RobotDescription, HugeValuesRejectedWithoutTheYamlLoader) {
       {[](RobotDescription& d) { d.links[3].inertia_com_kgm2(2, 2) = 1e300; },
        "key 'links[3].inertia_kgm2': expected a finite symmetric inertia, entries within 1e+06 "
        "kg m^2, got "},
+      {[](RobotDescription& d) { d.links[4].com_m.y() = std::nan(""); },
+       "key 'links[4].com_m': expected finite numbers within 100 m, got [0, nan, "},
+      {[](RobotDescription& d) { d.links[5].inertia_com_kgm2(0, 0) = std::nan(""); },
+       "key 'links[5].inertia_kgm2': expected a finite symmetric inertia"},
+      {[](RobotDescription& d) { d.gravity_mps2.x() = std::nan(""); },
+       "key 'gravity_mps2': expected finite numbers within 1000 m/s^2, got [nan, 0, -9.81]"},
       {[](RobotDescription& d) { d.gravity_mps2.z() = -1e308; },
        "key 'gravity_mps2': expected finite numbers within 1000 m/s^2, got [0, 0, -1e+308]"},
   };

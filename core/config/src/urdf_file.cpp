@@ -121,7 +121,10 @@ class Builder {
                           ": expected UTF-8 text, got byte " + byte + " at column " +
                           std::to_string(column));
       }
-      if (text_[p] == '\n') line += 1, column = 0;
+      if (text_[p] == '\n') {
+        ++line;
+        column = 0;
+      }
       p += n;
     }
   }

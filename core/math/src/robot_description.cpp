@@ -78,11 +78,12 @@ void checkRobotDescription(const RobotDescription& d, const CheckFailure& fail) 
     if (!(l.mass_kg >= 0.0 && l.mass_kg <= kMaxMass_kg))
       fail(key + ".mass_kg",
            "expected a mass in [0, " + num(kMaxMass_kg) + "] kg, got " + num(l.mass_kg));
-    if (!(l.com_m.cwiseAbs().maxCoeff() <= kMaxLength_m))
+    // allFinite first: Eigen's maxCoeff may pass over a NaN.
+    if (!l.com_m.allFinite() || !(l.com_m.cwiseAbs().maxCoeff() <= kMaxLength_m))
       fail(key + ".com_m",
            "expected finite numbers within " + num(kMaxLength_m) + " m, got " + vec3Text(l.com_m));
     const Mat3& I = l.inertia_com_kgm2;
-    if (!(I.cwiseAbs().maxCoeff() <= kMaxInertia_kgm2) ||
+    if (!I.allFinite() || !(I.cwiseAbs().maxCoeff() <= kMaxInertia_kgm2) ||
         (I - I.transpose()).norm() > 1e-12 * (1.0 + I.norm()))
       fail(key + ".inertia_kgm2", "expected a finite symmetric inertia, entries within " +
                                       num(kMaxInertia_kgm2) + " kg m^2, got " + inertiaText(I));
@@ -120,7 +121,7 @@ void checkRobotDescription(const RobotDescription& d, const CheckFailure& fail) 
                     ", " + num(j.a_m) + ", " + num(j.d_m));
     if (j.origin) checkOrigin(*j.origin, key + ".origin", fail);
   }
-  if (!(d.gravity_mps2.cwiseAbs().maxCoeff() <= kMaxGravity_mps2))
+  if (!d.gravity_mps2.allFinite() || !(d.gravity_mps2.cwiseAbs().maxCoeff() <= kMaxGravity_mps2))
     fail("gravity_mps2", "expected finite numbers within " + num(kMaxGravity_mps2) +
                              " m/s^2, got " + vec3Text(d.gravity_mps2));
 }
