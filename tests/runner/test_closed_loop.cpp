@@ -113,7 +113,8 @@ TEST(ClosedLoop, NanStrategyGivesDivergedWithName) {
   EXPECT_LT(r.metrics.peak_joint_speed_rad_s, 5.0);
 }
 
-// A run that ends early gives the inline log's metrics on a log thread too.
+// A run whose strategy fails (diverged, then the safe hold to the end) gives the inline log's
+// metrics on a log thread too.
 TEST(ClosedLoop, ALogThreadEndsWithARunThatFailed) {
   const Scenario s = nonsingular("{name: " OPSPACE_TEST_PLUGIN_DIR "/opspace_test_nan.so}", 0.5);
   RunOptions o;
