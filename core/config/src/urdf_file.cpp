@@ -19,6 +19,7 @@
 #include "opspace/math/error.hpp"
 #include "robot_keys.hpp"
 #include "urdf_chain.hpp"
+#include "utf8.hpp"
 
 namespace opspace {
 
@@ -35,32 +36,6 @@ int lineOf(const std::string& text, const char* kind, const std::string& name) {
     if (tag.find("name=\"" + name + "\"") != std::string::npos ||
         tag.find("name='" + name + "'") != std::string::npos)
       return 1 + static_cast<int>(std::count(text.begin(), text.begin() + p, '\n'));
-  }
-  return 0;
-}
-
-/// Well-formed UTF-8 (Unicode 15, table 3-7): a lead byte in [first, last] starts a sequence of
-/// n bytes whose second byte is in [lo, hi] and the others in [0x80, 0xbf]. NUL is left out.
-struct Utf8Lead {
-  unsigned char first, last;
-  std::size_t n;
-  unsigned char lo, hi;
-};
-constexpr Utf8Lead kUtf8Leads[] = {
-    {0x01, 0x7f, 1, 0, 0},       {0xc2, 0xdf, 2, 0x80, 0xbf}, {0xe0, 0xe0, 3, 0xa0, 0xbf},
-    {0xe1, 0xec, 3, 0x80, 0xbf}, {0xed, 0xed, 3, 0x80, 0x9f}, {0xee, 0xef, 3, 0x80, 0xbf},
-    {0xf0, 0xf0, 4, 0x90, 0xbf}, {0xf1, 0xf3, 4, 0x80, 0xbf}, {0xf4, 0xf4, 4, 0x80, 0x8f}};
-
-/// The length of the well-formed UTF-8 sequence at s[p], 0 when there is none.
-std::size_t utf8Length(const std::string& s, std::size_t p) {
-  const auto at = [&](std::size_t i) { return static_cast<unsigned char>(s[i]); };
-  for (const Utf8Lead& l : kUtf8Leads) {
-    if (at(p) < l.first || at(p) > l.last) continue;
-    if (l.n == 1) return 1;
-    if (p + l.n > s.size() || at(p + 1) < l.lo || at(p + 1) > l.hi) return 0;
-    for (std::size_t i = 2; i < l.n; ++i)
-      if (at(p + i) < 0x80 || at(p + i) > 0xbf) return 0;
-    return l.n;
   }
   return 0;
 }
@@ -113,8 +88,9 @@ class Builder {
   /// (found by fuzz_urdf: a heap-buffer-overflow in TiXmlBase::ReadName).
   void checkText() const {
     for (std::size_t p = 0, line = 1, column = 1; p < text_.size(); ++column) {
-      const std::size_t n = utf8Length(text_, p);
-      if (n == 0) {
+      bool valid = true;
+      const std::size_t n = utf8Length(text_, p, valid);
+      if (!valid || text_[p] == '\0') {
         char byte[8];
         std::snprintf(byte, sizeof byte, "0x%02x", static_cast<unsigned char>(text_[p]));
         throw ConfigError(inputName(file_) + ":" + std::to_string(line) +
