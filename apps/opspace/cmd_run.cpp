@@ -92,9 +92,10 @@ void registerRunCommand(CLI::App& app) {
   CLI::Option* out =
       cmd->add_option("--out", o->out, "Output folder (default results/run/<scenario>)");
   cmd->add_flag("--no-trace", o->no_trace, "Do not write trace.csv");
-  cmd->add_flag("--no-log-thread", o->no_log_thread,
-                "Log each cycle (metrics, trace) in the loop's thread; by default a second core, "
-                "when there is one, logs beside the loop (the same results)");
+  CLI::Option* inline_log = cmd->add_flag(
+      "--no-log-thread",
+      "Log each cycle (metrics, trace) in the loop's thread; by default a second core, "
+      "when there is one, logs beside the loop (the same results)");
   quietFlag(*cmd, o->quiet, "Print nothing on success (log errors only)");
   CLI::Option* vis = cmd->add_flag(
       "--visualize", o->visualize,
@@ -106,10 +107,10 @@ void registerRunCommand(CLI::App& app) {
       ->check(numberAbove(0.0))
       ->needs(vis)
       ->capture_default_str();
-  cmd->callback([o, out] {
+  cmd->callback([o, out, inline_log] {
     if (out->count() > 0 && o->out.empty())
       throw ConfigError("option --out: expected a folder, got an empty string");
-    o->log_thread = !o->no_log_thread && std::thread::hardware_concurrency() >= 2;
+    o->log_thread = inline_log->count() == 0 && std::thread::hardware_concurrency() >= 2;
     runRun(*o);
   });
 }

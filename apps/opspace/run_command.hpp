@@ -15,10 +15,9 @@ struct RunCmdOptions {
   bool visualize = false;
   bool snapshot_frames = false;
   double rate = 1.0;
-  /// RunOptions::log_thread: `opspace run` on a machine with a second core, not run-batch,
-  /// whose workers fill the cores already.
+  /// RunOptions::log_thread: `opspace run` on a machine with a second core unless
+  /// --no-log-thread; not run-batch, whose workers fill the cores already.
   bool log_thread = false;
-  bool no_log_thread = false;  ///< `opspace run --no-log-thread`
 };
 
 /// Runs o.config into o.out (default results/run/<scenario>) and prints its summary line unless
