@@ -1,6 +1,7 @@
 // opspace_perf, plant part: one 1 ms period of sim::Plant (zero-order hold, AKB armature, with and
 // without friction) against the bare Simbody chain (the same six Pins, no armature, no hold)
-// stepped 1 ms through Simbody's own TimeStepper, and whole 4 s closed-loop runs in process
+// stepped 1 ms through Simbody's own TimeStepper (also built with Simbody's API alone: the floor
+// without opspace's code), and whole 4 s closed-loop runs in process
 // (counter rt_factor: simulated time / wall time, without process start and file writing).
 #include <benchmark/benchmark.h>
 
@@ -8,6 +9,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "opspace/config/robot_file.hpp"
 #include "opspace/config/scenario.hpp"
@@ -36,20 +38,21 @@ const RobotDescription& puma() {
   return d;
 }
 
-/// The reference: six Pins, gravity, nothing else, through SimTK::TimeStepper (interpolation
-/// allowed, Simbody's defaults) at the plant's accuracy.
-void BM_SimbodyChainStep(benchmark::State& st) {
-  RobotDescription bare = puma();
-  bare.reflected_motor_inertia = false;
-  const std::unique_ptr<sim::PumaSystem> ps = sim::buildPumaSystem(bare, sim::PlantOptions{});
-  SimTK::State s = ps->system.getDefaultState();
+/// Sets the passive start (startQ, startQd) on six Pins.
+template <class Pins>
+void setStart(const Pins& pins, SimTK::State& s) {
   for (int i = 0; i < kDof; ++i) {
-    ps->links[static_cast<std::size_t>(i)].setOneQ(s, 0, startQ()[i]);
-    ps->links[static_cast<std::size_t>(i)].setOneU(s, 0, startQd()[i]);
+    pins[static_cast<std::size_t>(i)].setOneQ(s, 0, startQ()[i]);
+    pins[static_cast<std::size_t>(i)].setOneU(s, 0, startQd()[i]);
   }
-  SimTK::RungeKuttaMersonIntegrator integ(ps->system);
+}
+
+/// From s, one 1 ms TimeStepper step per iteration (RungeKuttaMerson at the plant's accuracy,
+/// interpolation allowed, Simbody's defaults).
+void stepChain(benchmark::State& st, const SimTK::MultibodySystem& system, const SimTK::State& s) {
+  SimTK::RungeKuttaMersonIntegrator integ(system);
   integ.setAccuracy(kAccuracy);
-  SimTK::TimeStepper ts(ps->system, integ);
+  SimTK::TimeStepper ts(system, integ);
   ts.initialize(s);
   double t = 0.0;
   for (auto _ : st) {
@@ -59,6 +62,41 @@ void BM_SimbodyChainStep(benchmark::State& st) {
   }
   st.counters["steps_per_period"] =
       benchmark::Counter(integ.getNumStepsTaken(), benchmark::Counter::kAvgIterations);
+}
+
+/// The reference: the PUMA's six Pins and gravity (sim/plant's builder, no armature), stepped.
+void BM_SimbodyChainStep(benchmark::State& st) {
+  RobotDescription bare = puma();
+  bare.reflected_motor_inertia = false;
+  const std::unique_ptr<sim::PumaSystem> ps = sim::buildPumaSystem(bare, sim::PlantOptions{});
+  SimTK::State s = ps->system.getDefaultState();
+  setStart(ps->links, s);
+  stepChain(st, ps->system, s);
+}
+
+/// The floor without any of opspace's code: six Pins and gravity built with Simbody's API alone
+/// (unit-ish links, not the PUMA's numbers: a realization's cost does not depend on them),
+/// stepped the same way. What Debian's Simbody costs on this machine.
+void BM_SimbodyApiChainStep(benchmark::State& st) {
+  SimTK::MultibodySystem system;
+  SimTK::SimbodyMatterSubsystem matter(system);
+  SimTK::GeneralForceSubsystem forces(system);
+  SimTK::Force::Gravity(forces, matter, SimTK::Vec3(0, 0, -9.81));
+  SimTK::MobilizedBody parent = matter.Ground();
+  std::vector<SimTK::MobilizedBody> pins;
+  for (int i = 0; i < kDof; ++i) {
+    const SimTK::Body::Rigid body(SimTK::MassProperties(1.0 + i, SimTK::Vec3(0.02, 0.01, 0.05),
+                                                        SimTK::Inertia(0.5, 0.6, 0.4)));
+    const SimTK::Transform x_pf(
+        SimTK::Rotation(i % 2 ? SimTK::Pi / 2 : -SimTK::Pi / 2, SimTK::XAxis),
+        SimTK::Vec3(0.1 * (i % 3), 0, 0));
+    parent =
+        SimTK::MobilizedBody::Pin(parent, x_pf, body, SimTK::Transform(SimTK::Vec3(0, 0, -0.1)));
+    pins.push_back(parent);
+  }
+  SimTK::State s = system.realizeTopology();
+  setStart(pins, s);
+  stepChain(st, system, s);
 }
 
 /// One derivative evaluation of the bare chain: realize from Stage::Time to Acceleration.
@@ -105,6 +143,7 @@ void BM_Run(benchmark::State& st, const char* config) {
 }
 
 BENCHMARK(BM_SimbodyChainStep)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SimbodyApiChainStep)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SimbodyChainRealize)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_PlantPeriod, passive, false, Drive::kPassive)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_PlantPeriod, pd, false, Drive::kPd)->Unit(benchmark::kMicrosecond);
