@@ -210,22 +210,28 @@ pid_t pollChild(int& status) {
   return r;
 }
 
-FedChild spawnFedChild(const std::vector<std::string>& args, ChildIo io) {
-  int fds[2];
-  if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, fds) != 0)
-    throw ChildProcessError(std::string("cannot create a socket for a child's input: ") +
-                            std::strerror(errno));
-  FedChild c;
+pid_t spawnChildWithEnd(const std::vector<std::string>& args, const ChildIo& io, const int fds[2]) {
+  pid_t pid = -1;
   try {
-    io.input_file.clear();
-    io.input_fd = fds[1];
-    c.pid = spawnChild(args, io);
+    pid = spawnChild(args, io);
   } catch (...) {
     ::close(fds[0]);
     ::close(fds[1]);
     throw;
   }
   ::close(fds[1]);
+  return pid;
+}
+
+FedChild spawnFedChild(const std::vector<std::string>& args, ChildIo io) {
+  int fds[2];
+  if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, fds) != 0)
+    throw ChildProcessError(std::string("cannot create a socket for a child's input: ") +
+                            std::strerror(errno));
+  FedChild c;
+  io.input_file.clear();
+  io.input_fd = fds[1];
+  c.pid = spawnChildWithEnd(args, io, fds);
   ::shutdown(fds[0], SHUT_RD);
   c.feed = fds[0];
   return c;

@@ -100,14 +100,7 @@ Worker spawnWorker(const std::string& exe, const BenchConfig& b, std::vector<Run
     spdlog::debug("opspace: bench: starting {}", runs[i].dir);
   }
   io.keep_fds = {fds[1]};
-  try {
-    w.pid = spawnChild(args, io);
-  } catch (...) {
-    ::close(fds[0]);
-    ::close(fds[1]);
-    throw;
-  }
-  ::close(fds[1]);
+  w.pid = spawnChildWithEnd(args, io, fds);
   w.done_fd = fds[0];
   return w;
 }

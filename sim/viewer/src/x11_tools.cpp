@@ -124,18 +124,15 @@ VirtualDisplay::VirtualDisplay(int width, int height) {
   io.own_process_group = true;  // not in the caller's process group (terminal signals)
   pid_t pid = -1;
   try {
-    pid = spawnChild({xvfb, "-displayfd", std::to_string(fds[1]), "-screen", "0", screen,
-                      "-nolisten", "tcp", "-noreset"},
-                     io);
-  } catch (const ChildProcessError&) {
-    ::close(fds[0]);
-    ::close(fds[1]);
+    pid = spawnChildWithEnd({xvfb, "-displayfd", std::to_string(fds[1]), "-screen", "0", screen,
+                             "-nolisten", "tcp", "-noreset"},
+                            io, fds);
+  } catch (const ChildProcessError&) {  // the pipe is closed
     if (log >= 0) ::close(log);
     ::unlink(log_path);
     throw std::runtime_error("Xvfb: cannot fork");
   }
   pid_ = pid;
-  ::close(fds[1]);
   std::string number;
   const auto deadline = Clock::now() + std::chrono::seconds(20);
   readUntil(fds[0], deadline, number, true);

@@ -61,6 +61,11 @@ struct ChildIo {
 /// cannot be run makes the child exit with 127.
 pid_t spawnChild(const std::vector<std::string>& args, const ChildIo& io = {});
 
+/// spawnChild for a child that gets one end of a descriptor pair (`io` names `fds[1]`: input_fd,
+/// keep_fds, ...) while we keep `fds[0]`: if it cannot start, both are closed before the throw;
+/// once it started, our copy of fds[1] is closed, so that only the child holds it.
+pid_t spawnChildWithEnd(const std::vector<std::string>& args, const ChildIo& io, const int fds[2]);
+
 /// A child whose standard input we feed, and our end of it.
 struct FedChild {
   pid_t pid = -1;
